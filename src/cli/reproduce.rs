@@ -1,0 +1,194 @@
+//! `gridfmu reproduce`: the main job. It grows with the project; today it exports the FMUs that
+//! exist, runs them in gridfmu's own master, checks them against closed-form answers, solves the
+//! power flows of the shipped cases, and writes `report.md` saying plainly what is not built yet.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+use std::time::Instant;
+
+use anyhow::Context;
+use gridfmu::control::design_file::DesignFile;
+use gridfmu::control::pss::step_response;
+use gridfmu::fmi::import::InstantiateOptions;
+use gridfmu::fmi::master::{Experiment, InputSeries, Master, Ordering, RunEnd};
+use gridfmu::fmus::TEST_DESIGN;
+use gridfmu::power::case::load_case;
+use gridfmu::power::powerflow::{PowerFlowReport, solve_case};
+
+/// Arguments of `gridfmu reproduce`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct ReproduceArgs {
+    /// Output folder.
+    #[arg(long, value_name = "DIR", default_value = "results")]
+    pub out: PathBuf,
+    /// The built libgridfmu.so to package (default: next to this executable).
+    #[arg(long, value_name = "FILE")]
+    pub library: Option<PathBuf>,
+}
+
+const STEPS: usize = 4;
+
+fn progress(k: usize, what: &str) {
+    println!("[{k}/{STEPS}] {what}");
+}
+
+/// Run `gridfmu reproduce`.
+pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
+    let t0 = Instant::now();
+    std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
+    let mut report = String::new();
+    writeln!(report, "# gridfmu reproduce — report\n")?;
+    writeln!(
+        report,
+        "What exists so far: the FMI 2.0 machinery, `RobustExcitation.fmu`, gridfmu's own master, \
+         and the power flow of the shipped cases. Not yet built: the plant FMU (issue 3), the design \
+         pipeline that computes the paper's controller (issue 4), the paper's experiments and figures \
+         (issue 5). No result of the paper is claimed here.\n"
+    )?;
+
+    progress(
+        1,
+        "exporting RobustExcitation.fmu from the built-in test design",
+    );
+    let design = DesignFile::from_json(TEST_DESIGN)?;
+    let lib = super::library_path(a.library.as_ref())?;
+    let fmu_dir = a.out.join("fmus");
+    let fmu = super::export::export_controller(&design, &lib, &fmu_dir)?;
+    writeln!(report, "## 1. Controller FMU\n")?;
+    writeln!(
+        report,
+        "- `{}`, from the **test design** `data/designs/test-diagonal-7.json` (not the paper's controller: Ac = −diag(1..7) 1/s, Bc = Cc = 1; the PSS carries the paper's constants Kstab 0.43, Tw 5 s, T1 0.25 s, T2 0.02 s, T3 0.252 s, T4 0.039 s).\n",
+        fmu.display()
+    )?;
+
+    progress(
+        2,
+        "running it in gridfmu's master: steps of dVtr and dOmega, 10 s at 1 ms",
+    );
+    let (du, dw, t_u, t_w) = (0.01, 0.001, 1.0, 2.0);
+    let mut m = Master::new();
+    m.add_fmu("ctrl", &fmu, InstantiateOptions::default())?;
+    m.drive(InputSeries {
+        target: "ctrl.G4.dVtr".into(),
+        times: vec![0.0, t_u],
+        values: vec![0.0, du],
+    })?;
+    m.drive(InputSeries {
+        target: "ctrl.G2.dOmega".into(),
+        times: vec![0.0, t_w],
+        values: vec![0.0, dw],
+    })?;
+    m.record("ctrl.G4.Vc")?;
+    m.record("ctrl.G2.Vs")?;
+    let exp = Experiment {
+        start: 0.0,
+        stop: 10.0,
+        step: 1e-3,
+        ordering: Ordering::GaussSeidel,
+        record_every: 1,
+    };
+    let run_start = Instant::now();
+    let (rec, end) = m.run(&exp)?;
+    let wall = run_start.elapsed();
+    anyhow::ensure!(
+        end == RunEnd::Completed,
+        "the controller run ended early: {end:?}"
+    );
+    let csv = a.out.join("controller_step_response.csv");
+    rec.write_csv(&csv)?;
+    // Closed forms: Vc(t) = du·Σ_k (1 − e^{−k(t−t_u)})/k; Vs(t) = dw·(PSS step response)(t − t_w),
+    // sampled at the communication points (the input steps land on them, so ZOH is exact).
+    let (mut err_vc, mut err_vs) = (0.0f64, 0.0f64);
+    let t = rec.column("time").unwrap_or_default();
+    let vc = rec.column("ctrl.G4.Vc").unwrap_or_default();
+    let vs = rec.column("ctrl.G2.Vs").unwrap_or_default();
+    for k in 0..t.len() {
+        let tau = t[k] - t_u;
+        let vc_exact = if tau >= -1e-12 {
+            du * (1..=7)
+                .map(|n| (1.0 - (-(n as f64) * tau.max(0.0)).exp()) / n as f64)
+                .sum::<f64>()
+        } else {
+            0.0
+        };
+        let tw = t[k] - t_w;
+        let vs_exact = if tw >= -1e-12 {
+            (dw * step_response(&design.pss, tw.max(0.0))).clamp(-0.1, 0.1)
+        } else {
+            0.0
+        };
+        err_vc = err_vc.max((vc[k] - vc_exact).abs());
+        err_vs = err_vs.max((vs[k] - vs_exact).abs());
+    }
+    writeln!(report, "## 2. The controller FMU in gridfmu's master\n")?;
+    writeln!(
+        report,
+        "Step of dVtr = {du} pu at t = {t_u} s and of dOmega = {dw} pu at t = {t_w} s; 10 s at a 1 ms communication step ({} rows, `{}`).\n",
+        rec.rows.len(),
+        csv.display()
+    )?;
+    writeln!(
+        report,
+        "| signal | final value (pu) | max abs. deviation from the closed form (pu) |"
+    )?;
+    writeln!(report, "|---|---|---|")?;
+    writeln!(
+        report,
+        "| G4.Vc | {:.6} | {:.2e} |",
+        vc.last().copied().unwrap_or(f64::NAN),
+        err_vc
+    )?;
+    writeln!(
+        report,
+        "| G2.Vs | {:.6} | {:.2e} |\n",
+        vs.last().copied().unwrap_or(f64::NAN),
+        err_vs
+    )?;
+    writeln!(
+        report,
+        "Wall time of the 10 000-step run: {:.1} ms ({:.2} µs per communication step, including recording).\n",
+        wall.as_secs_f64() * 1e3,
+        wall.as_secs_f64() * 1e6 / 10_000.0
+    )?;
+    anyhow::ensure!(
+        err_vc < 1e-9 && err_vs < 1e-9,
+        "the controller FMU disagrees with its closed form (Vc {err_vc:e}, Vs {err_vs:e})"
+    );
+
+    progress(3, "power flow of the shipped cases");
+    writeln!(report, "## 3. Power flow\n")?;
+    writeln!(
+        report,
+        "| case | generation (MW) | load (MW) | losses (MW) | iterations |"
+    )?;
+    writeln!(report, "|---|---|---|---|---|")?;
+    for name in ["ne39-pai", "ne39-paper"] {
+        let case = load_case(name)?;
+        let sol = solve_case(&case).with_context(|| format!("power flow of {name}"))?;
+        let r = PowerFlowReport::new(&case, &sol);
+        std::fs::write(
+            a.out.join(format!("powerflow_{name}.json")),
+            serde_json::to_string_pretty(&r)?,
+        )?;
+        writeln!(
+            report,
+            "| {name} | {:.2} | {:.2} | {:.2} | {} |",
+            r.total_generation_mw, r.total_load_mw, r.losses_mw, r.iterations
+        )?;
+    }
+    writeln!(
+        report,
+        "\nThe paper quotes 6193.41 MW of generation for the published system (`ne39-pai`).\n"
+    )?;
+
+    progress(4, "writing report.md");
+    writeln!(report, "Total time: {:.2} s.", t0.elapsed().as_secs_f64())?;
+    let path = a.out.join("report.md");
+    std::fs::write(&path, report)?;
+    println!(
+        "wrote {} ({:.2} s)",
+        path.display(),
+        t0.elapsed().as_secs_f64()
+    );
+    Ok(())
+}

@@ -1,0 +1,5 @@
+//! Control design and linear-system tools, FMI-free.
+
+pub mod design_file;
+pub mod lti;
+pub mod pss;

@@ -1,0 +1,1030 @@
+//! The C boundary: implementations of the 34 FMI 2.0 co-simulation functions over raw
+//! arguments, and the [`export_fmi2!`](crate::export_fmi2) macro that defines the unprefixed
+//! `extern "C"` symbols calling them. Every function here
+//! - refuses a component pointer that is not a live instance of this library (a registry of
+//!   addresses, so a stale or foreign pointer is never dereferenced),
+//! - checks every pointer argument for NULL,
+//! - catches panics (they become fmi2Fatal with a log message; none unwinds into the host).
+
+use std::collections::HashSet;
+use std::ffi::{CStr, c_char, c_void};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::path::Path;
+use std::sync::{LazyLock, RwLock};
+
+use super::instance::{Instance, Op};
+use super::logging::Logger;
+use super::model::ModelBundle;
+use super::state::SavedState;
+use super::types::*;
+use super::uri::resource_path;
+use super::variables::VarType;
+
+/// Builds the model for an FMU from its unpacked `resources/` folder.
+pub type Factory = fn(resources: &Path) -> Result<ModelBundle, String>;
+
+/// Addresses of live instances (and nothing else: no model state is global).
+static LIVE: LazyLock<RwLock<HashSet<usize>>> = LazyLock::new(|| RwLock::new(HashSet::new()));
+
+fn is_live(c: Fmi2Component) -> bool {
+    LIVE.read()
+        .map(|s| s.contains(&(c as usize)))
+        .unwrap_or(false)
+}
+
+/// Run `f` on the instance behind `c`, with the panic guard.
+fn with_instance(
+    c: Fmi2Component,
+    func: &str,
+    f: impl FnOnce(&mut Instance) -> Result<Fmi2Status, Fmi2Status>,
+) -> Fmi2Status {
+    if c.is_null() || !is_live(c) {
+        // No instance, so no logger to tell: the status is all the host gets.
+        return Fmi2Status::Error;
+    }
+    // SAFETY: `c` is in the registry, so it is a live `Box<Instance>` made by `instantiate`; the
+    // standard forbids concurrent calls on one instance.
+    let inst = unsafe { &mut *(c as *mut Instance) };
+    match catch_unwind(AssertUnwindSafe(|| f(inst))) {
+        Ok(Ok(s)) | Ok(Err(s)) => s,
+        Err(p) => {
+            let what = p
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| p.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "unknown panic".into());
+            inst.set_fatal();
+            inst.logger.log(
+                Fmi2Status::Fatal,
+                super::logging::Category::Fatal,
+                &format!("{func}: internal error ({what}); the instance can only be freed"),
+            );
+            Fmi2Status::Fatal
+        }
+    }
+}
+
+/// A guard for functions that have no instance yet.
+fn guard<T>(default: T, f: impl FnOnce() -> T) -> T {
+    catch_unwind(AssertUnwindSafe(f)).unwrap_or(default)
+}
+
+/// Borrow a C array; `None` if the pointer is NULL while `n > 0`.
+unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if p.is_null() {
+        None
+    } else {
+        // SAFETY: the host promises `n` elements at `p`.
+        Some(unsafe { std::slice::from_raw_parts(p, n) })
+    }
+}
+
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        Some(&mut [])
+    } else if p.is_null() {
+        None
+    } else {
+        // SAFETY: as above.
+        Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
+    }
+}
+
+unsafe fn cstr<'a>(p: *const c_char) -> Option<&'a str> {
+    if p.is_null() {
+        None
+    } else {
+        // SAFETY: the host passes NUL-terminated strings.
+        unsafe { CStr::from_ptr(p) }.to_str().ok()
+    }
+}
+
+/// `fmi2Instantiate`.
+///
+/// # Safety
+/// Arguments as the FMI 2.0 standard defines them.
+pub unsafe fn instantiate(
+    factory: Factory,
+    instance_name: Fmi2String,
+    fmu_type: Fmi2Type,
+    guid: Fmi2String,
+    resource_location: Fmi2String,
+    functions: *const Fmi2CallbackFunctions,
+    _visible: Fmi2Boolean,
+    logging_on: Fmi2Boolean,
+) -> Fmi2Component {
+    guard(std::ptr::null_mut(), || {
+        if functions.is_null() {
+            return std::ptr::null_mut();
+        }
+        // SAFETY: non-NULL, points to the host's struct; we keep a copy.
+        let cb = unsafe { *functions };
+        let name = unsafe { cstr(instance_name) }.unwrap_or("");
+        let logger = Logger::new(cb, name, logging_on != 0);
+        const F: &str = "fmi2Instantiate";
+        if cb.logger.is_none() {
+            return std::ptr::null_mut();
+        }
+        if name.is_empty() {
+            logger.error(&format!("{F}: instanceName must be a non-empty string"));
+            return std::ptr::null_mut();
+        }
+        if fmu_type != FMI2_CO_SIMULATION {
+            logger.error(&format!(
+                "{F}: this FMU supports only co-simulation (fmi2CoSimulation), not fmuType {fmu_type}"
+            ));
+            return std::ptr::null_mut();
+        }
+        let Some(guid) = (unsafe { cstr(guid) }) else {
+            logger.error(&format!("{F}: fmuGUID is NULL or not UTF-8"));
+            return std::ptr::null_mut();
+        };
+        let Some(loc) = (unsafe { cstr(resource_location) }) else {
+            logger.error(&format!(
+                "{F}: fmuResourceLocation is NULL; this FMU reads its interface from resources/"
+            ));
+            return std::ptr::null_mut();
+        };
+        let Some(dir) = resource_path(loc) else {
+            logger.error(&format!(
+                "{F}: fmuResourceLocation `{loc}` is not a local file URI"
+            ));
+            return std::ptr::null_mut();
+        };
+        let bundle = match factory(&dir) {
+            Ok(b) => b,
+            Err(e) => {
+                logger.error(&format!("{F}: {e}"));
+                return std::ptr::null_mut();
+            }
+        };
+        let expected = bundle.guid();
+        if guid != expected {
+            logger.error(&format!(
+                "{F}: GUID mismatch: the host passed {guid}, the FMU in {} is {expected}",
+                dir.display()
+            ));
+            return std::ptr::null_mut();
+        }
+        let inst = Box::into_raw(Box::new(Instance::new(bundle, logger)));
+        if let Ok(mut live) = LIVE.write() {
+            live.insert(inst as usize);
+        }
+        inst as Fmi2Component
+    })
+}
+
+/// `fmi2FreeInstance`.
+///
+/// # Safety
+/// `c` from `instantiate` (anything else is ignored).
+pub unsafe fn free_instance(c: Fmi2Component) {
+    guard((), || {
+        let removed = LIVE
+            .write()
+            .map(|mut s| s.remove(&(c as usize)))
+            .unwrap_or(false);
+        if removed {
+            // SAFETY: it was live, so it is our Box; removed from the registry first.
+            let inst = unsafe { Box::from_raw(c as *mut Instance) };
+            for &s in &inst.states {
+                // SAFETY: states in this set were made by `get_fmu_state` and not yet freed.
+                drop(unsafe { Box::from_raw(s as *mut SavedState) });
+            }
+            drop(inst);
+        }
+    })
+}
+
+/// `fmi2SetDebugLogging`.
+///
+/// # Safety
+/// FMI 2.0 arguments.
+pub unsafe fn set_debug_logging(
+    c: Fmi2Component,
+    on: Fmi2Boolean,
+    n: usize,
+    categories: *const Fmi2String,
+) -> Fmi2Status {
+    with_instance(c, "fmi2SetDebugLogging", |i| {
+        const F: &str = "fmi2SetDebugLogging";
+        i.check(F, Op::SetDebugLogging)?;
+        let Some(cats) = (unsafe { slice(categories, n) }) else {
+            return i.fail(F, "categories is NULL while nCategories > 0");
+        };
+        let mut names = Vec::with_capacity(n);
+        for &p in cats {
+            match unsafe { cstr(p) } {
+                Some(s) => names.push(s.to_string()),
+                None => return i.fail(F, "a category name is NULL"),
+            }
+        }
+        match i.logger.set_debug_logging(on != 0, &names) {
+            Ok(()) => Ok(Fmi2Status::Ok),
+            Err(bad) => i.fail(F, &format!("unknown log category `{bad}`")),
+        }
+    })
+}
+
+/// `fmi2SetupExperiment`.
+///
+/// # Safety
+/// FMI 2.0 arguments.
+pub unsafe fn setup_experiment(
+    c: Fmi2Component,
+    _tol_defined: Fmi2Boolean,
+    _tol: Fmi2Real,
+    start: Fmi2Real,
+    stop_defined: Fmi2Boolean,
+    stop: Fmi2Real,
+) -> Fmi2Status {
+    with_instance(c, "fmi2SetupExperiment", |i| {
+        i.setup_experiment(start, (stop_defined != 0).then_some(stop))
+            .map(|_| Fmi2Status::Ok)
+    })
+}
+
+/// `fmi2EnterInitializationMode`.
+///
+/// # Safety
+/// FMI 2.0 arguments.
+pub unsafe fn enter_initialization_mode(c: Fmi2Component) -> Fmi2Status {
+    with_instance(c, "fmi2EnterInitializationMode", |i| {
+        i.enter_initialization_mode().map(|_| Fmi2Status::Ok)
+    })
+}
+
+/// `fmi2ExitInitializationMode`.
+///
+/// # Safety
+/// FMI 2.0 arguments.
+pub unsafe fn exit_initialization_mode(c: Fmi2Component) -> Fmi2Status {
+    with_instance(c, "fmi2ExitInitializationMode", |i| {
+        i.exit_initialization_mode()
+    })
+}
+
+/// `fmi2Terminate`.
+///
+/// # Safety
+/// FMI 2.0 arguments.
+pub unsafe fn terminate(c: Fmi2Component) -> Fmi2Status {
+    with_instance(c, "fmi2Terminate", |i| {
+        i.terminate().map(|_| Fmi2Status::Ok)
+    })
+}
+
+/// `fmi2Reset`.
+///
+/// # Safety
+/// FMI 2.0 arguments.
+pub unsafe fn reset(c: Fmi2Component) -> Fmi2Status {
+    with_instance(c, "fmi2Reset", |i| i.reset().map(|_| Fmi2Status::Ok))
+}
+
+macro_rules! getter {
+    ($name:ident, $fname:literal, $ty:expr, $cty:ty, |$i:ident, $k:ident| $read:expr) => {
+        /// The FMI 2.0 getter of this type.
+        ///
+        /// # Safety
+        /// FMI 2.0 arguments.
+        pub unsafe fn $name(
+            c: Fmi2Component,
+            vr: *const Fmi2ValueReference,
+            n: usize,
+            value: *mut $cty,
+        ) -> Fmi2Status {
+            with_instance(c, $fname, |$i| {
+                let (Some(vrs), Some(out)) = (unsafe { slice(vr, n) }, unsafe { slice_mut(value, n) })
+                else {
+                    return $i.fail($fname, "vr or value is NULL while nvr > 0");
+                };
+                $i.prepare_get($fname, $ty, vrs)?;
+                for (o, &$k) in out.iter_mut().zip(vrs) {
+                    let $k = $k as usize;
+                    *o = $read;
+                }
+                Ok(Fmi2Status::Ok)
+            })
+        }
+    };
+}
+
+getter!(get_real, "fmi2GetReal", VarType::Real, Fmi2Real, |i, k| i
+    .values
+    .reals[k]);
+getter!(
+    get_integer,
+    "fmi2GetInteger",
+    VarType::Integer,
+    Fmi2Integer,
+    |i, k| i.values.integers[k]
+);
+getter!(
+    get_boolean,
+    "fmi2GetBoolean",
+    VarType::Boolean,
+    Fmi2Boolean,
+    |i, k| i.values.booleans[k] as Fmi2Boolean
+);
+
+/// `fmi2GetString`: the strings stay valid until the next call on the instance.
+///
+/// # Safety
+/// FMI 2.0 arguments.
+pub unsafe fn get_string(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    value: *mut Fmi2String,
+) -> Fmi2Status {
+    const F: &str = "fmi2GetString";
+    with_instance(c, F, |i| {
+        let (Some(vrs), Some(out)) = (unsafe { slice(vr, n) }, unsafe { slice_mut(value, n) })
+        else {
+            return i.fail(F, "vr or value is NULL while nvr > 0");
+        };
+        i.prepare_get(F, VarType::String, vrs)?;
+        i.string_buf = vrs
+            .iter()
+            .map(|&k| {
+                std::ffi::CString::new(i.values.strings[k as usize].replace('\0', ""))
+                    .unwrap_or_default()
+            })
+            .collect();
+        for (o, s) in out.iter_mut().zip(&i.string_buf) {
+            *o = s.as_ptr();
+        }
+        Ok(Fmi2Status::Ok)
+    })
+}
+
+/// `fmi2SetReal`.
+///
+/// # Safety
+/// FMI 2.0 arguments.
+pub unsafe fn set_real(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    value: *const Fmi2Real,
+) -> Fmi2Status {
+    const F: &str = "fmi2SetReal";
+    with_instance(c, F, |i| {
+        let (Some(vrs), Some(vals)) = (unsafe { slice(vr, n) }, unsafe { slice(value, n) }) else {
+            return i.fail(F, "vr or value is NULL while nvr > 0");
+        };
+        i.prepare_set(F, VarType::Real, vrs, Some(vals))?;
+        for (&k, &x) in vrs.iter().zip(vals) {
+            i.values.reals[k as usize] = x;
+        }
+        i.after_set(F, VarType::Real, vrs).map(|_| Fmi2Status::Ok)
+    })
+}
+
+/// `fmi2SetInteger`.
+///
+/// # Safety
+/// FMI 2.0 arguments.
+pub unsafe fn set_integer(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    value: *const Fmi2Integer,
+) -> Fmi2Status {
+    const F: &str = "fmi2SetInteger";
+    with_instance(c, F, |i| {
+        let (Some(vrs), Some(vals)) = (unsafe { slice(vr, n) }, unsafe { slice(value, n) }) else {
+            return i.fail(F, "vr or value is NULL while nvr > 0");
+        };
+        let as_real: Vec<f64> = vals.iter().map(|&x| x as f64).collect();
+        i.prepare_set(F, VarType::Integer, vrs, Some(&as_real))?;
+        for (&k, &x) in vrs.iter().zip(vals) {
+            i.values.integers[k as usize] = x;
+        }
+        i.after_set(F, VarType::Integer, vrs)
+            .map(|_| Fmi2Status::Ok)
+    })
+}
+
+/// `fmi2SetBoolean`.
+///
+/// # Safety
+/// FMI 2.0 arguments.
+pub unsafe fn set_boolean(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    value: *const Fmi2Boolean,
+) -> Fmi2Status {
+    const F: &str = "fmi2SetBoolean";
+    with_instance(c, F, |i| {
+        let (Some(vrs), Some(vals)) = (unsafe { slice(vr, n) }, unsafe { slice(value, n) }) else {
+            return i.fail(F, "vr or value is NULL while nvr > 0");
+        };
+        i.prepare_set(F, VarType::Boolean, vrs, None)?;
+        for (&k, &x) in vrs.iter().zip(vals) {
+            i.values.booleans[k as usize] = x != 0;
+        }
+        i.after_set(F, VarType::Boolean, vrs)
+            .map(|_| Fmi2Status::Ok)
+    })
+}
+
+/// `fmi2SetString`.
+///
+/// # Safety
+/// FMI 2.0 arguments.
+pub unsafe fn set_string(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    value: *const Fmi2String,
+) -> Fmi2Status {
+    const F: &str = "fmi2SetString";
+    with_instance(c, F, |i| {
+        let (Some(vrs), Some(vals)) = (unsafe { slice(vr, n) }, unsafe { slice(value, n) }) else {
+            return i.fail(F, "vr or value is NULL while nvr > 0");
+        };
+        i.prepare_set(F, VarType::String, vrs, None)?;
+        let mut strs = Vec::with_capacity(n);
+        for &p in vals {
+            match unsafe { cstr(p) } {
+                Some(s) => strs.push(s.to_string()),
+                None => return i.fail(F, "a string value is NULL or not UTF-8"),
+            }
+        }
+        for (&k, s) in vrs.iter().zip(strs) {
+            i.values.strings[k as usize] = s;
+        }
+        i.after_set(F, VarType::String, vrs).map(|_| Fmi2Status::Ok)
+    })
+}
+
+/// `fmi2GetFMUstate`: a new state, or an update of `*state` if it is one of ours.
+///
+/// # Safety
+/// FMI 2.0 arguments.
+pub unsafe fn get_fmu_state(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+    const F: &str = "fmi2GetFMUstate";
+    with_instance(c, F, |i| {
+        i.check(F, Op::FmuState)?;
+        if state.is_null() {
+            return i.fail(F, "FMUstate is NULL");
+        }
+        let saved = i.save();
+        // SAFETY: non-NULL pointer to the host's slot.
+        let slot = unsafe { &mut *state };
+        if !slot.is_null() && i.states.contains(&(*slot as usize)) {
+            // SAFETY: one of ours, not freed.
+            unsafe { *(*slot as *mut SavedState) = saved };
+        } else {
+            let p = Box::into_raw(Box::new(saved));
+            i.states.insert(p as usize);
+            *slot = p as Fmi2FmuState;
+        }
+        Ok(Fmi2Status::Ok)
+    })
+}
+
+/// `fmi2SetFMUstate`.
+///
+/// # Safety
+/// FMI 2.0 arguments.
+pub unsafe fn set_fmu_state(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
+    const F: &str = "fmi2SetFMUstate";
+    with_instance(c, F, |i| {
+        i.check(F, Op::FmuState)?;
+        if state.is_null() || !i.states.contains(&(state as usize)) {
+            return i.fail(F, "FMUstate is NULL or not a state of this instance");
+        }
+        // SAFETY: one of ours.
+        let saved = unsafe { (*(state as *const SavedState)).clone() };
+        i.restore(F, &saved).map(|_| Fmi2Status::Ok)
+    })
+}
+
+/// `fmi2FreeFMUstate`.
+///
+/// # Safety
+/// FMI 2.0 arguments.
+pub unsafe fn free_fmu_state(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+    const F: &str = "fmi2FreeFMUstate";
+    with_instance(c, F, |i| {
+        i.check(F, Op::FmuState)?;
+        if state.is_null() {
+            return i.fail(F, "FMUstate is NULL");
+        }
+        // SAFETY: non-NULL slot.
+        let slot = unsafe { &mut *state };
+        if slot.is_null() {
+            return Ok(Fmi2Status::Ok); // freeing nothing is allowed
+        }
+        if !i.states.remove(&(*slot as usize)) {
+            return i.fail(F, "FMUstate is not a state of this instance");
+        }
+        // SAFETY: removed from our set, so ours and freed once.
+        drop(unsafe { Box::from_raw(*slot as *mut SavedState) });
+        *slot = std::ptr::null_mut();
+        Ok(Fmi2Status::Ok)
+    })
+}
+
+/// `fmi2SerializedFMUstateSize`.
+///
+/// # Safety
+/// FMI 2.0 arguments.
+pub unsafe fn serialized_fmu_state_size(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    size: *mut usize,
+) -> Fmi2Status {
+    const F: &str = "fmi2SerializedFMUstateSize";
+    with_instance(c, F, |i| {
+        i.check(F, Op::FmuState)?;
+        if size.is_null() || state.is_null() || !i.states.contains(&(state as usize)) {
+            return i.fail(
+                F,
+                "size is NULL, or FMUstate is not a state of this instance",
+            );
+        }
+        // SAFETY: ours; size non-NULL.
+        unsafe { *size = (*(state as *const SavedState)).to_bytes().len() };
+        Ok(Fmi2Status::Ok)
+    })
+}
+
+/// `fmi2SerializeFMUstate`.
+///
+/// # Safety
+/// FMI 2.0 arguments.
+pub unsafe fn serialize_fmu_state(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    bytes: *mut Fmi2Byte,
+    size: usize,
+) -> Fmi2Status {
+    const F: &str = "fmi2SerializeFMUstate";
+    with_instance(c, F, |i| {
+        i.check(F, Op::FmuState)?;
+        if state.is_null() || !i.states.contains(&(state as usize)) {
+            return i.fail(F, "FMUstate is not a state of this instance");
+        }
+        // SAFETY: ours.
+        let data = unsafe { (*(state as *const SavedState)).to_bytes() };
+        if data.len() > size {
+            return i.fail(
+                F,
+                &format!("buffer of {size} bytes is too small, {} needed", data.len()),
+            );
+        }
+        let Some(out) = (unsafe { slice_mut(bytes as *mut u8, data.len()) }) else {
+            return i.fail(F, "serializedState is NULL");
+        };
+        out.copy_from_slice(&data);
+        Ok(Fmi2Status::Ok)
+    })
+}
+
+/// `fmi2DeSerializeFMUstate`: checks format, version, checksum and interface before making a
+/// state; the instance itself is untouched.
+///
+/// # Safety
+/// FMI 2.0 arguments.
+pub unsafe fn deserialize_fmu_state(
+    c: Fmi2Component,
+    bytes: *const Fmi2Byte,
+    size: usize,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
+    const F: &str = "fmi2DeSerializeFMUstate";
+    with_instance(c, F, |i| {
+        i.check(F, Op::FmuState)?;
+        if state.is_null() {
+            return i.fail(F, "FMUstate is NULL");
+        }
+        let Some(data) = (unsafe { slice(bytes as *const u8, size) }) else {
+            return i.fail(F, "serializedState is NULL");
+        };
+        let saved = match SavedState::from_bytes(data) {
+            Ok(s) => s,
+            Err(e) => return i.fail(F, &e.to_string()),
+        };
+        let mine = i.save();
+        if saved.guid != mine.guid {
+            return i.fail(
+                F,
+                &format!("the state belongs to another FMU (GUID {})", saved.guid),
+            );
+        }
+        if saved.values.reals.len() != mine.values.reals.len()
+            || saved.values.integers.len() != mine.values.integers.len()
+            || saved.values.booleans.len() != mine.values.booleans.len()
+            || saved.model.len() != mine.model.len()
+        {
+            return i.fail(F, "the state does not fit this FMU's variables");
+        }
+        // SAFETY: non-NULL slot.
+        let slot = unsafe { &mut *state };
+        if !slot.is_null() && i.states.contains(&(*slot as usize)) {
+            unsafe { *(*slot as *mut SavedState) = saved };
+        } else {
+            let p = Box::into_raw(Box::new(saved));
+            i.states.insert(p as usize);
+            *slot = p as Fmi2FmuState;
+        }
+        Ok(Fmi2Status::Ok)
+    })
+}
+
+/// Functions whose capability is false: log and return fmi2Error.
+///
+/// # Safety
+/// FMI 2.0 arguments.
+pub unsafe fn unsupported(c: Fmi2Component, func: &str, op: Op, what: &str) -> Fmi2Status {
+    with_instance(c, func, |i| {
+        i.check(func, op)?;
+        i.fail(func, &format!("not supported: {what}"))
+    })
+}
+
+/// `fmi2DoStep`.
+///
+/// # Safety
+/// FMI 2.0 arguments.
+pub unsafe fn do_step(c: Fmi2Component, t: Fmi2Real, h: Fmi2Real) -> Fmi2Status {
+    with_instance(c, "fmi2DoStep", |i| i.do_step(t, h))
+}
+
+/// `fmi2GetStatus` (fmi2DoStepStatus/fmi2PendingStatus exist only for asynchronous steps).
+///
+/// # Safety
+/// FMI 2.0 arguments.
+pub unsafe fn get_status(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut c_void) -> Fmi2Status {
+    const F: &str = "fmi2GetStatus";
+    with_instance(c, F, |i| {
+        i.check(F, Op::GetStatus)?;
+        if value.is_null() {
+            return i.fail(F, "value is NULL");
+        }
+        i.logger.log(
+            Fmi2Status::Discard,
+            super::logging::Category::Error,
+            &format!("{F}: status kind {kind} is not available (steps are synchronous)"),
+        );
+        Ok(Fmi2Status::Discard)
+    })
+}
+
+/// `fmi2GetRealStatus`: fmi2LastSuccessfulTime.
+///
+/// # Safety
+/// FMI 2.0 arguments.
+pub unsafe fn get_real_status(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    value: *mut Fmi2Real,
+) -> Fmi2Status {
+    const F: &str = "fmi2GetRealStatus";
+    with_instance(c, F, |i| {
+        i.check(F, Op::GetStatus)?;
+        if value.is_null() {
+            return i.fail(F, "value is NULL");
+        }
+        if kind != FMI2_LAST_SUCCESSFUL_TIME {
+            return i.fail(F, &format!("status kind {kind} has no Real value"));
+        }
+        // SAFETY: non-NULL.
+        unsafe { *value = i.last_successful_time() };
+        Ok(Fmi2Status::Ok)
+    })
+}
+
+/// `fmi2GetBooleanStatus`: fmi2Terminated.
+///
+/// # Safety
+/// FMI 2.0 arguments.
+pub unsafe fn get_boolean_status(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    value: *mut Fmi2Boolean,
+) -> Fmi2Status {
+    const F: &str = "fmi2GetBooleanStatus";
+    with_instance(c, F, |i| {
+        i.check(F, Op::GetStatus)?;
+        if value.is_null() {
+            return i.fail(F, "value is NULL");
+        }
+        if kind != FMI2_TERMINATED {
+            return i.fail(F, &format!("status kind {kind} has no Boolean value"));
+        }
+        // SAFETY: non-NULL.
+        unsafe { *value = i.terminated() as Fmi2Boolean };
+        Ok(Fmi2Status::Ok)
+    })
+}
+
+/// Defines the 34 unprefixed FMI 2.0 co-simulation functions of the library, with `$factory`
+/// (a [`Factory`]) building models in `fmi2Instantiate`. Invoke once per cdylib.
+#[macro_export]
+macro_rules! export_fmi2 {
+    ($factory:path) => {
+        mod fmi2_exports {
+            #![allow(non_snake_case, clippy::missing_safety_doc)]
+            use std::ffi::c_void;
+            use $crate::fmi::export as e;
+            use $crate::fmi::instance::Op;
+            use $crate::fmi::types::*;
+
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetTypesPlatform() -> Fmi2String {
+                TYPES_PLATFORM.as_ptr()
+            }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetVersion() -> Fmi2String {
+                FMI_VERSION.as_ptr()
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: Fmi2Component,
+                on: Fmi2Boolean,
+                n: usize,
+                cats: *const Fmi2String,
+            ) -> Fmi2Status {
+                unsafe { e::set_debug_logging(c, on, n, cats) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Instantiate(
+                name: Fmi2String,
+                ty: Fmi2Type,
+                guid: Fmi2String,
+                res: Fmi2String,
+                f: *const Fmi2CallbackFunctions,
+                visible: Fmi2Boolean,
+                logging: Fmi2Boolean,
+            ) -> Fmi2Component {
+                unsafe { e::instantiate($factory, name, ty, guid, res, f, visible, logging) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
+                unsafe { e::free_instance(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: Fmi2Component,
+                td: Fmi2Boolean,
+                tol: Fmi2Real,
+                start: Fmi2Real,
+                sd: Fmi2Boolean,
+                stop: Fmi2Real,
+            ) -> Fmi2Status {
+                unsafe { e::setup_experiment(c, td, tol, start, sd, stop) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
+                unsafe { e::enter_initialization_mode(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
+                unsafe { e::exit_initialization_mode(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
+                unsafe { e::terminate(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
+                unsafe { e::reset(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                v: *mut Fmi2Real,
+            ) -> Fmi2Status {
+                unsafe { e::get_real(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                v: *mut Fmi2Integer,
+            ) -> Fmi2Status {
+                unsafe { e::get_integer(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                v: *mut Fmi2Boolean,
+            ) -> Fmi2Status {
+                unsafe { e::get_boolean(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetString(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                v: *mut Fmi2String,
+            ) -> Fmi2Status {
+                unsafe { e::get_string(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                v: *const Fmi2Real,
+            ) -> Fmi2Status {
+                unsafe { e::set_real(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                v: *const Fmi2Integer,
+            ) -> Fmi2Status {
+                unsafe { e::set_integer(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                v: *const Fmi2Boolean,
+            ) -> Fmi2Status {
+                unsafe { e::set_boolean(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetString(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                v: *const Fmi2String,
+            ) -> Fmi2Status {
+                unsafe { e::set_string(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetFMUstate(
+                c: Fmi2Component,
+                s: *mut Fmi2FmuState,
+            ) -> Fmi2Status {
+                unsafe { e::get_fmu_state(c, s) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetFMUstate(
+                c: Fmi2Component,
+                s: Fmi2FmuState,
+            ) -> Fmi2Status {
+                unsafe { e::set_fmu_state(c, s) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2FreeFMUstate(
+                c: Fmi2Component,
+                s: *mut Fmi2FmuState,
+            ) -> Fmi2Status {
+                unsafe { e::free_fmu_state(c, s) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: Fmi2Component,
+                s: Fmi2FmuState,
+                size: *mut usize,
+            ) -> Fmi2Status {
+                unsafe { e::serialized_fmu_state_size(c, s, size) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: Fmi2Component,
+                s: Fmi2FmuState,
+                b: *mut Fmi2Byte,
+                size: usize,
+            ) -> Fmi2Status {
+                unsafe { e::serialize_fmu_state(c, s, b, size) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: Fmi2Component,
+                b: *const Fmi2Byte,
+                size: usize,
+                s: *mut Fmi2FmuState,
+            ) -> Fmi2Status {
+                unsafe { e::deserialize_fmu_state(c, b, size, s) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: Fmi2Component,
+                _u: *const Fmi2ValueReference,
+                _nu: usize,
+                _z: *const Fmi2ValueReference,
+                _nz: usize,
+                _dv: *const Fmi2Real,
+                _dz: *mut Fmi2Real,
+            ) -> Fmi2Status {
+                unsafe {
+                    e::unsupported(
+                        c,
+                        "fmi2GetDirectionalDerivative",
+                        Op::Get,
+                        "providesDirectionalDerivative is false",
+                    )
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+                c: Fmi2Component,
+                _vr: *const Fmi2ValueReference,
+                _n: usize,
+                _order: *const Fmi2Integer,
+                _v: *const Fmi2Real,
+            ) -> Fmi2Status {
+                unsafe {
+                    e::unsupported(
+                        c,
+                        "fmi2SetRealInputDerivatives",
+                        Op::SetInputDerivatives,
+                        "canInterpolateInputs is false",
+                    )
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+                c: Fmi2Component,
+                _vr: *const Fmi2ValueReference,
+                _n: usize,
+                _order: *const Fmi2Integer,
+                _v: *mut Fmi2Real,
+            ) -> Fmi2Status {
+                unsafe {
+                    e::unsupported(
+                        c,
+                        "fmi2GetRealOutputDerivatives",
+                        Op::GetOutputDerivatives,
+                        "maxOutputDerivativeOrder is 0",
+                    )
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: Fmi2Component,
+                t: Fmi2Real,
+                h: Fmi2Real,
+                _no_prior: Fmi2Boolean,
+            ) -> Fmi2Status {
+                unsafe { e::do_step(c, t, h) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
+                unsafe {
+                    e::unsupported(c, "fmi2CancelStep", Op::CancelStep, "steps are synchronous")
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: Fmi2Component,
+                k: Fmi2StatusKind,
+                v: *mut c_void,
+            ) -> Fmi2Status {
+                unsafe { e::get_status(c, k, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: Fmi2Component,
+                k: Fmi2StatusKind,
+                v: *mut Fmi2Real,
+            ) -> Fmi2Status {
+                unsafe { e::get_real_status(c, k, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: Fmi2Component,
+                k: Fmi2StatusKind,
+                v: *mut Fmi2Integer,
+            ) -> Fmi2Status {
+                unsafe { e::get_status(c, k, v as *mut c_void) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: Fmi2Component,
+                k: Fmi2StatusKind,
+                v: *mut Fmi2Boolean,
+            ) -> Fmi2Status {
+                unsafe { e::get_boolean_status(c, k, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: Fmi2Component,
+                k: Fmi2StatusKind,
+                v: *mut Fmi2String,
+            ) -> Fmi2Status {
+                unsafe { e::get_status(c, k, v as *mut c_void) }
+            }
+        }
+    };
+}

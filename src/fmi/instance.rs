@@ -1,0 +1,585 @@
+//! The generic FMU instance: the FMI 2.0 co-simulation state machine around a [`Model`],
+//! value-reference validation, and FMU states. Safe Rust; the C boundary is in `export`.
+
+use std::collections::HashSet;
+use std::sync::Arc;
+
+use super::logging::{Category, Logger};
+use super::model::{Messages, Model, ModelBundle, Severity, StepOutcome};
+use super::state::SavedState;
+use super::types::Fmi2Status;
+use super::variables::{Causality, ModelInfo, Values, VarType, Variability, VariableTable};
+
+/// The phases of the co-simulation state machine (FMI 2.0 standard, section 4.2.4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Phase {
+    /// After fmi2Instantiate or fmi2Reset.
+    Instantiated,
+    /// Between Enter- and ExitInitializationMode.
+    InitializationMode,
+    /// Ready for the next step.
+    StepComplete,
+    /// An asynchronous step runs (never: steps are synchronous).
+    StepInProgress,
+    /// A step returned fmi2Discard.
+    StepFailed,
+    /// A step was cancelled (never).
+    StepCanceled,
+    /// After fmi2Terminate.
+    Terminated,
+    /// A call failed with fmi2Error.
+    Error,
+    /// A call failed with fmi2Fatal: only fmi2FreeInstance is allowed.
+    Fatal,
+}
+
+impl Phase {
+    /// Code in serialised states.
+    pub fn code(self) -> u8 {
+        self as u8
+    }
+    /// From a code.
+    pub fn from_code(c: u8) -> Option<Self> {
+        use Phase::*;
+        [
+            Instantiated,
+            InitializationMode,
+            StepComplete,
+            StepInProgress,
+            StepFailed,
+            StepCanceled,
+            Terminated,
+            Error,
+            Fatal,
+        ]
+        .get(c as usize)
+        .copied()
+    }
+}
+
+/// Families of FMI functions that share a row of the state table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Op {
+    /// fmi2SetDebugLogging
+    SetDebugLogging,
+    /// fmi2SetupExperiment
+    SetupExperiment,
+    /// fmi2EnterInitializationMode
+    EnterInitializationMode,
+    /// fmi2ExitInitializationMode
+    ExitInitializationMode,
+    /// fmi2Terminate
+    Terminate,
+    /// fmi2Reset
+    Reset,
+    /// fmi2Get{Real,Integer,Boolean,String}, fmi2GetDirectionalDerivative
+    Get,
+    /// fmi2Set{Real,Integer,Boolean,String}
+    Set,
+    /// fmi2GetFMUstate and the other FMU-state functions
+    FmuState,
+    /// fmi2SetRealInputDerivatives
+    SetInputDerivatives,
+    /// fmi2GetRealOutputDerivatives
+    GetOutputDerivatives,
+    /// fmi2DoStep
+    DoStep,
+    /// fmi2CancelStep
+    CancelStep,
+    /// fmi2Get*Status
+    GetStatus,
+}
+
+/// Whether `op` may be called in `phase` (the table of spec/fmi2.md, after the Reference FMUs).
+pub fn allowed(op: Op, phase: Phase) -> bool {
+    use Op as O;
+    use Phase as P;
+    if phase == P::Fatal {
+        return false;
+    }
+    match op {
+        O::SetDebugLogging | O::Reset | O::FmuState => true,
+        O::SetupExperiment | O::EnterInitializationMode => phase == P::Instantiated,
+        O::ExitInitializationMode => phase == P::InitializationMode,
+        O::Terminate => matches!(phase, P::StepComplete | P::StepFailed),
+        O::Get => matches!(
+            phase,
+            P::InitializationMode
+                | P::StepComplete
+                | P::StepFailed
+                | P::StepCanceled
+                | P::Terminated
+                | P::Error
+        ),
+        O::Set | O::SetInputDerivatives => matches!(
+            phase,
+            P::Instantiated | P::InitializationMode | P::StepComplete
+        ),
+        O::GetOutputDerivatives => matches!(
+            phase,
+            P::StepComplete | P::StepFailed | P::StepCanceled | P::Terminated | P::Error
+        ),
+        O::DoStep => phase == P::StepComplete,
+        O::CancelStep => phase == P::StepInProgress,
+        O::GetStatus => matches!(
+            phase,
+            P::StepComplete | P::StepInProgress | P::StepFailed | P::Terminated
+        ),
+    }
+}
+
+/// Relative tolerance on communication-point continuity.
+const TIME_TOL: f64 = 1e-9;
+
+/// One FMU instance.
+pub struct Instance {
+    /// Facts of the FMU.
+    pub info: Arc<ModelInfo>,
+    /// Its variables.
+    pub table: Arc<VariableTable>,
+    guid: String,
+    model: Box<dyn Model>,
+    /// Current values of all variables.
+    pub values: Values,
+    /// The logger.
+    pub logger: Logger,
+    phase: Phase,
+    time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    last_successful_time: f64,
+    terminated: bool,
+    outputs_stale: bool,
+    /// FMU states handed out and not yet freed (addresses), so foreign pointers are refused.
+    pub states: HashSet<usize>,
+    /// Backing store for strings returned by fmi2GetString (valid until the next call).
+    pub string_buf: Vec<std::ffi::CString>,
+}
+
+/// The result of an instance call: a status, with the message already logged.
+pub type CallResult<T = ()> = Result<T, Fmi2Status>;
+
+impl Instance {
+    /// Wrap a model bundle.
+    pub fn new(bundle: ModelBundle, logger: Logger) -> Self {
+        let guid = bundle.guid();
+        let values = bundle.table.initial_values();
+        Self {
+            info: bundle.info,
+            table: bundle.table,
+            guid,
+            model: bundle.model,
+            values,
+            logger,
+            phase: Phase::Instantiated,
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            last_successful_time: 0.0,
+            terminated: false,
+            outputs_stale: true,
+            states: HashSet::new(),
+            string_buf: Vec::new(),
+        }
+    }
+
+    /// The current phase.
+    pub fn phase(&self) -> Phase {
+        self.phase
+    }
+
+    /// The current time (s).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Fail with fmi2Error and a message.
+    pub fn fail<T>(&self, func: &str, msg: &str) -> CallResult<T> {
+        self.logger.error(&format!("{func}: {msg}"));
+        Err(Fmi2Status::Error)
+    }
+
+    /// Check the state table; log "<function>: Illegal call sequence." otherwise.
+    pub fn check(&self, func: &str, op: Op) -> CallResult {
+        if allowed(op, self.phase) {
+            Ok(())
+        } else {
+            let status = if self.phase == Phase::Fatal {
+                Fmi2Status::Fatal
+            } else {
+                Fmi2Status::Error
+            };
+            self.logger.log(
+                status,
+                Category::Error,
+                &format!("{func}: Illegal call sequence."),
+            );
+            Err(status)
+        }
+    }
+
+    /// Mark the instance as having failed fatally (a caught panic).
+    pub fn set_fatal(&mut self) {
+        self.phase = Phase::Fatal;
+    }
+
+    fn forward(&self, msgs: Messages) -> Fmi2Status {
+        let mut status = Fmi2Status::Ok;
+        for (sev, m) in msgs.0 {
+            match sev {
+                Severity::Event => self.logger.log(Fmi2Status::Ok, Category::Events, &m),
+                Severity::Warning => {
+                    self.logger.log(Fmi2Status::Warning, Category::Warning, &m);
+                    status = Fmi2Status::Warning;
+                }
+            }
+        }
+        status
+    }
+
+    /// fmi2SetupExperiment.
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> CallResult {
+        const F: &str = "fmi2SetupExperiment";
+        self.check(F, Op::SetupExperiment)?;
+        if !start.is_finite() {
+            return self.fail(F, &format!("startTime must be finite, got {start}"));
+        }
+        if let Some(s) = stop
+            && (!s.is_finite() || s < start)
+        {
+            return self.fail(
+                F,
+                &format!("stopTime {s} must be finite and not before startTime {start}"),
+            );
+        }
+        self.start_time = start;
+        self.time = start;
+        self.last_successful_time = start;
+        self.stop_time = stop;
+        Ok(())
+    }
+
+    /// fmi2EnterInitializationMode.
+    pub fn enter_initialization_mode(&mut self) -> CallResult {
+        self.check("fmi2EnterInitializationMode", Op::EnterInitializationMode)?;
+        self.phase = Phase::InitializationMode;
+        Ok(())
+    }
+
+    /// fmi2ExitInitializationMode: the model initialises.
+    pub fn exit_initialization_mode(&mut self) -> CallResult<Fmi2Status> {
+        const F: &str = "fmi2ExitInitializationMode";
+        self.check(F, Op::ExitInitializationMode)?;
+        let mut msgs = Messages::default();
+        match self
+            .model
+            .initialize(&mut self.values, self.start_time, &mut msgs)
+        {
+            Ok(()) => {
+                self.outputs_stale = false;
+                self.phase = Phase::StepComplete;
+                Ok(self.forward(msgs))
+            }
+            Err(e) => {
+                self.forward(msgs);
+                self.phase = Phase::Error;
+                self.fail(F, &e.0)
+            }
+        }
+    }
+
+    /// fmi2Terminate.
+    pub fn terminate(&mut self) -> CallResult {
+        self.check("fmi2Terminate", Op::Terminate)?;
+        self.phase = Phase::Terminated;
+        Ok(())
+    }
+
+    /// fmi2Reset: back to a freshly instantiated state (logging settings kept).
+    pub fn reset(&mut self) -> CallResult {
+        self.check("fmi2Reset", Op::Reset)?;
+        self.model.reset();
+        self.values = self.table.initial_values();
+        self.phase = Phase::Instantiated;
+        self.time = 0.0;
+        self.start_time = 0.0;
+        self.stop_time = None;
+        self.last_successful_time = 0.0;
+        self.terminated = false;
+        self.outputs_stale = true;
+        Ok(())
+    }
+
+    /// Validate a list of value references of one type; the message names the first bad one.
+    pub fn check_vrs(&self, func: &str, ty: VarType, vrs: &[u32]) -> CallResult {
+        for &vr in vrs {
+            if self.table.get(ty, vr).is_none() {
+                return self.fail(
+                    func,
+                    &format!(
+                        "unknown value reference {vr} for type {} (this FMU has {} {} variables)",
+                        ty.xml_name(),
+                        self.table.count(ty),
+                        ty.xml_name()
+                    ),
+                );
+            }
+        }
+        Ok(())
+    }
+
+    /// Before a get: refresh outputs if inputs changed.
+    pub fn prepare_get(&mut self, func: &str, ty: VarType, vrs: &[u32]) -> CallResult {
+        self.check(func, Op::Get)?;
+        self.check_vrs(func, ty, vrs)?;
+        if self.outputs_stale && self.phase != Phase::InitializationMode {
+            self.model.update_outputs(&mut self.values);
+            self.outputs_stale = false;
+        }
+        Ok(())
+    }
+
+    /// Whether a variable may be set now; the error message says why not.
+    fn settable(&self, ty: VarType, vr: u32) -> Result<(), String> {
+        let v = self
+            .table
+            .get(ty, vr)
+            .ok_or_else(|| format!("unknown value reference {vr} for type {}", ty.xml_name()))?;
+        let after_init = self.phase == Phase::StepComplete;
+        let ok = match (v.causality, v.variability) {
+            (_, Variability::Constant) => false,
+            (Causality::Input, _) => true,
+            (Causality::Parameter, Variability::Tunable) => true,
+            (Causality::Parameter, Variability::Fixed) => !after_init,
+            _ => false,
+        };
+        if ok {
+            Ok(())
+        } else if v.causality == Causality::Parameter && v.variability == Variability::Fixed {
+            Err(format!(
+                "`{}` (vr {vr}) is a fixed parameter and cannot be set after initialisation",
+                v.name
+            ))
+        } else {
+            Err(format!(
+                "`{}` (vr {vr}) is a {} {} variable and cannot be set",
+                v.name,
+                v.variability.xml_name(),
+                v.causality.xml_name()
+            ))
+        }
+    }
+
+    /// Validate a set call completely before applying any of it (so a refused call changes
+    /// nothing). `reals` are checked for finiteness and bounds.
+    pub fn prepare_set(
+        &self,
+        func: &str,
+        ty: VarType,
+        vrs: &[u32],
+        reals: Option<&[f64]>,
+    ) -> CallResult {
+        self.check(func, Op::Set)?;
+        for (i, &vr) in vrs.iter().enumerate() {
+            if let Err(m) = self.settable(ty, vr) {
+                return self.fail(func, &m);
+            }
+            let var = self.table.get(ty, vr).expect("checked");
+            if let Some(r) = reals {
+                let x = r[i];
+                if !x.is_finite() {
+                    return self.fail(
+                        func,
+                        &format!(
+                            "value of `{}` (vr {vr}) is {x}; values must be finite",
+                            var.name
+                        ),
+                    );
+                }
+                if var.min.is_some_and(|m| x < m) || var.max.is_some_and(|m| x > m) {
+                    return self.fail(
+                        func,
+                        &format!(
+                            "value {x} of `{}` (vr {vr}) is outside [{}, {}]",
+                            var.name,
+                            var.min.unwrap_or(f64::NEG_INFINITY),
+                            var.max.unwrap_or(f64::INFINITY)
+                        ),
+                    );
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// After a set: outputs must be refreshed, tunable parameters re-derived.
+    pub fn after_set(&mut self, func: &str, ty: VarType, vrs: &[u32]) -> CallResult {
+        self.outputs_stale = true;
+        if self.phase == Phase::StepComplete {
+            let tunable = vrs.iter().any(|&vr| {
+                self.table
+                    .get(ty, vr)
+                    .is_some_and(|v| v.causality == Causality::Parameter)
+            });
+            if tunable && let Err(e) = self.model.parameters_changed(&self.values) {
+                return self.fail(func, &e.0);
+            }
+        }
+        Ok(())
+    }
+
+    /// fmi2DoStep.
+    pub fn do_step(&mut self, t: f64, h: f64) -> CallResult<Fmi2Status> {
+        const F: &str = "fmi2DoStep";
+        self.check(F, Op::DoStep)?;
+        if !(h.is_finite() && h > 0.0) {
+            return self.fail(
+                F,
+                &format!("communicationStepSize must be finite and > 0, got {h}"),
+            );
+        }
+        if !t.is_finite() {
+            return self.fail(
+                F,
+                &format!("currentCommunicationPoint must be finite, got {t}"),
+            );
+        }
+        let tol = TIME_TOL * self.time.abs().max(1.0);
+        if (t - self.time).abs() > tol {
+            return self.fail(
+                F,
+                &format!(
+                    "currentCommunicationPoint {t} does not continue the last communication point {}",
+                    self.time
+                ),
+            );
+        }
+        if let Some(stop) = self.stop_time
+            && t + h > stop + TIME_TOL * stop.abs().max(1.0)
+        {
+            return self.fail(
+                F,
+                &format!("a step from {t} by {h} goes past the stop time {stop}"),
+            );
+        }
+        if self.outputs_stale {
+            self.model.update_outputs(&mut self.values);
+        }
+        let mut msgs = Messages::default();
+        let out = self.model.do_step(&mut self.values, t, h, &mut msgs);
+        self.outputs_stale = false;
+        match out {
+            Ok(StepOutcome::Completed) => {
+                self.time = t + h;
+                self.last_successful_time = self.time;
+                if let Some(name) = self.first_non_finite_output() {
+                    self.forward(msgs);
+                    self.phase = Phase::Error;
+                    return self.fail(
+                        F,
+                        &format!("the model produced a non-finite value of `{name}`"),
+                    );
+                }
+                Ok(self.forward(msgs))
+            }
+            Ok(StepOutcome::Terminated { time, reason }) => {
+                self.forward(msgs);
+                self.time = time;
+                self.last_successful_time = time;
+                self.terminated = true;
+                self.phase = Phase::StepFailed;
+                self.logger.log(
+                    Fmi2Status::Discard,
+                    Category::Error,
+                    &format!("{F}: simulation terminated at t = {time} s: {reason}"),
+                );
+                Ok(Fmi2Status::Discard)
+            }
+            Err(e) => {
+                self.forward(msgs);
+                self.phase = Phase::Error;
+                self.fail(F, &e.0)
+            }
+        }
+    }
+
+    fn first_non_finite_output(&mut self) -> Option<String> {
+        let bad = self
+            .table
+            .variables()
+            .iter()
+            .find(|v| v.ty == VarType::Real && !self.values.reals[v.vr as usize].is_finite())?;
+        let name = bad.name.clone();
+        // Never hand a NaN to the host: zero it and report.
+        for x in self.values.reals.iter_mut() {
+            if !x.is_finite() {
+                *x = 0.0;
+            }
+        }
+        Some(name)
+    }
+
+    /// fmi2GetRealStatus(fmi2LastSuccessfulTime).
+    pub fn last_successful_time(&self) -> f64 {
+        self.last_successful_time
+    }
+
+    /// fmi2GetBooleanStatus(fmi2Terminated).
+    pub fn terminated(&self) -> bool {
+        self.terminated
+    }
+
+    /// fmi2GetFMUstate.
+    pub fn save(&self) -> SavedState {
+        SavedState {
+            guid: self.guid.clone(),
+            phase: self.phase.code(),
+            time: self.time,
+            start_time: self.start_time,
+            last_successful_time: self.last_successful_time,
+            stop_time: self.stop_time,
+            terminated: self.terminated,
+            values: self.values.clone(),
+            model: self.model.save_state(),
+        }
+    }
+
+    /// fmi2SetFMUstate: refuses a state of another interface or shape, leaving the instance
+    /// as it was.
+    pub fn restore(&mut self, func: &str, s: &SavedState) -> CallResult {
+        if s.guid != self.guid {
+            return self.fail(
+                func,
+                &format!(
+                    "the state belongs to another FMU (GUID {}, this one is {})",
+                    s.guid, self.guid
+                ),
+            );
+        }
+        let shape_ok = s.values.reals.len() == self.values.reals.len()
+            && s.values.integers.len() == self.values.integers.len()
+            && s.values.booleans.len() == self.values.booleans.len()
+            && s.values.strings.len() == self.values.strings.len();
+        let phase = Phase::from_code(s.phase).filter(|p| *p != Phase::Fatal);
+        let (true, Some(phase)) = (shape_ok, phase) else {
+            return self.fail(func, "the state does not fit this FMU's variables");
+        };
+        if let Err(e) = self.model.restore_state(&s.model, &s.values) {
+            return self.fail(func, &format!("the state was refused: {}", e.0));
+        }
+        self.values = s.values.clone();
+        self.phase = phase;
+        self.time = s.time;
+        self.start_time = s.start_time;
+        self.last_successful_time = s.last_successful_time;
+        self.stop_time = s.stop_time;
+        self.terminated = s.terminated;
+        self.outputs_stale = true;
+        self.logger.log(
+            Fmi2Status::Ok,
+            Category::Events,
+            &format!("{func}: state restored at t = {} s", s.time),
+        );
+        Ok(())
+    }
+}

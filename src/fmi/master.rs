@@ -1,0 +1,536 @@
+//! A fixed-step co-simulation master for FMI 2.0 CS FMUs (ours or anyone's): instances
+//! connected by variable names, stepped in Gauss–Seidel or Jacobi order, outputs exchanged once
+//! after initialisation, chosen variables recorded.
+//!
+//! Signals are named `<instance>.<variable>` (the instance name has no dot; the variable name may:
+//! `ctrl.G4.Vc`). Connections are Real → Real.
+
+use std::io::Write;
+use std::path::Path;
+use std::sync::Arc;
+
+use super::import::{Fmu, ImportError, Instance, InstantiateOptions};
+use super::types::Fmi2Status;
+use super::variables::VarType;
+
+/// Order of stepping within a communication step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Ordering {
+    /// Each FMU steps with the newest outputs of those before it in the list.
+    #[default]
+    GaussSeidel,
+    /// Every FMU steps with the outputs of the previous communication point.
+    Jacobi,
+}
+
+impl std::str::FromStr for Ordering {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s.to_ascii_lowercase().replace(['-', '_'], "").as_str() {
+            "gaussseidel" | "gs" => Ok(Self::GaussSeidel),
+            "jacobi" => Ok(Self::Jacobi),
+            _ => Err(format!("unknown ordering `{s}` (gauss-seidel or jacobi)")),
+        }
+    }
+}
+
+/// Master failures.
+#[derive(Debug, thiserror::Error)]
+pub enum MasterError {
+    /// From the importer.
+    #[error(transparent)]
+    Import(#[from] ImportError),
+    /// Bad wiring or names.
+    #[error("wiring: {0}")]
+    Wiring(String),
+    /// Bad experiment settings.
+    #[error("experiment: {0}")]
+    Config(String),
+    /// I/O.
+    #[error("{0}: {1}")]
+    Io(String, std::io::Error),
+}
+
+/// A piecewise-constant input signal (zero-order hold between samples).
+#[derive(Debug, Clone)]
+pub struct InputSeries {
+    /// `<instance>.<variable>`.
+    pub target: String,
+    /// Sample times (s), non-decreasing.
+    pub times: Vec<f64>,
+    /// Values.
+    pub values: Vec<f64>,
+}
+
+impl InputSeries {
+    /// The value held at `t` (the last sample at or before t; the first before it).
+    pub fn at(&self, t: f64) -> f64 {
+        let k = self.times.partition_point(|&x| x <= t + 1e-12);
+        self.values[k.saturating_sub(1).min(self.values.len() - 1)]
+    }
+}
+
+/// Experiment settings.
+#[derive(Debug, Clone, Copy)]
+pub struct Experiment {
+    /// Start (s).
+    pub start: f64,
+    /// Stop (s).
+    pub stop: f64,
+    /// Communication step (s).
+    pub step: f64,
+    /// Ordering.
+    pub ordering: Ordering,
+    /// Record every this many steps (1 = every step).
+    pub record_every: usize,
+}
+
+/// How a run ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RunEnd {
+    /// Reached the stop time.
+    Completed,
+    /// An FMU returned fmi2Discard with the terminated flag.
+    Terminated {
+        /// Instance.
+        instance: String,
+        /// Time (s).
+        time: f64,
+        /// The FMU's last message.
+        reason: String,
+    },
+}
+
+/// Recorded signals: column names (time first) and rows.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Recording {
+    /// Column names, `time` first.
+    pub columns: Vec<String>,
+    /// Rows of values.
+    pub rows: Vec<Vec<f64>>,
+}
+
+impl Recording {
+    /// A column by name.
+    pub fn column(&self, name: &str) -> Option<Vec<f64>> {
+        let k = self.columns.iter().position(|c| c == name)?;
+        Some(self.rows.iter().map(|r| r[k]).collect())
+    }
+
+    /// Write as CSV (shortest round-trip decimal numbers).
+    pub fn write_csv(&self, path: &Path) -> Result<(), MasterError> {
+        let io = |e| MasterError::Io(path.display().to_string(), e);
+        let mut f = std::io::BufWriter::new(std::fs::File::create(path).map_err(io)?);
+        writeln!(f, "{}", self.columns.join(",")).map_err(io)?;
+        for r in &self.rows {
+            let line: Vec<String> = r.iter().map(|x| format!("{x}")).collect();
+            writeln!(f, "{}", line.join(",")).map_err(io)?;
+        }
+        f.flush().map_err(io)
+    }
+}
+
+struct Recorded {
+    inst: usize,
+    ty: VarType,
+    vr: u32,
+}
+
+/// The master.
+#[derive(Default)]
+pub struct Master {
+    instances: Vec<Instance>,
+    parameters: Vec<(usize, String, f64)>,
+    wires: Vec<((usize, u32), (usize, u32))>,
+    inputs: Vec<(usize, u32, InputSeries)>,
+    recorded: Vec<Recorded>,
+    columns: Vec<String>,
+}
+
+impl Master {
+    /// An empty master.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Load an FMU file and instantiate it under `name`.
+    pub fn add_fmu(
+        &mut self,
+        name: &str,
+        path: &Path,
+        opts: InstantiateOptions,
+    ) -> Result<usize, MasterError> {
+        let fmu = Fmu::load(path)?;
+        self.add_instance(name, &fmu, opts)
+    }
+
+    /// Instantiate a loaded FMU under `name` (no dot in it).
+    pub fn add_instance(
+        &mut self,
+        name: &str,
+        fmu: &Arc<Fmu>,
+        opts: InstantiateOptions,
+    ) -> Result<usize, MasterError> {
+        if name.is_empty() || name.contains('.') {
+            return Err(MasterError::Wiring(format!(
+                "instance name `{name}` must be non-empty and contain no dot"
+            )));
+        }
+        if self.instances.iter().any(|i| i.name == name) {
+            return Err(MasterError::Wiring(format!("two instances named `{name}`")));
+        }
+        self.instances.push(Instance::new(fmu, name, opts)?);
+        Ok(self.instances.len() - 1)
+    }
+
+    /// The instances.
+    pub fn instances(&self) -> &[Instance] {
+        &self.instances
+    }
+
+    fn resolve(&self, signal: &str) -> Result<(usize, VarType, u32, String), MasterError> {
+        let (inst, var) = signal.split_once('.').ok_or_else(|| {
+            MasterError::Wiring(format!("signal `{signal}` must read <instance>.<variable>"))
+        })?;
+        let i = self
+            .instances
+            .iter()
+            .position(|x| x.name == inst)
+            .ok_or_else(|| {
+                MasterError::Wiring(format!(
+                    "no instance `{inst}` (instances: {})",
+                    self.instances
+                        .iter()
+                        .map(|x| x.name.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ))
+            })?;
+        let (ty, vr) = self.instances[i].fmu.reference(var)?;
+        let causality = self.instances[i]
+            .fmu
+            .variable(var)?
+            .causality
+            .clone()
+            .unwrap_or_else(|| "local".into());
+        Ok((i, ty, vr, causality))
+    }
+
+    /// Set a start value or parameter (applied before initialisation).
+    pub fn set_parameter(&mut self, signal: &str, value: f64) -> Result<(), MasterError> {
+        let (i, _, _, _) = self.resolve(signal)?;
+        let var = signal.split_once('.').map(|x| x.1).unwrap_or_default();
+        self.parameters.push((i, var.to_string(), value));
+        Ok(())
+    }
+
+    /// Connect an output to an input: `from` → `to`.
+    pub fn connect(&mut self, from: &str, to: &str) -> Result<(), MasterError> {
+        let (fi, ft, fvr, fc) = self.resolve(from)?;
+        let (ti, tt, tvr, tc) = self.resolve(to)?;
+        if ft != VarType::Real || tt != VarType::Real {
+            return Err(MasterError::Wiring(format!(
+                "{from} → {to}: only Real signals can be connected"
+            )));
+        }
+        if fc != "output" {
+            return Err(MasterError::Wiring(format!(
+                "{from} is a {fc}, not an output"
+            )));
+        }
+        if tc != "input" {
+            return Err(MasterError::Wiring(format!("{to} is a {tc}, not an input")));
+        }
+        if fi == ti {
+            return Err(MasterError::Wiring(format!(
+                "{from} → {to}: an instance cannot feed itself"
+            )));
+        }
+        if self.wires.iter().any(|w| w.1 == (ti, tvr))
+            || self.inputs.iter().any(|x| (x.0, x.1) == (ti, tvr))
+        {
+            return Err(MasterError::Wiring(format!("{to} is driven twice")));
+        }
+        self.wires.push(((fi, fvr), (ti, tvr)));
+        Ok(())
+    }
+
+    /// Drive an input from a series.
+    pub fn drive(&mut self, series: InputSeries) -> Result<(), MasterError> {
+        let (i, ty, vr, c) = self.resolve(&series.target)?;
+        if ty != VarType::Real || c != "input" {
+            return Err(MasterError::Wiring(format!(
+                "{} is not a Real input",
+                series.target
+            )));
+        }
+        if series.times.is_empty() || series.times.len() != series.values.len() {
+            return Err(MasterError::Config(format!(
+                "input series for {} is empty or ragged",
+                series.target
+            )));
+        }
+        if self.wires.iter().any(|w| w.1 == (i, vr)) {
+            return Err(MasterError::Wiring(format!(
+                "{} is driven twice",
+                series.target
+            )));
+        }
+        self.inputs.push((i, vr, series));
+        Ok(())
+    }
+
+    /// Record a signal.
+    pub fn record(&mut self, signal: &str) -> Result<(), MasterError> {
+        let (inst, ty, vr, _) = self.resolve(signal)?;
+        if ty == VarType::String {
+            return Err(MasterError::Wiring(format!(
+                "{signal}: String variables cannot be recorded"
+            )));
+        }
+        self.recorded.push(Recorded { inst, ty, vr });
+        self.columns.push(signal.to_string());
+        Ok(())
+    }
+
+    /// Record every output of every instance.
+    pub fn record_all_outputs(&mut self) -> Result<(), MasterError> {
+        let mut names = Vec::new();
+        for inst in &self.instances {
+            for v in &inst.fmu.description.model_variables.variables {
+                if v.causality.as_deref() == Some("output") && v.string.is_none() {
+                    names.push(format!("{}.{}", inst.name, v.name));
+                }
+            }
+        }
+        for n in names {
+            self.record(&n)?;
+        }
+        Ok(())
+    }
+
+    fn sample(&self, t: f64, rec: &mut Recording) -> Result<(), MasterError> {
+        let mut row = Vec::with_capacity(self.recorded.len() + 1);
+        row.push(t);
+        for r in &self.recorded {
+            let inst = &self.instances[r.inst];
+            row.push(match r.ty {
+                VarType::Real => inst.get_real(&[r.vr])?[0],
+                VarType::Integer => inst.get_integer(&[r.vr])?[0] as f64,
+                VarType::Boolean => inst.get_boolean(&[r.vr])?[0] as u8 as f64,
+                VarType::String => unreachable!("refused in record()"),
+            });
+        }
+        rec.rows.push(row);
+        Ok(())
+    }
+
+    /// Run the experiment: setup, parameters, initialisation, one exchange, then fixed steps.
+    pub fn run(&mut self, exp: &Experiment) -> Result<(Recording, RunEnd), MasterError> {
+        if !(exp.step.is_finite() && exp.step > 0.0) {
+            return Err(MasterError::Config(format!(
+                "communication step {} must be > 0",
+                exp.step
+            )));
+        }
+        if !(exp.start.is_finite() && exp.stop.is_finite() && exp.stop > exp.start) {
+            return Err(MasterError::Config(format!(
+                "stop time {} must be after start time {}",
+                exp.stop, exp.start
+            )));
+        }
+        let n_inst = self.instances.len();
+        // Per instance: the vrs to read after its step, and where they go in `out`.
+        let mut out_vrs: Vec<Vec<u32>> = vec![vec![]; n_inst];
+        let mut wire_src: Vec<(usize, usize)> = Vec::new(); // per wire: (instance, slot in out_vrs)
+        for &((fi, fvr), _) in &self.wires {
+            let slot = match out_vrs[fi].iter().position(|&v| v == fvr) {
+                Some(s) => s,
+                None => {
+                    out_vrs[fi].push(fvr);
+                    out_vrs[fi].len() - 1
+                }
+            };
+            wire_src.push((fi, slot));
+        }
+        let mut in_vrs: Vec<Vec<u32>> = vec![vec![]; n_inst];
+        let mut in_from: Vec<Vec<(usize, usize)>> = vec![vec![]; n_inst];
+        for (w, &(_, (ti, tvr))) in self.wires.iter().enumerate() {
+            in_vrs[ti].push(tvr);
+            in_from[ti].push(wire_src[w]);
+        }
+        let mut out: Vec<Vec<f64>> = out_vrs.iter().map(|v| vec![0.0; v.len()]).collect();
+        let mut inbuf: Vec<Vec<f64>> = in_vrs.iter().map(|v| vec![0.0; v.len()]).collect();
+
+        for inst in &self.instances {
+            inst.setup_experiment(exp.start, Some(exp.stop))?;
+        }
+        for (i, name, value) in &self.parameters {
+            self.instances[*i].set_by_name(name, *value)?;
+        }
+        for inst in &self.instances {
+            inst.enter_initialization_mode()?;
+        }
+        for (i, vr, s) in &self.inputs {
+            self.instances[*i].set_real(&[*vr], &[s.at(exp.start)])?;
+        }
+        for inst in &self.instances {
+            inst.exit_initialization_mode()?;
+        }
+        // One exchange of outputs after initialisation.
+        for i in 0..n_inst {
+            self.instances[i].get_real_into(&out_vrs[i], &mut out[i])?;
+        }
+        for i in 0..n_inst {
+            for (k, &(src, slot)) in in_from[i].iter().enumerate() {
+                inbuf[i][k] = out[src][slot];
+            }
+            self.instances[i].set_real(&in_vrs[i], &inbuf[i])?;
+        }
+
+        let mut rec = Recording {
+            columns: std::iter::once("time".to_string())
+                .chain(self.columns.iter().cloned())
+                .collect(),
+            rows: Vec::new(),
+        };
+        self.sample(exp.start, &mut rec)?;
+        let span = exp.stop - exp.start;
+        let n_steps = ((span / exp.step) - 1e-9).ceil().max(1.0) as usize;
+        let every = exp.record_every.max(1);
+        let mut t = exp.start;
+        for k in 0..n_steps {
+            let t_next = if k + 1 == n_steps {
+                exp.stop
+            } else {
+                exp.start + (k + 1) as f64 * exp.step
+            };
+            let h = t_next - t;
+            if exp.ordering == Ordering::Jacobi {
+                for i in 0..n_inst {
+                    self.set_inputs(i, t, &in_vrs, &in_from, &out, &mut inbuf)?;
+                }
+            }
+            for i in 0..n_inst {
+                if exp.ordering == Ordering::GaussSeidel {
+                    self.set_inputs(i, t, &in_vrs, &in_from, &out, &mut inbuf)?;
+                }
+                let status = self.instances[i].do_step(t, h)?;
+                if status == Fmi2Status::Discard {
+                    let inst = &self.instances[i];
+                    let time = inst.last_successful_time().unwrap_or(t);
+                    let reason = inst
+                        .log()
+                        .iter()
+                        .rev()
+                        .find(|m| m.status >= Fmi2Status::Discard)
+                        .map(|m| m.message.clone())
+                        .unwrap_or_else(|| "fmi2DoStep returned fmi2Discard".into());
+                    let _ = self.sample(time, &mut rec);
+                    return Ok((
+                        rec,
+                        RunEnd::Terminated {
+                            instance: inst.name.clone(),
+                            time,
+                            reason,
+                        },
+                    ));
+                }
+                if exp.ordering == Ordering::GaussSeidel {
+                    self.instances[i].get_real_into(&out_vrs[i], &mut out[i])?;
+                }
+            }
+            if exp.ordering == Ordering::Jacobi {
+                for i in 0..n_inst {
+                    self.instances[i].get_real_into(&out_vrs[i], &mut out[i])?;
+                }
+            }
+            t = t_next;
+            if (k + 1) % every == 0 || k + 1 == n_steps {
+                // Inputs for the next point are set before sampling so that outputs with
+                // direct feedthrough are recorded consistent with their inputs (these are the
+                // values the next step starts from in either ordering).
+                for i in 0..n_inst {
+                    self.set_inputs(i, t, &in_vrs, &in_from, &out, &mut inbuf)?;
+                }
+                self.sample(t, &mut rec)?;
+            }
+        }
+        for inst in &self.instances {
+            inst.terminate()?;
+        }
+        Ok((rec, RunEnd::Completed))
+    }
+
+    fn set_inputs(
+        &self,
+        i: usize,
+        t: f64,
+        in_vrs: &[Vec<u32>],
+        in_from: &[Vec<(usize, usize)>],
+        out: &[Vec<f64>],
+        inbuf: &mut [Vec<f64>],
+    ) -> Result<(), MasterError> {
+        for (k, &(src, slot)) in in_from[i].iter().enumerate() {
+            inbuf[i][k] = out[src][slot];
+        }
+        let inst = &self.instances[i];
+        if !in_vrs[i].is_empty() {
+            inst.set_real(&in_vrs[i], &inbuf[i])?;
+        }
+        for (j, vr, s) in &self.inputs {
+            if *j == i {
+                inst.set_real(&[*vr], &[s.at(t)])?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Read input series from a CSV file: a `time` column, then one column per `<instance>.<variable>`.
+pub fn read_input_csv(path: &Path) -> Result<Vec<InputSeries>, MasterError> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| MasterError::Io(path.display().to_string(), e))?;
+    let mut lines = text.lines().filter(|l| !l.trim().is_empty());
+    let header: Vec<String> = lines
+        .next()
+        .ok_or_else(|| MasterError::Config(format!("{}: empty input file", path.display())))?
+        .split(',')
+        .map(|s| s.trim().trim_matches('"').to_string())
+        .collect();
+    if header.first().map(|s| s.as_str()) != Some("time") {
+        return Err(MasterError::Config(format!(
+            "{}: the first column must be `time`",
+            path.display()
+        )));
+    }
+    let mut series: Vec<InputSeries> = header[1..]
+        .iter()
+        .map(|h| InputSeries {
+            target: h.clone(),
+            times: vec![],
+            values: vec![],
+        })
+        .collect();
+    for (ln, line) in lines.enumerate() {
+        let cells: Vec<&str> = line.split(',').collect();
+        if cells.len() != header.len() {
+            return Err(MasterError::Config(format!(
+                "{}: line {} has {} cells, the header {}",
+                path.display(),
+                ln + 2,
+                cells.len(),
+                header.len()
+            )));
+        }
+        let nums: Result<Vec<f64>, _> = cells.iter().map(|c| c.trim().parse::<f64>()).collect();
+        let nums = nums.map_err(|e| {
+            MasterError::Config(format!("{}: line {}: {e}", path.display(), ln + 2))
+        })?;
+        for (k, s) in series.iter_mut().enumerate() {
+            s.times.push(nums[0]);
+            s.values.push(nums[k + 1]);
+        }
+    }
+    Ok(series)
+}

@@ -1,0 +1,125 @@
+//! The FMI 2.0 C types, written by hand (FMI 2.0.x standard, `fmi2TypesPlatform.h` and
+//! `fmi2FunctionTypes.h`). Only the few aliases and structs the exported functions and the
+//! importer need.
+
+use std::ffi::{c_char, c_int, c_uint, c_void};
+
+/// `fmi2Component`: the opaque instance handle.
+pub type Fmi2Component = *mut c_void;
+/// `fmi2ComponentEnvironment`: the host's opaque pointer handed back to the logger.
+pub type Fmi2ComponentEnvironment = *mut c_void;
+/// `fmi2FMUstate`: an opaque saved state.
+pub type Fmi2FmuState = *mut c_void;
+/// `fmi2ValueReference`.
+pub type Fmi2ValueReference = c_uint;
+/// `fmi2Real`.
+pub type Fmi2Real = f64;
+/// `fmi2Integer`.
+pub type Fmi2Integer = c_int;
+/// `fmi2Boolean` (an `int`: 0 false, 1 true).
+pub type Fmi2Boolean = c_int;
+/// `fmi2Char`.
+pub type Fmi2Char = c_char;
+/// `fmi2String`.
+pub type Fmi2String = *const c_char;
+/// `fmi2Byte`.
+pub type Fmi2Byte = c_char;
+
+/// `fmi2True`.
+pub const FMI2_TRUE: Fmi2Boolean = 1;
+/// `fmi2False`.
+pub const FMI2_FALSE: Fmi2Boolean = 0;
+
+/// `fmi2Status`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Fmi2Status {
+    /// fmi2OK
+    Ok = 0,
+    /// fmi2Warning
+    Warning = 1,
+    /// fmi2Discard
+    Discard = 2,
+    /// fmi2Error
+    Error = 3,
+    /// fmi2Fatal
+    Fatal = 4,
+    /// fmi2Pending
+    Pending = 5,
+}
+
+impl Fmi2Status {
+    /// Interpret a raw status returned by a foreign FMU (unknown values count as fatal).
+    pub fn from_raw(v: c_int) -> Self {
+        match v {
+            0 => Self::Ok,
+            1 => Self::Warning,
+            2 => Self::Discard,
+            3 => Self::Error,
+            5 => Self::Pending,
+            _ => Self::Fatal,
+        }
+    }
+
+    /// The name the standard gives the status.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Ok => "fmi2OK",
+            Self::Warning => "fmi2Warning",
+            Self::Discard => "fmi2Discard",
+            Self::Error => "fmi2Error",
+            Self::Fatal => "fmi2Fatal",
+            Self::Pending => "fmi2Pending",
+        }
+    }
+}
+
+/// `fmi2Type` (the interface requested in `fmi2Instantiate`).
+pub type Fmi2Type = c_int;
+/// `fmi2ModelExchange`.
+pub const FMI2_MODEL_EXCHANGE: Fmi2Type = 0;
+/// `fmi2CoSimulation`.
+pub const FMI2_CO_SIMULATION: Fmi2Type = 1;
+
+/// `fmi2StatusKind`.
+pub type Fmi2StatusKind = c_int;
+/// `fmi2DoStepStatus`.
+pub const FMI2_DO_STEP_STATUS: Fmi2StatusKind = 0;
+/// `fmi2PendingStatus`.
+pub const FMI2_PENDING_STATUS: Fmi2StatusKind = 1;
+/// `fmi2LastSuccessfulTime`.
+pub const FMI2_LAST_SUCCESSFUL_TIME: Fmi2StatusKind = 2;
+/// `fmi2Terminated`.
+pub const FMI2_TERMINATED: Fmi2StatusKind = 3;
+
+/// `fmi2CallbackLogger`: C-variadic (`printf`-style message followed by its arguments).
+pub type Fmi2CallbackLogger = Option<
+    unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2String, c_int, Fmi2String, Fmi2String, ...),
+>;
+/// `fmi2CallbackAllocateMemory`.
+pub type Fmi2CallbackAllocateMemory = Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>;
+/// `fmi2CallbackFreeMemory`.
+pub type Fmi2CallbackFreeMemory = Option<unsafe extern "C" fn(*mut c_void)>;
+/// `fmi2StepFinished`.
+pub type Fmi2StepFinished = Option<unsafe extern "C" fn(Fmi2ComponentEnvironment, c_int)>;
+
+/// `fmi2CallbackFunctions`.
+#[repr(C)]
+#[derive(Clone, Copy)]
+pub struct Fmi2CallbackFunctions {
+    /// Logger (required).
+    pub logger: Fmi2CallbackLogger,
+    /// Memory allocation (gridfmu's FMUs use Rust's allocator and do not call it).
+    pub allocate_memory: Fmi2CallbackAllocateMemory,
+    /// Memory release.
+    pub free_memory: Fmi2CallbackFreeMemory,
+    /// Asynchronous step notification (unused: steps are synchronous).
+    pub step_finished: Fmi2StepFinished,
+    /// The host's pointer, passed back to the logger.
+    pub component_environment: Fmi2ComponentEnvironment,
+}
+
+/// The value `fmi2GetTypesPlatform` returns.
+pub const TYPES_PLATFORM: &std::ffi::CStr = c"default";
+/// The value `fmi2GetVersion` returns.
+pub const FMI_VERSION: &std::ffi::CStr = c"2.0";

@@ -1,0 +1,163 @@
+//! The FMUs: thin adapters exposing models through the FMI layer's [`Model`] trait, one
+//! variable table each. One binary serves every FMU: `fmi2Instantiate` reads
+//! `resources/gridfmu.json`, which names the model and carries its configuration (a design, a
+//! case), builds the table from it and checks the GUID against it.
+//!
+//! [`Model`]: crate::fmi::model::Model
+
+pub mod robust_excitation;
+
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use crate::control::design_file::DesignFile;
+use crate::fmi::model::ModelBundle;
+use crate::fmi::model_description::ModelDescription;
+use crate::fmi::package::{FmuContents, PackageError, write_fmu};
+
+/// Name of the configuration file inside `resources/`.
+pub const RESOURCE_FILE: &str = "gridfmu.json";
+/// Version of the resource file format.
+pub const RESOURCE_FORMAT: u32 = 1;
+
+/// The content of `resources/gridfmu.json`.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct ResourceFile {
+    /// Format version.
+    pub format: u32,
+    /// Which FMU.
+    #[serde(flatten)]
+    pub config: FmuConfig,
+}
+
+/// The model an FMU serves and its configuration.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(tag = "model")]
+pub enum FmuConfig {
+    /// The controller, from a design file.
+    RobustExcitation {
+        /// The design.
+        design: Box<DesignFile>,
+    },
+}
+
+impl FmuConfig {
+    /// The model bundle (table + model) of this configuration.
+    pub fn bundle(&self) -> Result<ModelBundle, String> {
+        match self {
+            Self::RobustExcitation { design } => robust_excitation::bundle(design),
+        }
+    }
+}
+
+/// The design the checked-in modelDescription/ files and the interim runs use until the design
+/// pipeline exists: a test design with a closed-form response (see its `note`).
+pub const TEST_DESIGN: &str = include_str!("../../data/designs/test-diagonal-7.json");
+
+/// The configurations of the default export (one per FMU).
+pub fn default_configs() -> Result<Vec<FmuConfig>, String> {
+    let design =
+        DesignFile::from_json(TEST_DESIGN).map_err(|e| format!("built-in test design: {e}"))?;
+    Ok(vec![FmuConfig::RobustExcitation {
+        design: Box::new(design),
+    }])
+}
+
+/// The factory `fmi2Instantiate` calls.
+pub fn factory(resources: &Path) -> Result<ModelBundle, String> {
+    let path = resources.join(RESOURCE_FILE);
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let res: ResourceFile = serde_json::from_str(&text).map_err(|e| {
+        format!(
+            "{} is not a valid gridfmu resource file: {e}",
+            path.display()
+        )
+    })?;
+    if res.format != RESOURCE_FORMAT {
+        return Err(format!(
+            "{} has format {}, this binary reads format {RESOURCE_FORMAT}",
+            path.display(),
+            res.format
+        ));
+    }
+    res.config.bundle()
+}
+
+crate::export_fmi2!(crate::fmus::factory);
+
+/// The modelDescription.xml of a configuration.
+pub fn model_description(config: &FmuConfig) -> Result<ModelDescription, String> {
+    let b = config.bundle()?;
+    Ok(ModelDescription::from_table(&b.info, &b.table))
+}
+
+/// Write `<out_dir>/<modelIdentifier>.fmu` for a configuration, with `library` (the built
+/// `libgridfmu.so`) as its binary. Returns the path written.
+pub fn export(
+    config: &FmuConfig,
+    library: &Path,
+    out_dir: &Path,
+    readme: &str,
+) -> Result<PathBuf, PackageError> {
+    let b = config.bundle().map_err(PackageError::Model)?;
+    let md = ModelDescription::from_table(&b.info, &b.table);
+    let resource = serde_json::to_string_pretty(&ResourceFile {
+        format: RESOURCE_FORMAT,
+        config: config.clone(),
+    })
+    .expect("resource file serialises");
+    let id = &b.info.model_identifier;
+    let contents = FmuContents {
+        model_identifier: id.clone(),
+        model_description: md.to_xml(),
+        library: library.to_path_buf(),
+        resources: vec![(RESOURCE_FILE.into(), resource.into_bytes())],
+        documentation: vec![
+            ("README.md".into(), readme.as_bytes().to_vec()),
+            (
+                "index.html".into(),
+                documentation_html(&md, readme).into_bytes(),
+            ),
+        ],
+    };
+    std::fs::create_dir_all(out_dir)
+        .map_err(|e| PackageError::Io(out_dir.display().to_string(), e))?;
+    let path = out_dir.join(format!("{id}.fmu"));
+    write_fmu(&path, &contents)?;
+    Ok(path)
+}
+
+fn escape_html(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+fn documentation_html(md: &ModelDescription, readme: &str) -> String {
+    let mut rows = String::new();
+    for v in &md.model_variables.variables {
+        let (ty, attrs) = v
+            .type_and_attrs()
+            .map(|(t, a)| (t.xml_name(), a.clone()))
+            .unwrap_or(("?", Default::default()));
+        rows.push_str(&format!(
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            escape_html(&v.name),
+            ty,
+            v.causality.as_deref().unwrap_or("local"),
+            attrs.unit.as_deref().unwrap_or(""),
+            attrs.start.as_deref().unwrap_or(""),
+            escape_html(v.description.as_deref().unwrap_or(""))
+        ));
+    }
+    format!(
+        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{name}</title></head><body>\n\
+         <h1>{name}</h1>\n<pre>{readme}</pre>\n<h2>Variables</h2>\n<table border=\"1\">\n\
+         <tr><th>name</th><th>type</th><th>causality</th><th>unit</th><th>start</th><th>description</th></tr>\n\
+         {rows}</table>\n</body></html>\n",
+        name = escape_html(&md.model_name),
+        readme = escape_html(readme)
+    )
+}

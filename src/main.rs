@@ -1,0 +1,43 @@
+//! The `gridfmu` command line.
+
+mod cli;
+
+use clap::{Parser, Subcommand};
+
+/// gridfmu: a robust excitation controller and the New England 39-bus plant as FMI 2.0
+/// co-simulation FMUs.
+#[derive(Parser)]
+#[command(name = "gridfmu", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Write the FMUs (.fmu archives) to a folder.
+    Export(cli::export::ExportArgs),
+    /// Co-simulate FMUs with gridfmu's own master.
+    Cosim(cli::cosim::CosimArgs),
+    /// The main job: everything that exists so far, end to end, into one folder.
+    Reproduce(cli::reproduce::ReproduceArgs),
+    /// Solve the power flow of a case.
+    Powerflow(cli::powerflow::PowerflowArgs),
+    /// Regenerate the checked-in modelDescription/ files of the default export.
+    ModelDescriptions(cli::export::ModelDescriptionsArgs),
+}
+
+fn main() {
+    let cli = Cli::parse();
+    let r = match &cli.command {
+        Command::Export(a) => cli::export::run(a),
+        Command::Cosim(a) => cli::cosim::run(a),
+        Command::Reproduce(a) => cli::reproduce::run(a),
+        Command::Powerflow(a) => cli::powerflow::run(a),
+        Command::ModelDescriptions(a) => cli::export::run_model_descriptions(a),
+    };
+    if let Err(e) = r {
+        eprintln!("error: {e:#}");
+        std::process::exit(1);
+    }
+}
