@@ -105,6 +105,7 @@ unsafe fn cstr<'a>(p: *const c_char) -> Option<&'a str> {
 ///
 /// # Safety
 /// Arguments as the FMI 2.0 standard defines them.
+#[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate(
     factory: Factory,
     instance_name: Fmi2String,
@@ -184,7 +185,15 @@ pub unsafe fn free_instance(c: Fmi2Component) {
     guard((), || {
         let removed = LIVE
             .write()
-            .map(|mut s| s.remove(&(c as usize)))
+            .map(|mut s| {
+                let r = s.remove(&(c as usize));
+                if s.is_empty() {
+                    // Hold no heap while no instance lives, so that a host unloading the
+                    // library after freeing every instance loses nothing.
+                    s.shrink_to_fit();
+                }
+                r
+            })
             .unwrap_or(false);
         if removed {
             // SAFETY: it was live, so it is our Box; removed from the registry first.
@@ -377,10 +386,18 @@ pub unsafe fn set_real(
             return i.fail(F, "vr or value is NULL while nvr > 0");
         };
         i.prepare_set(F, VarType::Real, vrs, Some(vals))?;
+        let old: Vec<_> = vrs.iter().map(|&k| i.values.reals[k as usize]).collect();
         for (&k, &x) in vrs.iter().zip(vals) {
             i.values.reals[k as usize] = x;
         }
-        i.after_set(F, VarType::Real, vrs).map(|_| Fmi2Status::Ok)
+        if let Err(s) = i.after_set(F, VarType::Real, vrs) {
+            // The model refused the new parameters: put the old ones back.
+            for (&k, x) in vrs.iter().zip(old) {
+                i.values.reals[k as usize] = x;
+            }
+            return Err(s);
+        }
+        Ok(Fmi2Status::Ok)
     })
 }
 
@@ -401,11 +418,18 @@ pub unsafe fn set_integer(
         };
         let as_real: Vec<f64> = vals.iter().map(|&x| x as f64).collect();
         i.prepare_set(F, VarType::Integer, vrs, Some(&as_real))?;
+        let old: Vec<_> = vrs.iter().map(|&k| i.values.integers[k as usize]).collect();
         for (&k, &x) in vrs.iter().zip(vals) {
             i.values.integers[k as usize] = x;
         }
-        i.after_set(F, VarType::Integer, vrs)
-            .map(|_| Fmi2Status::Ok)
+        if let Err(s) = i.after_set(F, VarType::Integer, vrs) {
+            // The model refused the new parameters: put the old ones back.
+            for (&k, x) in vrs.iter().zip(old) {
+                i.values.integers[k as usize] = x;
+            }
+            return Err(s);
+        }
+        Ok(Fmi2Status::Ok)
     })
 }
 
@@ -425,11 +449,18 @@ pub unsafe fn set_boolean(
             return i.fail(F, "vr or value is NULL while nvr > 0");
         };
         i.prepare_set(F, VarType::Boolean, vrs, None)?;
+        let old: Vec<_> = vrs.iter().map(|&k| i.values.booleans[k as usize]).collect();
         for (&k, &x) in vrs.iter().zip(vals) {
             i.values.booleans[k as usize] = x != 0;
         }
-        i.after_set(F, VarType::Boolean, vrs)
-            .map(|_| Fmi2Status::Ok)
+        if let Err(s) = i.after_set(F, VarType::Boolean, vrs) {
+            // The model refused the new parameters: put the old ones back.
+            for (&k, x) in vrs.iter().zip(old) {
+                i.values.booleans[k as usize] = x;
+            }
+            return Err(s);
+        }
+        Ok(Fmi2Status::Ok)
     })
 }
 

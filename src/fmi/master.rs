@@ -405,7 +405,13 @@ impl Master {
             } else {
                 exp.start + (k + 1) as f64 * exp.step
             };
-            let h = t_next - t;
+            // A constant step (the last may be shorter, to land on the stop time); the points
+            // themselves are start + k·step, not a running sum.
+            let h = if k + 1 == n_steps {
+                exp.stop - t
+            } else {
+                exp.step
+            };
             if exp.ordering == Ordering::Jacobi {
                 for i in 0..n_inst {
                     self.set_inputs(i, t, &in_vrs, &in_from, &out, &mut inbuf)?;

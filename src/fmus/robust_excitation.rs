@@ -209,8 +209,15 @@ struct RobustExcitation {
     xp: DVector<f64>,
     scratch: DVector<f64>,
     scratch_p: DVector<f64>,
-    disc: Option<(Discrete, Discrete)>,
+    /// Discretisations by exact step size: masters that compute h = t_next − t see a few values
+    /// one ulp apart, and each must get its own exact Φ(h) (a restored state then reproduces the
+    /// trajectory bit for bit whatever was cached before).
+    disc: Vec<(u64, Discrete, Discrete)>,
+    next_slot: usize,
 }
+
+/// How many step sizes to keep discretisations for.
+const DISC_CACHE: usize = 8;
 
 impl RobustExcitation {
     fn new(l: Layout) -> Self {
@@ -223,7 +230,8 @@ impl RobustExcitation {
             xp: DVector::zeros(3),
             scratch: DVector::zeros(n),
             scratch_p: DVector::zeros(3),
-            disc: None,
+            disc: Vec::new(),
+            next_slot: 0,
         }
     }
 
@@ -297,7 +305,7 @@ impl Model for RobustExcitation {
         }
         self.vc_sys = Some(vc);
         self.pss_sys = Some(pss);
-        self.disc = None;
+        self.disc.clear();
         self.x.fill(0.0);
         self.xp.fill(0.0);
         self.write_outputs(v);
@@ -314,10 +322,23 @@ impl Model for RobustExcitation {
         let (Some(vc_sys), Some(pss_sys)) = (&self.vc_sys, &self.pss_sys) else {
             return Err(ModelError("controller not initialised".into()));
         };
-        if self.disc.as_ref().is_none_or(|(d, _)| d.h != h) {
-            self.disc = Some((vc_sys.zoh(h), pss_sys.zoh(h)));
-        }
-        let (dv, dp) = self.disc.as_ref().expect("just set");
+        let key = h.to_bits();
+        let slot = match self.disc.iter().position(|(k, _, _)| *k == key) {
+            Some(s) => s,
+            None => {
+                let entry = (key, vc_sys.zoh(h), pss_sys.zoh(h));
+                if self.disc.len() < DISC_CACHE {
+                    self.disc.push(entry);
+                    self.disc.len() - 1
+                } else {
+                    let s = self.next_slot;
+                    self.disc[s] = entry;
+                    self.next_slot = (s + 1) % DISC_CACHE;
+                    s
+                }
+            }
+        };
+        let (_, dv, dp) = &self.disc[slot];
         dv.advance(&mut self.x, v.reals[self.l.dvtr], &mut self.scratch);
         dp.advance(&mut self.xp, v.reals[self.l.domega], &mut self.scratch_p);
         if !(self.x.iter().all(|x| x.is_finite()) && self.xp.iter().all(|x| x.is_finite())) {
@@ -358,7 +379,7 @@ impl Model for RobustExcitation {
         let (vc, pss) = self.read_params(values)?;
         self.vc_sys = Some(vc);
         self.pss_sys = Some(pss);
-        self.disc = None;
+        self.disc.clear();
         self.x.copy_from_slice(&data[..self.l.n]);
         self.xp.copy_from_slice(&data[self.l.n..]);
         Ok(())
@@ -367,7 +388,7 @@ impl Model for RobustExcitation {
     fn reset(&mut self) {
         self.vc_sys = None;
         self.pss_sys = None;
-        self.disc = None;
+        self.disc.clear();
         self.x.fill(0.0);
         self.xp.fill(0.0);
     }

@@ -506,6 +506,17 @@ impl Instance {
         guid: &str,
         opts: InstantiateOptions,
     ) -> Result<Self, ImportError> {
+        Self::instantiate_as(fmu, name, guid, FMI2_CO_SIMULATION, opts)
+    }
+
+    /// The general form: any GUID and `fmuType` (to test refusals).
+    pub fn instantiate_as(
+        fmu: &Arc<Fmu>,
+        name: &str,
+        guid: &str,
+        fmu_type: Fmi2Type,
+        opts: InstantiateOptions,
+    ) -> Result<Self, ImportError> {
         let env = Box::new(LogEnv {
             sink: log_sink,
             records: Mutex::new(Vec::new()),
@@ -529,7 +540,7 @@ impl Instance {
         let comp = unsafe {
             (fmu.api.instantiate)(
                 cname.as_ptr(),
-                FMI2_CO_SIMULATION,
+                fmu_type,
                 cguid.as_ptr(),
                 curi.as_ptr(),
                 &*callbacks,

@@ -1,0 +1,398 @@
+//! Induction motor, third order (stator transients neglected), in the synchronous (network) frame,
+//! motor convention (current into the motor), per unit on the motor's own MVA base.
+//!
+//! # Authoritative dq form (reconstruction.md §3)
+//! With `Xs = Xls + Xm`, `X' = Xls + Xm·Xlr/(Xm + Xlr)`, `T'dom = (Xlr + Xm)/(ωs·Rr)` (s) and the
+//! network frame read as `V = Vd + jVq`, `E' = E'd + jE'q`, `I = Id + jIq`:
+//!
+//! ```text
+//! Vd − E'd = Rs·Id − X'·Iq,   Vq − E'q = Rs·Iq + X'·Id        i.e.  V − E' = (Rs + jX')·I
+//! dE'd/dt =  ωs·s·E'q − (E'd + (Xs − X')·Iq)/T'dom
+//! dE'q/dt = −ωs·s·E'd − (E'q − (Xs − X')·Id)/T'dom
+//! 2Hm·ds/dt = Tm(s) − Te,   Te = E'd·Id + E'q·Iq,   Tm = T0·(a + b·(1 − s)²)
+//! ```
+//!
+//! # Polar form (paper eqs 5–8, signs corrected: paper.md §2), derived here
+//! In complex form the emf equation is `dE'/dt = −j·ωs·s·E' − (E' − j·(Xs − X')·I)/T'dom`. Write
+//! `E' = j·E'm·e^{jδm}` (E'm along the q axis of a frame at angle δm) and
+//! `Idm + jIqm = I·e^{−jδm}`. Multiplying by `−j·e^{−jδm}` and separating real and imaginary parts:
+//!
+//! ```text
+//! V·e^{−jδm} = (Rs + jX')·(Idm + jIqm) + jE'm                          (5)
+//! 2Hm·ds/dt = Tm − E'm·Iqm                                              (6)
+//! dE'm/dt = [−E'm + (X − X')·Idm] / T'dom                               (7, corrected)
+//! dδm/dt  = −s·ωs + (X − X')·Iqm / (T'dom·E'm)                          (8, corrected)
+//! ```
+//!
+//! since `Te = Re(E'·conj(I)) = Re(jE'm·(Idm − jIqm)) = E'm·Iqm`. The unit test
+//! `polar_and_dq_forms_agree` checks the two forms against each other numerically.
+
+use nalgebra::Complex;
+use thiserror::Error;
+
+use crate::power::case::{LoadTorque, MotorParameters};
+
+type Complex64 = Complex<f64>;
+
+/// The constants of the motor equations, on the motor base.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MotorConstants {
+    /// Rs.
+    pub rs: f64,
+    /// X'.
+    pub x_prime: f64,
+    /// Xs = Xls + Xm (the paper's X).
+    pub xs: f64,
+    /// T'dom (s).
+    pub t_dom: f64,
+    /// Hm (s).
+    pub hm: f64,
+    /// ωs (rad/s).
+    pub omega_s: f64,
+}
+
+impl MotorConstants {
+    /// From a parameter set of the case and the system frequency.
+    pub fn new(p: &MotorParameters, frequency_hz: f64) -> Self {
+        Self {
+            rs: p.rs,
+            x_prime: p.x_prime(),
+            xs: p.xs(),
+            t_dom: p.t_dom(frequency_hz),
+            hm: p.hm,
+            omega_s: 2.0 * std::f64::consts::PI * frequency_hz,
+        }
+    }
+}
+
+/// Load torque `Tm = T0·(a + b·(1 − s)²)` (reconstruction.md §3).
+pub fn load_torque(torque: &LoadTorque, t0: f64, slip: f64) -> f64 {
+    t0 * (torque.a + torque.b * (1.0 - slip).powi(2))
+}
+
+/// dq state of a motor.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MotorState {
+    /// E'd (pu).
+    pub e_d: f64,
+    /// E'q (pu).
+    pub e_q: f64,
+    /// Slip s (pu).
+    pub slip: f64,
+}
+
+impl MotorState {
+    /// E' = E'd + jE'q.
+    pub fn emf(&self) -> Complex64 {
+        Complex64::new(self.e_d, self.e_q)
+    }
+}
+
+/// Polar state (E'm, δm, s) of the paper's eqs 5–8.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MotorPolarState {
+    /// E'm = |E'| (pu).
+    pub e_m: f64,
+    /// δm (rad), with E' = j·E'm·e^{jδm}.
+    pub delta_m: f64,
+    /// Slip s (pu).
+    pub slip: f64,
+}
+
+/// dq state to polar state.
+pub fn to_polar(x: &MotorState) -> MotorPolarState {
+    let e = x.emf();
+    MotorPolarState {
+        e_m: e.norm(),
+        delta_m: e.arg() - std::f64::consts::FRAC_PI_2,
+        slip: x.slip,
+    }
+}
+
+/// Polar state to dq state.
+pub fn from_polar(x: &MotorPolarState) -> MotorState {
+    let e = Complex64::new(0.0, x.e_m) * Complex64::from_polar(1.0, x.delta_m);
+    MotorState {
+        e_d: e.re,
+        e_q: e.im,
+        slip: x.slip,
+    }
+}
+
+/// Stator current into the motor, I = (V − E')/(Rs + jX') (pu, motor base).
+pub fn stator_current(c: &MotorConstants, v: Complex64, e: Complex64) -> Complex64 {
+    (v - e) / Complex64::new(c.rs, c.x_prime)
+}
+
+/// Electrical torque Te = E'd·Id + E'q·Iq = Re(E'·conj(I)).
+pub fn electrical_torque(e: Complex64, i: Complex64) -> f64 {
+    (e * i.conj()).re
+}
+
+/// dq derivatives `[dE'd/dt, dE'q/dt, ds/dt]` at terminal voltage `v` and load torque `tm`.
+pub fn derivatives_dq(c: &MotorConstants, x: &MotorState, v: Complex64, tm: f64) -> [f64; 3] {
+    let i = stator_current(c, v, x.emf());
+    let dx = c.xs - c.x_prime;
+    let d_ed = c.omega_s * x.slip * x.e_q - (x.e_d + dx * i.im) / c.t_dom;
+    let d_eq = -c.omega_s * x.slip * x.e_d - (x.e_q - dx * i.re) / c.t_dom;
+    let d_s = (tm - electrical_torque(x.emf(), i)) / (2.0 * c.hm);
+    [d_ed, d_eq, d_s]
+}
+
+/// Polar derivatives `[dE'm/dt, dδm/dt, ds/dt]` (paper eqs 5–8 with the corrected signs).
+pub fn derivatives_polar(
+    c: &MotorConstants,
+    x: &MotorPolarState,
+    v: Complex64,
+    tm: f64,
+) -> [f64; 3] {
+    let rotate = Complex64::from_polar(1.0, -x.delta_m);
+    // Eq 5 solved for the current in the E'm frame.
+    let i_m = (v * rotate - Complex64::new(0.0, x.e_m)) / Complex64::new(c.rs, c.x_prime);
+    let (idm, iqm) = (i_m.re, i_m.im);
+    let dx = c.xs - c.x_prime;
+    let d_em = (-x.e_m + dx * idm) / c.t_dom;
+    let d_delta = -x.slip * c.omega_s + dx * iqm / (c.t_dom * x.e_m);
+    let d_s = (tm - x.e_m * iqm) / (2.0 * c.hm);
+    [d_em, d_delta, d_s]
+}
+
+/// Steady-state stator current at slip `s`: with dE'/dt = 0,
+/// `E' = j(Xs − X')·I/(1 + j·ωs·s·T'dom)`, so `I = V/(Rs + jX' + j(Xs − X')/(1 + j·ωs·s·T'dom))`.
+pub fn steady_state_current(c: &MotorConstants, v: Complex64, slip: f64) -> Complex64 {
+    let rotor =
+        Complex64::new(0.0, c.xs - c.x_prime) / Complex64::new(1.0, c.omega_s * slip * c.t_dom);
+    v / (Complex64::new(c.rs, c.x_prime) + rotor)
+}
+
+/// Steady-state emf at slip `s` and terminal voltage `v`.
+pub fn steady_state_emf(c: &MotorConstants, v: Complex64, slip: f64) -> Complex64 {
+    let i = steady_state_current(c, v, slip);
+    v - Complex64::new(c.rs, c.x_prime) * i
+}
+
+/// A motor at its operating point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MotorInit {
+    /// dq state.
+    pub state: MotorState,
+    /// Stator current (pu, motor base).
+    pub current: Complex64,
+    /// Complex power drawn P + jQ (pu, motor base).
+    pub power: Complex64,
+    /// Electrical torque Te0 (pu).
+    pub torque: f64,
+    /// Slip of maximum torque at this voltage (stable branch is s < this).
+    pub slip_max_torque: f64,
+}
+
+/// Errors of motor initialisation.
+#[derive(Debug, Error, PartialEq)]
+pub enum MotorError {
+    /// The demanded power exceeds what the motor can take on its stable branch at this voltage.
+    #[error(
+        "motor cannot draw {p_pu:.3} pu at |V| = {v_pu:.3} pu (maximum {p_max_pu:.3} pu on the stable branch)"
+    )]
+    Overloaded {
+        /// Demanded electrical power (pu, motor base).
+        p_pu: f64,
+        /// Terminal voltage (pu).
+        v_pu: f64,
+        /// Largest power on the stable branch (pu).
+        p_max_pu: f64,
+    },
+}
+
+/// Electrical power drawn at slip `s` in steady state (pu).
+fn steady_power(c: &MotorConstants, v: Complex64, slip: f64) -> f64 {
+    (v * steady_state_current(c, v, slip).conj()).re
+}
+
+/// Slip of maximum electrical power/torque on (0, 1], by golden-section search (the power is
+/// unimodal in s on the motoring branch).
+fn slip_of_maximum(c: &MotorConstants, v: Complex64) -> f64 {
+    let (mut a, mut b) = (1e-9, 1.0);
+    let g = (5.0_f64.sqrt() - 1.0) / 2.0;
+    for _ in 0..200 {
+        let x1 = b - g * (b - a);
+        let x2 = a + g * (b - a);
+        if steady_power(c, v, x1) < steady_power(c, v, x2) {
+            a = x1;
+        } else {
+            b = x2;
+        }
+    }
+    0.5 * (a + b)
+}
+
+/// Find the stable-branch slip at which the motor draws `p_pu` (pu, motor base) at `v`, and the
+/// state there (bisection: the power rises monotonically with s up to the maximum).
+pub fn initialise(c: &MotorConstants, v: Complex64, p_pu: f64) -> Result<MotorInit, MotorError> {
+    let s_max = slip_of_maximum(c, v);
+    let p_max = steady_power(c, v, s_max);
+    if !(p_pu > 0.0 && p_pu < p_max) {
+        return Err(MotorError::Overloaded {
+            p_pu,
+            v_pu: v.norm(),
+            p_max_pu: p_max,
+        });
+    }
+    let (mut lo, mut hi) = (0.0, s_max);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if steady_power(c, v, mid) < p_pu {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let slip = 0.5 * (lo + hi);
+    let current = steady_state_current(c, v, slip);
+    let e = steady_state_emf(c, v, slip);
+    Ok(MotorInit {
+        state: MotorState {
+            e_d: e.re,
+            e_q: e.im,
+            slip,
+        },
+        current,
+        power: v * current.conj(),
+        torque: electrical_torque(e, current),
+        slip_max_torque: s_max,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn set_a() -> MotorConstants {
+        // reconstruction.md §3, set (a).
+        MotorConstants::new(
+            &MotorParameters {
+                rs: 0.0229,
+                xls: 0.1153,
+                xm: 3.469,
+                rr: 0.0102,
+                xlr: 0.0877,
+                hm: 1.0,
+            },
+            60.0,
+        )
+    }
+
+    #[test]
+    fn polar_and_dq_forms_agree() {
+        let c = set_a();
+        let states = [
+            (
+                MotorState {
+                    e_d: 0.1,
+                    e_q: 0.9,
+                    slip: 0.02,
+                },
+                Complex64::new(1.0, 0.05),
+            ),
+            (
+                MotorState {
+                    e_d: -0.3,
+                    e_q: 0.7,
+                    slip: 0.2,
+                },
+                Complex64::new(0.6, -0.2),
+            ),
+            (
+                MotorState {
+                    e_d: 0.8,
+                    e_q: -0.1,
+                    slip: -0.01,
+                },
+                Complex64::new(0.2, 0.9),
+            ),
+        ];
+        for (x, v) in states {
+            let tm = 0.55;
+            let [d_ed, d_eq, ds] = derivatives_dq(&c, &x, v, tm);
+            let p = to_polar(&x);
+            let [d_em, d_delta, ds_polar] = derivatives_polar(&c, &p, v, tm);
+            // |E'| and arg E' rates from the dq rates.
+            let e2 = x.e_d * x.e_d + x.e_q * x.e_q;
+            let d_em_dq = (x.e_d * d_ed + x.e_q * d_eq) / e2.sqrt();
+            let d_delta_dq = (x.e_d * d_eq - x.e_q * d_ed) / e2;
+            assert!((d_em - d_em_dq).abs() < 1e-12, "{d_em} {d_em_dq}");
+            assert!(
+                (d_delta - d_delta_dq).abs() < 1e-10,
+                "{d_delta} {d_delta_dq}"
+            );
+            assert!((ds - ds_polar).abs() < 1e-12);
+            let back = from_polar(&p);
+            assert!((back.e_d - x.e_d).abs() < 1e-15 && (back.e_q - x.e_q).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn printed_eq_7_is_not_at_rest_at_the_steady_state() {
+        // paper.md §2: eq 7 as printed, dE'm/dt = −[E'm + (X − X')·Idm]/T'dom, is not zero at the
+        // motoring steady state of the dq form (Idm = E'm/(X − X') > 0 there).
+        let c = set_a();
+        let init = initialise(&c, Complex64::new(1.0, 0.0), 0.7).expect("initialises");
+        let p = to_polar(&init.state);
+        let i_m = init.current * Complex64::from_polar(1.0, -p.delta_m);
+        let printed = -(p.e_m + (c.xs - c.x_prime) * i_m.re) / c.t_dom;
+        assert!(printed.abs() > 1e-3, "{printed}");
+        assert!(init.torque > 0.0);
+    }
+
+    #[test]
+    fn operating_point_is_an_equilibrium_of_both_forms() {
+        let c = set_a();
+        let v = Complex64::from_polar(0.98, -0.3);
+        let init = initialise(&c, v, 0.7).expect("initialises");
+        assert!((init.power.re - 0.7).abs() < 1e-9);
+        assert!(init.power.im > 0.0, "a motor absorbs reactive power");
+        assert!(init.state.slip > 0.0 && init.state.slip < init.slip_max_torque);
+        let dx = derivatives_dq(&c, &init.state, v, init.torque);
+        assert!(dx.iter().all(|d| d.abs() < 1e-9), "{dx:?}");
+        let dp = derivatives_polar(&c, &to_polar(&init.state), v, init.torque);
+        assert!(dp.iter().all(|d| d.abs() < 1e-9), "{dp:?}");
+        // Power balance: P = Te + Rs·|I|² (no rotor-copper term: Te is the air-gap power).
+        let p = init.torque + c.rs * init.current.norm_sqr();
+        assert!((p - init.power.re).abs() < 1e-12);
+    }
+
+    #[test]
+    fn set_a_slip_at_loading_factor_0_7_is_small() {
+        // A motor at 70 % load runs a few per cent below synchronous speed.
+        let init = initialise(&set_a(), Complex64::new(1.0, 0.0), 0.7).expect("initialises");
+        assert!(
+            init.state.slip > 0.002 && init.state.slip < 0.05,
+            "{}",
+            init.state.slip
+        );
+    }
+
+    #[test]
+    fn overload_is_an_error() {
+        let c = set_a();
+        let err = initialise(&c, Complex64::new(0.3, 0.0), 0.7).expect_err("stalls at 0.3 pu");
+        assert!(matches!(err, MotorError::Overloaded { .. }));
+        assert!(err.to_string().contains("cannot draw"));
+    }
+
+    #[test]
+    fn low_voltage_decelerates_the_motor() {
+        let c = set_a();
+        let v = Complex64::new(1.0, 0.0);
+        let init = initialise(&c, v, 0.7).expect("initialises");
+        let dx = derivatives_dq(&c, &init.state, v * 0.5, init.torque);
+        assert!(dx[2] > 0.0, "slip rises when the voltage dips");
+    }
+
+    #[test]
+    fn load_torque_shapes() {
+        let constant = LoadTorque { a: 1.0, b: 0.0 };
+        let quadratic = LoadTorque { a: 0.0, b: 1.0 };
+        assert_eq!(load_torque(&constant, 0.6, 0.3), 0.6);
+        assert!((load_torque(&quadratic, 0.6, 0.5) - 0.15).abs() < 1e-15);
+    }
+}

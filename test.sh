@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Runs every test of gridfmu: formatting and lints, the Rust unit and integration tests, a leak
+# check of the FMUs under valgrind, and the Python validation with fmpy (in its own virtual
+# environment, created on first use). Needs Rust, Python 3 and gcc; installs the rest itself.
+set -euo pipefail
+cd "$(dirname "$0")"
+root=$(pwd)
+
+step() { printf '\n=== %s ===\n' "$*"; }
+
+step "format and lints"
+cargo fmt --check
+cargo clippy --all-targets --release -- -D warnings
+
+step "Rust tests"
+cargo test --release
+
+step "exporting the FMUs for the Python validation"
+fmus="$root/target/validation-fmus"
+rm -rf "$fmus" && mkdir -p "$fmus"
+./target/release/gridfmu export --design data/designs/test-diagonal-7.json --out "$fmus"
+bash tests/fixtures/c_fmu/build_fmu.sh "$fmus" >/dev/null
+ls "$fmus"
+
+step "leak check: 1000 instantiate/run/free cycles under valgrind"
+if ! command -v valgrind >/dev/null; then
+    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
+        (apt-get update -qq && apt-get install -y -qq valgrind) >/dev/null || true
+    fi
+fi
+if command -v valgrind >/dev/null; then
+    cargo build --release --example instance_churn
+    valgrind --quiet --leak-check=full --errors-for-leak-kinds=definite,indirect \
+        --error-exitcode=97 ./target/release/examples/instance_churn "$fmus/RobustExcitation.fmu" 1000
+else
+    echo "valgrind not available: leak check skipped" >&2
+fi
+
+step "Python validation (fmpy)"
+venv="$root/.venv"
+if [ ! -x "$venv/bin/python" ]; then
+    python3 -m venv "$venv"
+fi
+"$venv/bin/pip" install -q --disable-pip-version-check -r validation/requirements.txt
+GRIDFMU_BIN="$root/target/release/gridfmu" GRIDFMU_FMU_DIR="$fmus" \
+    "$venv/bin/python" -m pytest validation -q -p no:cacheprovider

@@ -1,0 +1,263 @@
+"""Shared fixtures and helpers for the FMU validation suite.
+
+Everything the tests compare against is computed here or in the tests themselves (closed forms,
+an independent Python master); nothing is taken from gridfmu's own output except the quantity
+under test.
+
+Environment:
+  GRIDFMU_BIN      path to the gridfmu binary (for `gridfmu cosim`)
+  GRIDFMU_FMU_DIR  folder with RobustExcitation.fmu and FirstOrderLag.fmu
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import os
+import shutil
+import subprocess
+import tempfile
+import time
+from ctypes import byref
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+# --------------------------------------------------------------------------------------------
+# The test design data/designs/test-diagonal-7.json, restated independently here.
+# --------------------------------------------------------------------------------------------
+ORDER = 7
+VC_MIN, VC_MAX = -0.5, 0.5
+PSS = dict(Kstab=0.43, Tw=5.0, T1=0.25, T2=0.02, T3=0.252, T4=0.039)
+VS_MIN, VS_MAX = -0.1, 0.1
+
+CTRL_FMU = "RobustExcitation.fmu"
+LAG_FMU = "FirstOrderLag.fmu"
+LAG_GUID = "{5f1c2a7e-9b3d-4e8a-a6c1-0d2f4b7e9a31}"
+
+
+def vc_unit_step(tau):
+    """Unlimited Vc response to a unit step of dVtr, tau = t - t0 (0 for tau <= 0).
+
+    x_k' = -k x_k + u, Vc = sum x_k  =>  Vc(tau) = sum_k (1 - exp(-k tau)) / k.
+    """
+    tau = np.asarray(tau, dtype=float)
+    out = np.zeros_like(tau)
+    pos = tau > 0
+    for k in range(1, ORDER + 1):
+        out[pos] += -np.expm1(-k * tau[pos]) / k
+    return out
+
+
+def pss_unit_step(tau, include_zero=True):
+    """Unlimited PSS response to a unit step of dOmega, tau = t - t0.
+
+    G(s) = Kstab * sTw/(1+sTw) * (1+sT1)/(1+sT2) * (1+sT3)/(1+sT4).
+    Y(s) = G(s)/s = c (s+1/T1)(s+1/T3) / ((s+1/Tw)(s+1/T2)(s+1/T4)), c = Kstab T1 T3/(T2 T4),
+    so y(tau) = sum_p r_p exp(p tau), r_p = c (p+1/T1)(p+1/T3) / prod_{q != p} (p - q).
+    y(0+) = c (the direct feedthrough). With include_zero, tau == 0 gives y(0+) (the step has
+    happened); tau < 0 gives 0.
+    """
+    K, Tw, T1, T2, T3, T4 = (PSS[k] for k in ("Kstab", "Tw", "T1", "T2", "T3", "T4"))
+    c = K * T1 * T3 / (T2 * T4)
+    poles = [-1.0 / Tw, -1.0 / T2, -1.0 / T4]
+    tau = np.asarray(tau, dtype=float)
+    out = np.zeros_like(tau)
+    on = tau >= 0 if include_zero else tau > 0
+    for i, p in enumerate(poles):
+        den = 1.0
+        for j, q in enumerate(poles):
+            if j != i:
+                den *= p - q
+        r = c * (p + 1.0 / T1) * (p + 1.0 / T3) / den
+        out[on] += r * np.exp(p * tau[on])
+    return out
+
+
+def pss_feedthrough():
+    return PSS["Kstab"] * PSS["T1"] * PSS["T3"] / (PSS["T2"] * PSS["T4"])
+
+
+# --------------------------------------------------------------------------------------------
+# Fixtures
+# --------------------------------------------------------------------------------------------
+@pytest.fixture(scope="session")
+def fmu_dir() -> Path:
+    d = os.environ.get("GRIDFMU_FMU_DIR")
+    if not d:
+        pytest.skip("GRIDFMU_FMU_DIR is not set: export the FMUs (gridfmu export + "
+                    "tests/fixtures/c_fmu/build_fmu.sh) into a folder and point it there")
+    p = Path(d)
+    if not p.is_dir():
+        pytest.fail(f"GRIDFMU_FMU_DIR={d} is not a folder")
+    return p
+
+
+@pytest.fixture(scope="session")
+def gridfmu_bin() -> Path:
+    b = os.environ.get("GRIDFMU_BIN")
+    if not b:
+        pytest.skip("GRIDFMU_BIN is not set: point it to target/release/gridfmu")
+    p = Path(b)
+    if not (p.is_file() and os.access(p, os.X_OK)):
+        pytest.fail(f"GRIDFMU_BIN={b} is not an executable file")
+    return p
+
+
+def _need(fmu_dir: Path, name: str) -> Path:
+    p = fmu_dir / name
+    if not p.is_file():
+        pytest.fail(f"{p} is missing")
+    return p
+
+
+@pytest.fixture(scope="session")
+def ctrl_fmu(fmu_dir) -> Path:
+    return _need(fmu_dir, CTRL_FMU)
+
+
+@pytest.fixture(scope="session")
+def lag_fmu(fmu_dir) -> Path:
+    return _need(fmu_dir, LAG_FMU)
+
+
+@pytest.fixture(scope="session")
+def unzipped(tmp_path_factory):
+    """Extract each FMU once per session: returns a function path -> (unzipdir, modelDescription)."""
+    import fmpy
+
+    cache = {}
+
+    def get(path: Path):
+        path = Path(path)
+        if path not in cache:
+            d = tmp_path_factory.mktemp(path.stem)
+            fmpy.extract(str(path), str(d))
+            cache[path] = (str(d), fmpy.read_model_description(str(path)))
+        return cache[path]
+
+    return get
+
+
+# --------------------------------------------------------------------------------------------
+# fmpy helpers
+# --------------------------------------------------------------------------------------------
+class LogCapture:
+    """fmi2 callbacks whose logger keeps (instance, status, category, message)."""
+
+    def __init__(self):
+        from fmpy import calloc, free
+        from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                               fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+        from fmpy.logging import addLoggerProxy
+
+        self.messages = []
+
+        def logger(env, instance, status, category, message):
+            self.messages.append((instance.decode(errors="replace") if instance else "",
+                                  int(status),
+                                  category.decode(errors="replace") if category else "",
+                                  message.decode(errors="replace") if message else ""))
+
+        self._logger = fmi2CallbackLoggerTYPE(logger)
+        cb = fmi2CallbackFunctions()
+        cb.logger = self._logger
+        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        addLoggerProxy(byref(cb))
+        self.callbacks = cb
+
+    def errors(self):
+        return [m for m in self.messages if m[1] >= 3]
+
+
+def vrefs(md):
+    """name -> value reference."""
+    return {v.name: v.valueReference for v in md.modelVariables}
+
+
+def new_slave(unzipped, fmu_path, instance_name="inst", guid=None, capture=None):
+    """An instantiated fmpy FMU2Slave (guid defaults to the one in the model description)."""
+    from fmpy.fmi2 import FMU2Slave
+
+    unzipdir, md = unzipped(fmu_path)
+    s = FMU2Slave(guid=md.guid if guid is None else guid,
+                  unzipDirectory=unzipdir,
+                  modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName=instance_name)
+    s.instantiate(callbacks=None if capture is None else capture.callbacks)
+    return s, md
+
+
+# --------------------------------------------------------------------------------------------
+# gridfmu cosim
+# --------------------------------------------------------------------------------------------
+def write_input_csv(path: Path, times, columns: dict):
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["time", *columns.keys()])
+        for i, t in enumerate(times):
+            w.writerow([repr(float(t))] + [repr(float(v[i])) for v in columns.values()])
+
+
+def read_csv(path: Path):
+    """-> (header, float64 array of rows). Uses float(), which round-trips shortest decimals."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header = [h.strip().strip('"') for h in rows[0]]
+    data = np.array([[float(x) for x in r] for r in rows[1:] if r], dtype=float)
+    return header, data
+
+
+def run_cosim(gridfmu_bin, fmus: dict, stop, step, out_dir, *, connect=(), params=None,
+              input_csv=None, record=(), ordering="gauss-seidel", start=0.0, timeout=60):
+    """Run `gridfmu cosim`; returns {column: np.array} (time included)."""
+    out = Path(out_dir) / f"cosim-{time.monotonic_ns()}.csv"
+    cmd = [str(gridfmu_bin), "cosim"]
+    for name, path in fmus.items():
+        cmd += ["--fmu", f"{name}={path}"]
+    for a, b in connect:
+        cmd += ["--connect", a, b]
+    for k, v in (params or {}).items():
+        cmd += ["--param", f"{k}={v!r}" if isinstance(v, float) else f"{k}={v}"]
+    if input_csv is not None:
+        cmd += ["--input", str(input_csv)]
+    for r in record:
+        cmd += ["--record", r]
+    cmd += ["--start-time", repr(float(start)), "--stop-time", repr(float(stop)),
+            "--step", repr(float(step)), "--ordering", ordering, "--out", str(out)]
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    assert p.returncode == 0, f"gridfmu cosim failed ({p.returncode}):\n{' '.join(cmd)}\n" \
+                              f"stdout: {p.stdout}\nstderr: {p.stderr}"
+    header, data = read_csv(out)
+    assert header[0] == "time"
+    return {h: data[:, i] for i, h in enumerate(header)}
+
+
+# --------------------------------------------------------------------------------------------
+# A short summary of measured figures, printed at the end of the run.
+# --------------------------------------------------------------------------------------------
+_FIGURES: list[tuple[str, str]] = []
+
+
+def report(name: str, value):
+    """Record a measured figure for the end-of-run summary."""
+    if isinstance(value, (float, np.floating)):
+        value = f"{float(value):.3e}"
+    _FIGURES.append((name, str(value)))
+
+
+@pytest.fixture
+def figures():
+    return report
+
+
+def pytest_terminal_summary(terminalreporter, exitstatus, config):
+    tr = terminalreporter
+    stats = {k: len(v) for k, v in tr.stats.items() if k in ("passed", "failed", "error",
+                                                             "skipped", "xfailed")}
+    tr.section("gridfmu FMU validation summary")
+    tr.write_line("tests: " + ", ".join(f"{v} {k}" for k, v in sorted(stats.items())))
+    for name, value in _FIGURES:
+        tr.write_line(f"  {name}: {value}")

@@ -1,0 +1,184 @@
+"""Closed loop RobustExcitation <-> FirstOrderLag (C FMU), three independent ways:
+
+1. a hand-written fmpy FMU2Slave master, written to gridfmu's documented ordering:
+   instances step in the order of the --fmu options; Gauss-Seidel sets each FMU's inputs from the
+   latest outputs just before it steps and reads its outputs right after; Jacobi sets every input
+   from the previous point's outputs, steps all, reads all; after each communication point every
+   input is set again before recording; one output exchange after initialisation;
+2. `gridfmu cosim` with the same wiring, ordering and step;
+3. a numpy recursion of the same sampled-data loop (exact ZOH of dx_k/dt = -k x_k + dVtr and of
+   dy/dt = (K u - y)/T), which needs no FMU at all.
+
+Wiring: lag.u <- ctrl.G4.Vc, ctrl.G4.dVtr <- lag.y; lag K = -0.5, y0 = 0.05; 5 s at 1 ms.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from conftest import new_slave, run_cosim, vrefs
+
+STOP, H = 5.0, 1e-3
+LAG_K, LAG_Y0, LAG_T = -0.5, 0.05, 0.5
+RECORD = ["ctrl.G4.Vc", "ctrl.G2.Vs", "lag.y", "lag.steps"]
+WIRES = [("ctrl.G4.Vc", "lag.u"), ("lag.y", "ctrl.G4.dVtr")]
+
+
+def python_master(unzipped, ctrl_fmu, lag_fmu, ordering):
+    """The hand-written FMU2Slave master. Returns {signal: np.array} incl. time."""
+    insts = []  # (name, slave, vr map, int-var names)
+    for name, path in (("ctrl", ctrl_fmu), ("lag", lag_fmu)):
+        s, md = new_slave(unzipped, path, name)
+        ints = {v.name for v in md.modelVariables if v.type == "Integer"}
+        insts.append((name, s, vrefs(md), ints))
+    idx = {name: i for i, (name, *_r) in enumerate(insts)}
+
+    def ref(sig):
+        inst, var = sig.split(".", 1)
+        i = idx[inst]
+        return i, insts[i][2][var]
+
+    wires = [(ref(a), ref(b)) for a, b in WIRES]
+    n = len(insts)
+    # per instance: outputs it feeds (vr list) and inputs it takes [(vr, (src inst, src vr))]
+    out_vrs = [[] for _ in range(n)]
+    for (si, svr), _ in wires:
+        if svr not in out_vrs[si]:
+            out_vrs[si].append(svr)
+    in_of = [[(dvr, (si, svr)) for (si, svr), (di, dvr) in wires if di == i] for i in range(n)]
+    out = [dict() for _ in range(n)]
+
+    def read_outputs(i):
+        if out_vrs[i]:
+            out[i].update(zip(out_vrs[i], insts[i][1].getReal(out_vrs[i])))
+
+    def set_inputs(i):
+        if in_of[i]:
+            insts[i][1].setReal([d for d, _ in in_of[i]], [out[si][svr] for _, (si, svr) in in_of[i]])
+
+    rec_refs = []
+    for sig in RECORD:
+        i, vr = ref(sig)
+        rec_refs.append((i, vr, sig.split(".", 1)[1] in insts[i][3]))
+    rows = []
+
+    def sample(t):
+        row = [t]
+        for i, vr, is_int in rec_refs:
+            s = insts[i][1]
+            row.append(float(s.getInteger([vr])[0]) if is_int else s.getReal([vr])[0])
+        rows.append(row)
+
+    try:
+        for _, s, _, _ in insts:
+            s.setupExperiment(startTime=0.0, stopTime=STOP)
+        lag = insts[idx["lag"]]
+        lag[1].setReal([lag[2]["K"], lag[2]["y0"]], [LAG_K, LAG_Y0])
+        for _, s, _, _ in insts:
+            s.enterInitializationMode()
+        for _, s, _, _ in insts:
+            s.exitInitializationMode()
+        for i in range(n):
+            read_outputs(i)
+        for i in range(n):
+            set_inputs(i)
+        sample(0.0)
+        n_steps = max(1, math.ceil(STOP / H - 1e-9))
+        t = 0.0
+        for k in range(n_steps):
+            t_next = STOP if k + 1 == n_steps else (k + 1) * H
+            h = t_next - t
+            if ordering == "jacobi":
+                for i in range(n):
+                    set_inputs(i)
+            for i in range(n):
+                if ordering == "gauss-seidel":
+                    set_inputs(i)
+                insts[i][1].doStep(t, h)
+                if ordering == "gauss-seidel":
+                    read_outputs(i)
+            if ordering == "jacobi":
+                for i in range(n):
+                    read_outputs(i)
+            t = t_next
+            for i in range(n):
+                set_inputs(i)
+            sample(t)
+        for _, s, _, _ in insts:
+            s.terminate()
+    finally:
+        for _, s, _, _ in insts:
+            s.freeInstance()
+    a = np.array(rows)
+    return {c: a[:, j] for j, c in enumerate(["time"] + RECORD)}
+
+
+def numpy_reference(ordering):
+    """The same loop, by the exact ZOH recursions (Vc within its limits throughout)."""
+    ks = np.arange(1.0, 8.0)
+    n = max(1, math.ceil(STOP / H - 1e-9))
+    x = np.zeros(7)
+    y = LAG_Y0
+    vc = 0.0
+    ex = np.exp(-ks * H)
+    ey = math.exp(-H / LAG_T)
+    vcs, ys = [vc], [y]
+    for _ in range(n):
+        vc_prev = vc
+        x = x * ex + (1.0 - ex) / ks * y
+        vc = float(np.clip(x.sum(), -0.5, 0.5))
+        u = vc if ordering == "gauss-seidel" else vc_prev
+        y = LAG_K * u + (y - LAG_K * u) * ey
+        vcs.append(vc)
+        ys.append(y)
+    return np.array(vcs), np.array(ys)
+
+
+def gridfmu_run(gridfmu_bin, ctrl_fmu, lag_fmu, tmp_path, ordering):
+    return run_cosim(gridfmu_bin, {"ctrl": ctrl_fmu, "lag": lag_fmu}, STOP, H, tmp_path,
+                     connect=WIRES, params={"lag.K": LAG_K, "lag.y0": LAG_Y0},
+                     record=RECORD, ordering=ordering)
+
+
+@pytest.mark.parametrize("ordering", ["gauss-seidel", "jacobi"])
+def test_closed_loop_fmpy_vs_gridfmu(gridfmu_bin, ctrl_fmu, lag_fmu, unzipped, tmp_path,
+                                     ordering, figures):
+    py = python_master(unzipped, ctrl_fmu, lag_fmu, ordering)
+    gf = gridfmu_run(gridfmu_bin, ctrl_fmu, lag_fmu, tmp_path, ordering)
+    n = round(STOP / H) + 1
+    assert len(py["time"]) == n and len(gf["time"]) == n
+    assert np.array_equal(py["time"], gf["time"])
+    # the loop did something: y left y0, Vc moved, and the lag counted its steps
+    assert np.ptp(gf["ctrl.G4.Vc"]) > 0.02 and np.ptp(gf["lag.y"]) > 0.02
+    assert np.array_equal(gf["lag.steps"], np.arange(n, dtype=float))
+    worst, identical = 0.0, True
+    for sig in RECORD:
+        a, b = py[sig], gf[sig]
+        d = np.abs(a - b)
+        worst = max(worst, float(d.max()))
+        identical &= bool(np.array_equal(a, b))
+        bad = np.nonzero(d > 1e-9 * np.maximum(1.0, np.abs(b)))[0]
+        assert bad.size == 0, (f"{sig}: {bad.size} samples disagree, first at t={gf['time'][bad[0]]}: "
+                               f"fmpy {a[bad[0]]!r} vs gridfmu {b[bad[0]]!r}")
+    figures(f"closed loop {ordering}: max |fmpy master - gridfmu cosim|", worst)
+    figures(f"closed loop {ordering}: bit-identical", identical)
+
+
+@pytest.mark.parametrize("ordering", ["gauss-seidel", "jacobi"])
+def test_closed_loop_numpy_reference(gridfmu_bin, ctrl_fmu, lag_fmu, tmp_path, ordering, figures):
+    gf = gridfmu_run(gridfmu_bin, ctrl_fmu, lag_fmu, tmp_path, ordering)
+    vc, y = numpy_reference(ordering)
+    assert np.max(np.abs(vc)) < 0.5  # no limiting in this run, so the recursion is the answer
+    e = max(np.max(np.abs(gf["ctrl.G4.Vc"] - vc)), np.max(np.abs(gf["lag.y"] - y)))
+    figures(f"closed loop {ordering}: max |gridfmu - numpy ZOH recursion|", e)
+    assert e <= 1e-9
+    assert np.all(gf["ctrl.G2.Vs"] == 0.0)  # dOmega is not driven
+
+
+def test_orderings_differ(gridfmu_bin, ctrl_fmu, lag_fmu, tmp_path):
+    """Gauss-Seidel and Jacobi are really different schemes (guards against a no-op option)."""
+    gs = gridfmu_run(gridfmu_bin, ctrl_fmu, lag_fmu, tmp_path, "gauss-seidel")
+    ja = gridfmu_run(gridfmu_bin, ctrl_fmu, lag_fmu, tmp_path, "jacobi")
+    d = np.max(np.abs(gs["lag.y"] - ja["lag.y"]))
+    assert 1e-7 < d < 1e-2
