@@ -36,6 +36,9 @@ else
     echo "valgrind not available: leak check skipped" >&2
 fi
 
+step "third importer: the fmi crate (own workspace; needs libclang, installed if missing)"
+bash tests/fmi_crate_importer/run.sh "$fmus/RobustExcitation.fmu"
+
 step "Python validation (fmpy)"
 venv="$root/.venv"
 if [ ! -x "$venv/bin/python" ]; then

@@ -8,6 +8,9 @@
     <Unit name="s">
       <BaseUnit s="1"/>
     </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Events: discrete changes, disturbances, state restores"/>
@@ -34,151 +37,151 @@
       <Integer start="7"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[1,1]" valueReference="4" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="-1.0"/>
+      <Real unit="1/s" start="-1.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[1,2]" valueReference="5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[1,3]" valueReference="6" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[1,4]" valueReference="7" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[1,5]" valueReference="8" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[1,6]" valueReference="9" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[1,7]" valueReference="10" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[2,1]" valueReference="11" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[2,2]" valueReference="12" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="-2.0"/>
+      <Real unit="1/s" start="-2.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[2,3]" valueReference="13" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[2,4]" valueReference="14" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[2,5]" valueReference="15" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[2,6]" valueReference="16" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[2,7]" valueReference="17" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[3,1]" valueReference="18" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[3,2]" valueReference="19" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[3,3]" valueReference="20" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="-3.0"/>
+      <Real unit="1/s" start="-3.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[3,4]" valueReference="21" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[3,5]" valueReference="22" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[3,6]" valueReference="23" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[3,7]" valueReference="24" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[4,1]" valueReference="25" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[4,2]" valueReference="26" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[4,3]" valueReference="27" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[4,4]" valueReference="28" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="-4.0"/>
+      <Real unit="1/s" start="-4.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[4,5]" valueReference="29" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[4,6]" valueReference="30" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[4,7]" valueReference="31" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[5,1]" valueReference="32" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[5,2]" valueReference="33" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[5,3]" valueReference="34" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[5,4]" valueReference="35" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[5,5]" valueReference="36" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="-5.0"/>
+      <Real unit="1/s" start="-5.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[5,6]" valueReference="37" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[5,7]" valueReference="38" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[6,1]" valueReference="39" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[6,2]" valueReference="40" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[6,3]" valueReference="41" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[6,4]" valueReference="42" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[6,5]" valueReference="43" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[6,6]" valueReference="44" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="-6.0"/>
+      <Real unit="1/s" start="-6.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[6,7]" valueReference="45" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[7,1]" valueReference="46" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[7,2]" valueReference="47" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[7,3]" valueReference="48" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[7,4]" valueReference="49" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[7,5]" valueReference="50" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[7,6]" valueReference="51" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="0.0"/>
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[7,7]" valueReference="52" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="-7.0"/>
+      <Real unit="1/s" start="-7.0"/>
     </ScalarVariable>
     <ScalarVariable name="Bc[1]" valueReference="53" description="observer gain acting on dVtr (Bc = L, eq. 28)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>

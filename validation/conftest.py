@@ -122,17 +122,17 @@ def lag_fmu(fmu_dir) -> Path:
     return _need(fmu_dir, LAG_FMU)
 
 
-@pytest.fixture(scope="session")
-def unzipped(tmp_path_factory):
-    """Extract each FMU once per session: returns a function path -> (unzipdir, modelDescription)."""
+def make_unzipper(base_dir):
+    """A function path -> (unzipdir, modelDescription) that extracts each FMU once."""
     import fmpy
 
     cache = {}
 
-    def get(path: Path):
+    def get(path):
         path = Path(path)
         if path not in cache:
-            d = tmp_path_factory.mktemp(path.stem)
+            d = Path(base_dir) / f"{path.stem}-{len(cache)}"
+            d.mkdir(parents=True, exist_ok=True)
             fmpy.extract(str(path), str(d))
             cache[path] = (str(d), fmpy.read_model_description(str(path)))
         return cache[path]
@@ -140,11 +140,26 @@ def unzipped(tmp_path_factory):
     return get
 
 
+@pytest.fixture(scope="session")
+def unzipped(tmp_path_factory):
+    """Extract each FMU once per session: returns a function path -> (unzipdir, modelDescription)."""
+    return make_unzipper(tmp_path_factory.mktemp("unzipped"))
+
+
 # --------------------------------------------------------------------------------------------
 # fmpy helpers
 # --------------------------------------------------------------------------------------------
-class LogCapture:
-    """fmi2 callbacks whose logger keeps (instance, status, category, message)."""
+class _Logger:
+    """The one fmi2 callback struct of this process, kept alive for its whole life.
+
+    fmpy's variadic-logger proxy (fmpy/logging, addLoggerProxy) keeps the Python logger in one
+    *static* C variable: the last struct passed to addLoggerProxy decides where every proxied
+    message goes, including those of fmpy's own default callbacks. A per-test callback struct that
+    is garbage-collected therefore leaves a dangling function pointer behind (a segfault at the
+    next log message). So there is exactly one, created once, and tests take views of it.
+    """
+
+    _instance = None
 
     def __init__(self):
         from fmpy import calloc, free
@@ -161,12 +176,33 @@ class LogCapture:
                                   message.decode(errors="replace") if message else ""))
 
         self._logger = fmi2CallbackLoggerTYPE(logger)
+        self._alloc = fmi2CallbackAllocateMemoryTYPE(calloc)
+        self._free = fmi2CallbackFreeMemoryTYPE(free)
         cb = fmi2CallbackFunctions()
         cb.logger = self._logger
-        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        cb.allocateMemory = self._alloc
+        cb.freeMemory = self._free
         addLoggerProxy(byref(cb))
         self.callbacks = cb
+
+    @classmethod
+    def get(cls):
+        if cls._instance is None:
+            cls._instance = cls()
+        return cls._instance
+
+
+class LogCapture:
+    """The log messages (instance, status, category, message) from its creation on."""
+
+    def __init__(self):
+        self._log = _Logger.get()
+        self._start = len(self._log.messages)
+        self.callbacks = self._log.callbacks
+
+    @property
+    def messages(self):
+        return self._log.messages[self._start:]
 
     def errors(self):
         return [m for m in self.messages if m[1] >= 3]
@@ -186,7 +222,7 @@ def new_slave(unzipped, fmu_path, instance_name="inst", guid=None, capture=None)
                   unzipDirectory=unzipdir,
                   modelIdentifier=md.coSimulation.modelIdentifier,
                   instanceName=instance_name)
-    s.instantiate(callbacks=None if capture is None else capture.callbacks)
+    s.instantiate(callbacks=_Logger.get().callbacks)  # see _Logger: always the same struct
     return s, md
 
 
@@ -243,8 +279,12 @@ _FIGURES: list[tuple[str, str]] = []
 
 def report(name: str, value):
     """Record a measured figure for the end-of-run summary."""
-    if isinstance(value, (float, np.floating)):
+    if not isinstance(value, (bool, np.bool_, int, str)):
         value = f"{float(value):.3e}"
+    for i, (n, v) in enumerate(_FIGURES):
+        if n == name:  # same figure from several parametrised tests: one line
+            _FIGURES[i] = (n, f"{v}, {value}")
+            return
     _FIGURES.append((name, str(value)))
 
 

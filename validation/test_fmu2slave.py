@@ -4,7 +4,8 @@
    instances step in the order of the --fmu options; Gauss-Seidel sets each FMU's inputs from the
    latest outputs just before it steps and reads its outputs right after; Jacobi sets every input
    from the previous point's outputs, steps all, reads all; after each communication point every
-   input is set again before recording; one output exchange after initialisation;
+   input is set again before recording; one output exchange after initialisation; points
+   t_k = k*H and a constant step H (the last step STOP - t);
 2. `gridfmu cosim` with the same wiring, ordering and step;
 3. a numpy recursion of the same sampled-data loop (exact ZOH of dx_k/dt = -k x_k + dVtr and of
    dy/dt = (K u - y)/T), which needs no FMU at all.
@@ -88,7 +89,9 @@ def python_master(unzipped, ctrl_fmu, lag_fmu, ordering):
         t = 0.0
         for k in range(n_steps):
             t_next = STOP if k + 1 == n_steps else (k + 1) * H
-            h = t_next - t
+            # gridfmu's master: a constant step (the last one lands on the stop time); the
+            # points are start + k*step, not a running sum
+            h = STOP - t if k + 1 == n_steps else H
             if ordering == "jacobi":
                 for i in range(n):
                     set_inputs(i)

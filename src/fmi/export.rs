@@ -7,6 +7,8 @@
 //! - catches panics (they become fmi2Fatal with a log message; none unwinds into the host).
 
 use std::collections::HashSet;
+#[cfg(test)]
+use std::ffi::CString;
 use std::ffi::{CStr, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::Path;
@@ -1058,4 +1060,102 @@ macro_rules! export_fmi2 {
             }
         }
     };
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi::model::{Messages, Model, ModelError, StepOutcome};
+    use crate::fmi::variables::{ModelInfo, TableBuilder, Values};
+    use std::sync::Arc;
+
+    /// A model that panics when stepped.
+    struct Panicky;
+    impl Model for Panicky {
+        fn initialize(
+            &mut self,
+            _: &mut Values,
+            _: f64,
+            _: &mut Messages,
+        ) -> Result<(), ModelError> {
+            Ok(())
+        }
+        fn do_step(
+            &mut self,
+            _: &mut Values,
+            _: f64,
+            _: f64,
+            _: &mut Messages,
+        ) -> Result<StepOutcome, ModelError> {
+            panic!("deliberate test panic")
+        }
+        fn update_outputs(&mut self, _: &mut Values) {}
+        fn save_state(&self) -> Vec<f64> {
+            vec![]
+        }
+        fn restore_state(&mut self, _: &[f64], _: &Values) -> Result<(), ModelError> {
+            Ok(())
+        }
+        fn reset(&mut self) {}
+    }
+
+    fn factory(_: &Path) -> Result<ModelBundle, String> {
+        let mut b = TableBuilder::new();
+        b.real_input("u", 0.0);
+        let info = ModelInfo {
+            model_name: "P".into(),
+            model_identifier: "P".into(),
+            description: String::new(),
+            default_experiment: None,
+            units: vec![],
+            can_get_set_state: true,
+        };
+        Ok(ModelBundle {
+            info: Arc::new(info),
+            table: Arc::new(b.build(&[]).map_err(|e| e.to_string())?),
+            model: Box::new(Panicky),
+        })
+    }
+
+    #[test]
+    fn a_panic_becomes_fatal_and_the_instance_can_only_be_freed() {
+        let guid = CString::new(factory(Path::new("/")).unwrap().guid()).unwrap();
+        let cb = Fmi2CallbackFunctions {
+            logger: Some(crate::fmi::import::gridfmu_importer_logger),
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
+            component_environment: std::ptr::null_mut(),
+        };
+        let name = c"p";
+        let uri = c"file:///tmp/";
+        let c = unsafe {
+            instantiate(
+                factory,
+                name.as_ptr(),
+                FMI2_CO_SIMULATION,
+                guid.as_ptr(),
+                uri.as_ptr(),
+                &cb,
+                0,
+                0,
+            )
+        };
+        assert!(!c.is_null());
+        unsafe {
+            assert_eq!(setup_experiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
+            assert_eq!(enter_initialization_mode(c), Fmi2Status::Ok);
+            assert_eq!(exit_initialization_mode(c), Fmi2Status::Ok);
+            let hook = std::panic::take_hook();
+            std::panic::set_hook(Box::new(|_| {}));
+            let s = do_step(c, 0.0, 1.0);
+            std::panic::set_hook(hook);
+            assert_eq!(s, Fmi2Status::Fatal);
+            assert_eq!(do_step(c, 0.0, 1.0), Fmi2Status::Fatal);
+            assert_eq!(reset(c), Fmi2Status::Fatal);
+            free_instance(c);
+            // Freed: the handle is no longer accepted (and never dereferenced).
+            assert_eq!(do_step(c, 0.0, 1.0), Fmi2Status::Error);
+        }
+    }
 }

@@ -75,7 +75,7 @@ fn table(design: &DesignFile) -> Result<(VariableTable, Layout), String> {
                     ctrl.vc.a[(i, j)],
                     false,
                 )
-                .unit("pu")
+                .unit("1/s")
                 .vr() as usize;
             if i == 0 && j == 0 {
                 ac = vr;
@@ -171,6 +171,11 @@ fn units() -> Vec<UnitDef> {
         UnitDef {
             name: "s".into(),
             base: vec![("s", 1)],
+            factor: 1.0,
+        },
+        UnitDef {
+            name: "1/s".into(),
+            base: vec![("s", -1)],
             factor: 1.0,
         },
     ]

@@ -402,7 +402,8 @@ pub struct LogRecord {
 }
 
 unsafe extern "C" {
-    fn gridfmu_importer_logger(
+    /// The C shim (logger.c) that formats a variadic log call and forwards it to the sink.
+    pub(crate) fn gridfmu_importer_logger(
         env: *mut c_void,
         instance: *const c_char,
         status: c_int,

@@ -1,0 +1,128 @@
+//! The command line, run as a user would: real processes, real files.
+
+mod common;
+
+use std::process::Command;
+
+fn gridfmu() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_gridfmu"));
+    c.env("GRIDFMU_LIBRARY", common::library());
+    c
+}
+
+fn run(args: &[&str]) -> (bool, String, String) {
+    let o = gridfmu().args(args).output().expect("runs");
+    (
+        o.status.success(),
+        String::from_utf8_lossy(&o.stdout).into_owned(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn export_needs_a_valid_design_file() {
+    let dir = common::temp_dir("cli-export");
+    let out = dir.to_str().unwrap();
+    let (ok, _, err) = run(&["export", "--out", out]);
+    assert!(!ok && err.contains("needs a design file"), "{err}");
+    let (ok, _, err) = run(&[
+        "export",
+        "--out",
+        out,
+        "--design",
+        "/nonexistent/design.json",
+    ]);
+    assert!(!ok && err.contains("cannot read design file"), "{err}");
+    let bad = dir.join("bad.json");
+    let mut d: serde_json::Value = serde_json::from_str(gridfmu::fmus::TEST_DESIGN).unwrap();
+    d["controller"]["Bc"] = serde_json::json!([1.0, 2.0]);
+    std::fs::write(&bad, d.to_string()).unwrap();
+    let (ok, _, err) = run(&["export", "--out", out, "--design", bad.to_str().unwrap()]);
+    assert!(!ok && err.contains("Bc has 2 entries"), "{err}");
+    d.as_object_mut().unwrap().remove("vtr0");
+    std::fs::write(&bad, d.to_string()).unwrap();
+    let (ok, _, err) = run(&["export", "--out", out, "--design", bad.to_str().unwrap()]);
+    assert!(!ok && err.contains("vtr0"), "{err}");
+    let good = dir.join("good.json");
+    std::fs::write(&good, gridfmu::fmus::TEST_DESIGN).unwrap();
+    let (ok, stdout, err) = run(&["export", "--out", out, "--design", good.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    assert!(stdout.contains("RobustExcitation.fmu") && dir.join("RobustExcitation.fmu").is_file());
+}
+
+#[test]
+fn cosim_runs_an_fmu_from_an_input_file_and_reports_wiring_errors() {
+    let dir = common::temp_dir("cli-cosim");
+    let fmu = common::controller_fmu();
+    let input = dir.join("in.csv");
+    std::fs::write(&input, "time,c.G4.dVtr,c.G2.dOmega\n0,0,0\n0.5,0.01,0\n").unwrap();
+    let out = dir.join("out.csv");
+    let spec = format!("c={}", fmu.display());
+    let (ok, stdout, err) = run(&[
+        "cosim",
+        "--fmu",
+        &spec,
+        "--input",
+        input.to_str().unwrap(),
+        "--stop-time",
+        "1",
+        "--step",
+        "0.01",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    assert!(stdout.contains("101 rows"), "{stdout}");
+    let text = std::fs::read_to_string(&out).unwrap();
+    let header = text.lines().next().unwrap();
+    assert_eq!(header, "time,c.G4.Vc,c.G2.Vs");
+    let last: Vec<f64> = text
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .map(|x| x.parse().unwrap())
+        .collect();
+    let want: f64 = 0.01
+        * (1..=7)
+            .map(|k| (1.0 - (-(k as f64) * 0.5).exp()) / k as f64)
+            .sum::<f64>();
+    assert!((last[1] - want).abs() < 1e-12, "{} vs {want}", last[1]);
+    let (ok, _, err) = run(&[
+        "cosim",
+        "--fmu",
+        &spec,
+        "--connect",
+        "c.G4.Vc",
+        "c.G9.dVtr",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(!ok && err.contains("G9.dVtr"), "{err}");
+    let (ok, _, err) = run(&[
+        "cosim",
+        "--fmu",
+        "c=/nope.fmu",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(!ok && err.contains("not found"), "{err}");
+}
+
+#[test]
+fn powerflow_json_has_the_published_totals() {
+    let (ok, stdout, err) = run(&["powerflow", "--case", "ne39-pai", "--json"]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    let generation = v["total_generation_mw"].as_f64().unwrap();
+    assert!(
+        (generation - 6193.2).abs() < 0.5,
+        "generation {generation} MW"
+    );
+    assert_eq!(v["buses"].as_array().unwrap().len(), 39);
+    for key in ["bus", "vm", "va_deg", "p_mw", "q_mvar"] {
+        assert!(v["buses"][0].get(key).is_some(), "{key}");
+    }
+    let (ok, _, err) = run(&["powerflow", "--case", "no-such-case"]);
+    assert!(!ok && err.contains("no-such-case"), "{err}");
+}
