@@ -5,6 +5,7 @@
 //!   own overhead beside the FMUs' DoStep work (target: < 0.5 µs per step);
 //! - fmpy's FMU2Slave doing the same loop, in the same run, as a ratio (if `.venv` has fmpy);
 //! - memory per controller instance.
+//!
 //! The machine is shared and noisy: each figure is the best of several repetitions.
 
 use std::path::{Path, PathBuf};
