@@ -23,6 +23,8 @@ enum Command {
     Reproduce(cli::reproduce::ReproduceArgs),
     /// Solve the power flow of a case.
     Powerflow(cli::powerflow::PowerflowArgs),
+    /// Run a scenario on the plant (library, no FMU) and write the outputs as CSV.
+    Simulate(cli::simulate::SimulateArgs),
     /// Regenerate the checked-in modelDescription/ files of the default export.
     ModelDescriptions(cli::export::ModelDescriptionsArgs),
 }
@@ -34,6 +36,7 @@ fn main() {
         Command::Cosim(a) => cli::cosim::run(a),
         Command::Reproduce(a) => cli::reproduce::run(a),
         Command::Powerflow(a) => cli::powerflow::run(a),
+        Command::Simulate(a) => cli::simulate::run(a),
         Command::ModelDescriptions(a) => cli::export::run_model_descriptions(a),
     };
     if let Err(e) = r {

@@ -24,7 +24,10 @@ fn export_needs_a_valid_design_file() {
     let dir = common::temp_dir("cli-export");
     let out = dir.to_str().unwrap();
     let (ok, _, err) = run(&["export", "--out", out]);
-    assert!(!ok && err.contains("needs a design file"), "{err}");
+    assert!(ok && err.contains("needs a design file"), "{err}");
+    assert!(dir.join("NewEngland39.fmu").is_file() && !dir.join("RobustExcitation.fmu").exists());
+    let (ok, _, err) = run(&["export", "--out", out, "--scenario", "no-such-scenario"]);
+    assert!(!ok && err.contains("no-such-scenario"), "{err}");
     let (ok, _, err) = run(&[
         "export",
         "--out",
@@ -125,4 +128,56 @@ fn powerflow_json_has_the_published_totals() {
     }
     let (ok, _, err) = run(&["powerflow", "--case", "no-such-case"]);
     assert!(!ok && err.contains("no-such-case"), "{err}");
+}
+
+#[test]
+fn simulate_writes_the_chosen_outputs_and_names_bad_ones() {
+    let dir = common::temp_dir("cli-sim");
+    let out = dir.join("sim.csv");
+    let (ok, stdout, err) = run(&[
+        "simulate",
+        "--scenario",
+        "fault-bus16",
+        "--case",
+        "ne39-pai",
+        "--config",
+        "none",
+        "--stop-time",
+        "2",
+        "--outputs",
+        "G4.Vt,Bus16.Vm",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    assert!(stdout.contains("201 samples"), "{stdout}");
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert_eq!(text.lines().next().unwrap(), "time,G4.Vt,Bus16.Vm");
+    assert_eq!(text.lines().count(), 202);
+    let (ok, _, err) = run(&[
+        "simulate",
+        "--outputs",
+        "G4.Nope",
+        "--stop-time",
+        "0.1",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(!ok && err.contains("G4.Nope"), "{err}");
+    let (ok, _, err) = run(&[
+        "simulate",
+        "--scenario",
+        "nope",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(!ok && err.contains("nope"), "{err}");
+    let (ok, _, err) = run(&[
+        "simulate",
+        "--config",
+        "weird",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(!ok && err.contains("weird"), "{err}");
 }

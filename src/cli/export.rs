@@ -2,9 +2,13 @@
 
 use std::path::{Path, PathBuf};
 
-use anyhow::bail;
+use anyhow::Context;
 use gridfmu::control::design_file::DesignFile;
+use gridfmu::fmus::new_england39::PlantFmuConfig;
 use gridfmu::fmus::{self, FmuConfig};
+use gridfmu::power::case::load_case;
+use gridfmu::power::disturbance::Scenario;
+use gridfmu::power::plant::config::Configuration;
 
 /// Arguments of `gridfmu export`.
 #[derive(Debug, Clone, clap::Args)]
@@ -12,9 +16,20 @@ pub struct ExportArgs {
     /// Folder to write the .fmu files to.
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
-    /// Design file (JSON, spec/product.md "The design file") for RobustExcitation.fmu.
+    /// Design file (JSON, spec/product.md "The design file") for RobustExcitation.fmu; without
+    /// it only the plant is exported.
     #[arg(long, value_name = "FILE")]
     pub design: Option<PathBuf>,
+    /// Case of NewEngland39.fmu: a built-in name (ne39-paper, ne39-pai) or a case file.
+    #[arg(long, default_value = "ne39-paper")]
+    pub case: String,
+    /// Configuration whose excitation modes become the plant's start values (none, avr, manual,
+    /// case); every mode stays a parameter of the FMU.
+    #[arg(long, default_value = "none")]
+    pub plant_config: Configuration,
+    /// Scenario whose disturbances become the start values of the plant's event slots.
+    #[arg(long, default_value = "flat")]
+    pub scenario: String,
     /// The built libgridfmu.so to package (default: next to this executable).
     #[arg(long, value_name = "FILE")]
     pub library: Option<PathBuf>,
@@ -73,19 +88,77 @@ pub fn export_controller(
     )?)
 }
 
+/// Export the plant FMU.
+pub fn export_plant(
+    case: &str,
+    config: Configuration,
+    scenario: &str,
+    library: &Path,
+    out: &Path,
+) -> anyhow::Result<PathBuf> {
+    let case = load_case(case).with_context(|| format!("loading case `{case}`"))?;
+    let scenario = Scenario::named(scenario)?;
+    let cfg = PlantFmuConfig::new(case, config, scenario).map_err(anyhow::Error::msg)?;
+    let readme = plant_readme(&cfg);
+    Ok(fmus::export(
+        &FmuConfig::NewEngland39 {
+            plant: Box::new(cfg),
+        },
+        library,
+        out,
+        &readme,
+    )?)
+}
+
+/// README carried inside NewEngland39.fmu.
+pub fn plant_readme(cfg: &PlantFmuConfig) -> String {
+    format!(
+        "NewEngland39.fmu (gridfmu {ver})\n\n\
+         The New England 39-bus system (case `{case}`, configuration `{conf}`) with one-axis generators,\n\
+         static exciters, induction motors and composite loads, integrated inside fmi2DoStep by an\n\
+         implicit trapezoidal method (internal step `integratorStep`, default {h} s).\n\n\
+         Inputs G<i>.Vc, G<i>.Vs, G<i>.dEfd are deviations (0 at the operating point); which one a\n\
+         generator uses follows G<i>.excitationMode (0 fixed, 1 avr, 2 external_vc, 3 external_efd).\n\
+         Outputs: per generator delta (rad, from the centre of inertia), omega, Vt, Vtr, Efd, Ifd, Eqp,\n\
+         P (MW), Q (Mvar), and the deviations dVtr, dVt, dOmega, dIfd; per motor slip and P (MW);\n\
+         Bus<k>.Vm; BusF.Vm (the fault node while it exists, else 0); lossOfSynchronism, motorStalled.\n\n\
+         Disturbances: {slots} event slots event[k].kind/time/bus/from/to/fraction/clearTime/tripLine\n\
+         (kind: 0 none, 1 bus 3-phase fault, 2 bus 2LG fault, 3 line 3-phase fault, 4 line 2LG fault,\n\
+         5 line trip, 6 load step). Loss of synchronism (angle separation beyond\n\
+         lossOfSynchronismAngle) or a network that no longer solves makes fmi2DoStep return\n\
+         fmi2Discard with fmi2Terminated = true. A stalled motor sets motorStalled and the run goes on.\n\n\
+         Binary: built on Debian 12 (needs GLIBC >= 2.34); generic, reads resources/gridfmu.json.\n",
+        ver = env!("CARGO_PKG_VERSION"),
+        case = cfg.case.name,
+        conf = cfg.configuration,
+        h = cfg.integrator_step,
+        slots = gridfmu::fmus::new_england39::EVENT_SLOTS,
+    )
+}
+
 /// Run `gridfmu export`.
 pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
-    let Some(design_path) = &args.design else {
-        bail!(
-            "RobustExcitation.fmu needs a design file: pass --design FILE (the design pipeline that \
-             computes the paper's controller is not implemented yet; data/designs/test-diagonal-7.json \
-             is a test design with a closed-form response)"
-        );
-    };
-    let design = DesignFile::load(design_path)?;
     let lib = super::library_path(args.library.as_ref())?;
-    let path = export_controller(&design, &lib, &args.out)?;
+    let path = export_plant(
+        &args.case,
+        args.plant_config,
+        &args.scenario,
+        &lib,
+        &args.out,
+    )?;
     println!("wrote {}", path.display());
+    match &args.design {
+        Some(design_path) => {
+            let design = DesignFile::load(design_path)?;
+            let path = export_controller(&design, &lib, &args.out)?;
+            println!("wrote {}", path.display());
+        }
+        None => eprintln!(
+            "note: RobustExcitation.fmu not written: it needs a design file (--design FILE). The \
+             design pipeline that computes the paper's controller is not implemented yet; \
+             data/designs/test-diagonal-7.json is a test design with a closed-form response"
+        ),
+    }
     Ok(())
 }
 

@@ -4,6 +4,7 @@ pub mod cosim;
 pub mod export;
 pub mod powerflow;
 pub mod reproduce;
+pub mod simulate;
 
 use std::path::PathBuf;
 

@@ -13,6 +13,9 @@ use gridfmu::fmi::import::InstantiateOptions;
 use gridfmu::fmi::master::{Experiment, InputSeries, Master, Ordering, RunEnd};
 use gridfmu::fmus::TEST_DESIGN;
 use gridfmu::power::case::load_case;
+use gridfmu::power::disturbance::Scenario;
+use gridfmu::power::plant::config::Configuration;
+use gridfmu::power::plant::{PlantConfig, simulate};
 use gridfmu::power::powerflow::{PowerFlowReport, solve_case};
 
 /// Arguments of `gridfmu reproduce`.
@@ -26,7 +29,7 @@ pub struct ReproduceArgs {
     pub library: Option<PathBuf>,
 }
 
-const STEPS: usize = 4;
+const STEPS: usize = 5;
 
 fn progress(k: usize, what: &str) {
     println!("[{k}/{STEPS}] {what}");
@@ -41,9 +44,9 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
     writeln!(
         report,
         "What exists so far: the FMI 2.0 machinery, `RobustExcitation.fmu`, gridfmu's own master, \
-         and the power flow of the shipped cases. Not yet built: the plant FMU (issue 3), the design \
-         pipeline that computes the paper's controller (issue 4), the paper's experiments and figures \
-         (issue 5). No result of the paper is claimed here.\n"
+         the power flow of the shipped cases and the plant FMU `NewEngland39.fmu`. Not yet built: the \
+         design pipeline that computes the paper's controller (issue 4), the paper's experiments and \
+         figures (issue 5). No result of the paper is claimed here.\n"
     )?;
 
     progress(
@@ -181,7 +184,95 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
         "\nThe paper quotes 6193.41 MW of generation for the published system (`ne39-pai`).\n"
     )?;
 
-    progress(4, "writing report.md");
+    progress(
+        4,
+        "plant FMU: fault-bus16 on ne39-pai (configuration none) through gridfmu's master",
+    );
+    writeln!(report, "## 4. The plant FMU in gridfmu's master\n")?;
+    let case = load_case("ne39-pai")?;
+    let scenario = Scenario::fault_bus16();
+    let plant_fmu = super::export::export_plant(
+        "ne39-pai",
+        Configuration::None,
+        "fault-bus16",
+        &lib,
+        &fmu_dir.join("ne39-pai-fault-bus16"),
+    )?;
+    let mut m = Master::new();
+    m.add_fmu("plant", &plant_fmu, InstantiateOptions::default())?;
+    let signals = ["G4.Vt", "G2.delta", "G5.delta", "Bus16.Vm", "G4.P"];
+    for s in signals {
+        m.record(&format!("plant.{s}"))?;
+    }
+    let exp = Experiment {
+        start: 0.0,
+        stop: scenario.default_stop,
+        step: 0.01,
+        ordering: Ordering::GaussSeidel,
+        record_every: 1,
+    };
+    let run_start = Instant::now();
+    let (rec, end) = m.run(&exp)?;
+    let wall = run_start.elapsed().as_secs_f64();
+    let csv = a.out.join("plant_ne39-pai_fault-bus16.csv");
+    rec.write_csv(&csv)?;
+    let lib_run = simulate(
+        &case,
+        &PlantConfig::new(Configuration::None),
+        &scenario,
+        scenario.default_stop,
+        0.01,
+    )?;
+    let mut worst = 0.0f64;
+    for s in signals {
+        let x = rec.column(&format!("plant.{s}")).unwrap_or_default();
+        let y = lib_run.column(s).unwrap_or_default();
+        for (p, q) in x.iter().zip(&y) {
+            worst = worst.max((p - q).abs() / q.abs().max(1.0));
+        }
+    }
+    let v16 = rec.column("plant.Bus16.Vm").unwrap_or_default();
+    let vt4 = rec.column("plant.G4.Vt").unwrap_or_default();
+    let t_end = rec.rows.last().map(|r| r[0]).unwrap_or(0.0);
+    writeln!(
+        report,
+        "`NewEngland39.fmu` (case `ne39-pai`, configuration `none`: G4 at fixed field, G2 on its AVR without PSS, the other machines on AVR + conventional PSS), 3-phase fault at bus 16 from 1.0 s to 1.15 s, {} s at a 10 ms communication step (`{}`).\n",
+        scenario.default_stop,
+        csv.display()
+    )?;
+    writeln!(report, "| figure | value |\n|---|---|")?;
+    writeln!(
+        report,
+        "| run end | {} |",
+        match &end {
+            RunEnd::Completed => format!("completed at {t_end:.2} s"),
+            RunEnd::Terminated { time, reason, .. } =>
+                format!("terminated at {time:.3} s: {reason}"),
+        }
+    )?;
+    writeln!(
+        report,
+        "| min V(bus 16) during the fault | {:.4} pu |",
+        v16.iter().copied().fold(f64::INFINITY, f64::min)
+    )?;
+    writeln!(
+        report,
+        "| min / final Vt of G4 | {:.4} / {:.4} pu |",
+        vt4.iter().copied().fold(f64::INFINITY, f64::min),
+        vt4.last().copied().unwrap_or(f64::NAN)
+    )?;
+    writeln!(
+        report,
+        "| FMU vs plant library (same run), max relative difference | {worst:.2e} |"
+    )?;
+    writeln!(
+        report,
+        "| wall time through the FMU | {:.1} ms ({:.0}× real time) |\n",
+        wall * 1e3,
+        t_end / wall.max(1e-9)
+    )?;
+
+    progress(5, "writing report.md");
     writeln!(report, "Total time: {:.2} s.", t0.elapsed().as_secs_f64())?;
     let path = a.out.join("report.md");
     std::fs::write(&path, report)?;

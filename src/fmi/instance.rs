@@ -462,9 +462,7 @@ impl Instance {
                 &format!("a step from {t} by {h} goes past the stop time {stop}"),
             );
         }
-        if self.outputs_stale {
-            self.model.update_outputs(&mut self.values);
-        }
+        // No refresh before the step: the step writes every output at its end.
         let mut msgs = Messages::default();
         let out = self.model.do_step(&mut self.values, t, h, &mut msgs);
         self.outputs_stale = false;

@@ -5,6 +5,7 @@
 //!
 //! [`Model`]: crate::fmi::model::Model
 
+pub mod new_england39;
 pub mod robust_excitation;
 
 use std::path::{Path, PathBuf};
@@ -40,6 +41,11 @@ pub enum FmuConfig {
         /// The design.
         design: Box<DesignFile>,
     },
+    /// The plant, from a case, a configuration and the default events.
+    NewEngland39 {
+        /// The plant's configuration.
+        plant: Box<new_england39::PlantFmuConfig>,
+    },
 }
 
 impl FmuConfig {
@@ -47,6 +53,7 @@ impl FmuConfig {
     pub fn bundle(&self) -> Result<ModelBundle, String> {
         match self {
             Self::RobustExcitation { design } => robust_excitation::bundle(design),
+            Self::NewEngland39 { plant } => new_england39::bundle(plant),
         }
     }
 }
@@ -59,9 +66,21 @@ pub const TEST_DESIGN: &str = include_str!("../../data/designs/test-diagonal-7.j
 pub fn default_configs() -> Result<Vec<FmuConfig>, String> {
     let design =
         DesignFile::from_json(TEST_DESIGN).map_err(|e| format!("built-in test design: {e}"))?;
-    Ok(vec![FmuConfig::RobustExcitation {
-        design: Box::new(design),
-    }])
+    let case = crate::power::case::load_case(crate::power::case::DEFAULT_CASE)
+        .map_err(|e| format!("default case: {e}"))?;
+    let plant = new_england39::PlantFmuConfig::new(
+        case,
+        crate::power::plant::config::Configuration::None,
+        crate::power::disturbance::Scenario::flat(),
+    )?;
+    Ok(vec![
+        FmuConfig::RobustExcitation {
+            design: Box::new(design),
+        },
+        FmuConfig::NewEngland39 {
+            plant: Box::new(plant),
+        },
+    ])
 }
 
 /// The factory `fmi2Instantiate` calls.

@@ -41,7 +41,7 @@
 //! | exciting current model | exponential, P ∝ V², Q ∝ V⁸ | reconstruction.md §4 (exponent 6–10 for Q); V² for the core losses of a transformer at no load |
 //! | sequence networks | negative: positive-sequence network, generators at X'd, motors at Rs + jX', static loads as impedances; zero: lines R0 = 3R1, X0 = 3X1, B0 = 0.6B1; step-up transformers delta (generator side) – grounded wye; 11–12, 13–12, 19–20 grounded wye – grounded wye; G1 grounded behind X'd; loads ungrounded | reconstruction.md §5 |
 //! | fault impedance | 3-phase shunt Zf = j1e-4 pu; 2LG Zf = 0 | reconstruction.md §5 |
-//! | loss of synchronism | largest rotor-angle difference between two machines above 180° | brief of the plant issue |
+//! | loss of synchronism | a generator's rotor angle more than 180° from the centre of inertia (Σ Hδ / Σ H) | brief of the plant issue |
 //!
 //! `ne39-pai` carries the same machine, exciter and PSS data (so every configuration runs on it too),
 //! but 100 % constant-impedance loads and no motors (reconstruction.md §1).
@@ -606,7 +606,8 @@ pub struct FaultDefaults {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Stability {
-    /// Loss of synchronism when two rotor angles differ by more than this (deg).
+    /// Loss of synchronism when a generator's rotor angle lies further than this from the centre of
+    /// inertia `Σ Hᵢδᵢ / Σ Hᵢ` (deg).
     pub loss_of_synchronism_deg: f64,
 }
 

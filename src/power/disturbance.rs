@@ -138,7 +138,9 @@ pub enum DisturbanceError {
         to: u32,
     },
     /// A fault along a transformer.
-    #[error("disturbances[{index}]: branch {from}-{to} is a transformer; a fault along it is not supported (fault a bus instead)")]
+    #[error(
+        "disturbances[{index}]: branch {from}-{to} is a transformer; a fault along it is not supported (fault a bus instead)"
+    )]
     TransformerSplit {
         /// Position in the list.
         index: usize,
@@ -148,7 +150,9 @@ pub enum DisturbanceError {
         to: u32,
     },
     /// Fraction outside (0, 1).
-    #[error("disturbances[{index}].fraction: must be strictly between 0 and 1 (use a bus fault at an end), got {fraction}")]
+    #[error(
+        "disturbances[{index}].fraction: must be strictly between 0 and 1 (use a bus fault at an end), got {fraction}"
+    )]
     InvalidFraction {
         /// Position in the list.
         index: usize,
@@ -156,7 +160,9 @@ pub enum DisturbanceError {
         fraction: f64,
     },
     /// Clearing not after the fault.
-    #[error("disturbances[{index}].clear_at: clearing at {clear_at} s is not after the fault at {at} s")]
+    #[error(
+        "disturbances[{index}].clear_at: clearing at {clear_at} s is not after the fault at {at} s"
+    )]
     ClearingBeforeFault {
         /// Position in the list.
         index: usize,
@@ -176,7 +182,9 @@ pub enum DisturbanceError {
         now: f64,
     },
     /// A load step that is not finite or removes more than the load.
-    #[error("disturbances[{index}].fraction: load step must be finite and above -1, got {fraction}")]
+    #[error(
+        "disturbances[{index}].fraction: load step must be finite and above -1, got {fraction}"
+    )]
     InvalidLoadStep {
         /// Position in the list.
         index: usize,

@@ -2,10 +2,16 @@
 //!
 //! - [`case`]: the case file format, built-in cases and validation;
 //! - [`powerflow`]: Newton–Raphson power flow, bus admittance matrix, report;
-//! - [`devices`]: generator, exciter, motor and load models, one per file.
+//! - [`devices`]: generator, exciter, motor and load models, one per file;
+//! - [`network`]: the algebraic network of the dynamic plant (Y-bus with device Norton equivalents);
+//! - [`disturbance`]: faults, line trips, load steps and the named scenarios;
+//! - [`plant`]: assembly, initialisation, integration, loss of synchronism.
 
 pub mod case;
 pub mod devices;
+pub mod disturbance;
+pub mod network;
+pub mod plant;
 pub mod powerflow;
 
 pub use case::{Case, CaseError, load_case};

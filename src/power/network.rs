@@ -12,26 +12,32 @@
 //!   generators' `1/(jX'd)` (one-axis "paper form" and classical: E'q behind X'd, paper.md §2;
 //!   the salient variant its rotation-invariant part, see [`salient_split`]), motors'
 //!   `1/(Rs + jX')` scaled to the system base (E' behind Rs + jX', reconstruction.md §3),
-//!   constant-impedance loads and motor-compensation shunts (reconstruction.md §4), and every
-//!   nonlinear static load *linearised as the impedance it presents at the power-flow voltage*.
+//!   constant-impedance loads and motor-compensation shunts (reconstruction.md §4), and for every
+//!   nonlinear static load the impedance it presents at the power-flow voltage. (Measured: that
+//!   secant admittance needs fewer iterations during faults than the analytic part of the current's
+//!   derivative at V0, which is exact only near V0.)
 //! - `I_src` = Norton source currents of the machines (functions of the states only).
-//! - `I_corr(V)` = what the nonlinear parts draw beyond their impedance equivalent: constant-power
-//!   (switched to Z below 0.7 pu) and exciting-current loads, and the saliency term of salient
-//!   generators. It is zero at the power-flow solution, so the initial operating point solves in one
-//!   linear solve.
+//! - `I_corr(V)` = what the nonlinear parts draw beyond the admittance put into `Y_aug`:
+//!   constant-power (switched to Z below 0.7 pu) and exciting-current loads, and the saliency term
+//!   of salient generators. It is zero at the power-flow solution, so the operating point solves
+//!   in one linear solve.
 //!
 //! The nonlinear part is iterated by fixed point (Gauss–Jacobi on the injections with the factored
-//! `Y_aug`): `V_{k+1} = Y_aug⁻¹·(I_src − I_corr(V_k))`, from `V_0 = Y_aug⁻¹·I_src` (so the result is
-//! a pure function of the states: deterministic, independent of history). Converged when
-//! `max |V_{k+1} − V_k| < tolerance` (default 1e-10 pu, [`NetworkOptions`]). The contraction factor
-//! is the size of `Y_aug⁻¹·∂I_corr/∂V`, small here because the impedance equivalent already carries
-//! the nonlinear loads' first-order behaviour (measured: 2–4 iterations during faults on
-//! `ne39-paper`). A network that does not converge, or whose matrix is singular, is a
-//! [`NetworkError`], never a NaN.
+//! `Y_aug`): `V_{k+1} = Y_aug⁻¹·(I_src − I_corr(V_k))`, warm-started from the previous solution of
+//! the same matrix (cold start `V_0 = Y_aug⁻¹·I_src` after every refactorisation): deterministic
+//! for a given history; two histories that reach the same states agree within the tolerance.
+//! Converged when `max |V_{k+1} − V_k| < tolerance` (default 1e-10 pu, [`NetworkOptions`]). The
+//! contraction factor is the size of `Y_aug⁻¹·∂I_corr/∂V`, small here because `Y_aug` already
+//! carries the nonlinear loads' first-order behaviour (measured on `ne39-paper`, `fault-bus16` in
+//! `avr`: 3.5 linear solves per network solution on average with the warm start, 6.4 with cold
+//! starts). A network that does not converge, or whose matrix is singular, is a [`NetworkError`],
+//! never a NaN.
 //!
-//! # Why a dense LU
-//! 39 (+ one node per split line) complex unknowns: a dense LU costs ~2·10⁴ complex flops, done
-//! once per topology change; each solve afterwards is ~3·10³ (microseconds), no allocation.
+//! # Why a dense LU, Kron-reduced
+//! 39 (+ one node per split line) complex nodes, reduced to those with machines, motors or
+//! nonlinear loads ([`NetworkSolver`]): 10 on `ne39-pai`, 35 on `ne39-paper`. A dense LU is done
+//! once per topology change; each solve afterwards costs m² complex multiply-adds (m the reduced
+//! size), no allocation. A much larger case would want a sparse factorisation.
 
 use nalgebra::linalg::LU;
 use nalgebra::{Complex, DMatrix, DVector, Dyn};
@@ -297,34 +303,152 @@ pub fn salient_split(xd_prime: f64, xq: f64) -> (Complex64, f64) {
     (yg, (1.0 / xq - 1.0 / xd_prime) / 2.0)
 }
 
-/// A factored `Y_aug` and the fixed-point iteration on the nonlinear injections.
+/// A factored `Y_aug`, Kron-reduced to the nodes that carry sources or nonlinear injections, and
+/// the fixed-point iteration on the nonlinear injections.
+///
+/// # Reduction
+/// With the kept nodes k (machines, motors, nonlinear loads) and the eliminated ones e (passive
+/// buses, fault nodes): `Y_red = Y_kk − Y_ke·Y_ee⁻¹·Y_ek` is solved for `V_k`; the eliminated
+/// voltages follow as `V_e = −Y_ee⁻¹·Y_ek·V_k` ([`NetworkSolver::expand`]), computed only when
+/// outputs are wanted. On `ne39-pai` this is a 10 × 10 system instead of 39 × 39. Vectors passed in
+/// and out are always indexed by the full node numbering; between [`NetworkSolver::expand`] calls the
+/// eliminated entries of `v` are stale.
 #[derive(Debug, Clone)]
 pub struct NetworkSolver {
+    n: usize,
+    kept: Vec<usize>,
+    eliminated: Vec<usize>,
     lu: LU<Complex64, Dyn, Dyn>,
-    rhs: DVector<Complex64>,
+    /// `−Y_ee⁻¹·Y_ek` (eliminated × kept).
+    recover: DMatrix<Complex64>,
     next: DVector<Complex64>,
+    out: Vec<Complex64>,
     options: NetworkOptions,
+    /// Whether `v` given to [`NetworkSolver::solve`] holds the previous solution of this matrix.
+    warm: bool,
+}
+
+fn factor(y: DMatrix<Complex64>) -> Result<LU<Complex64, Dyn, Dyn>, NetworkError> {
+    let lu = y.lu();
+    if !lu.is_invertible() || !lu.u().diagonal().iter().all(|d| d.norm() > 1e-14) {
+        return Err(NetworkError::Singular);
+    }
+    Ok(lu)
 }
 
 impl NetworkSolver {
-    /// Factor `y_aug`.
+    /// Factor `y_aug` without reduction (every node kept).
     pub fn new(y_aug: DMatrix<Complex64>, options: NetworkOptions) -> Result<Self, NetworkError> {
+        let all: Vec<usize> = (0..y_aug.nrows()).collect();
+        Self::reduced(y_aug, &all, options)
+    }
+
+    /// Factor `y_aug` reduced to the nodes `kept` (sources and nonlinear injections must lie
+    /// there only); indices out of range are ignored.
+    pub fn reduced(
+        y_aug: DMatrix<Complex64>,
+        kept: &[usize],
+        options: NetworkOptions,
+    ) -> Result<Self, NetworkError> {
         let n = y_aug.nrows();
-        let lu = y_aug.lu();
-        if !lu.is_invertible() || !lu.u().diagonal().iter().all(|d| d.norm() > 1e-14) {
-            return Err(NetworkError::Singular);
+        let mut keep = vec![false; n];
+        for &k in kept.iter().filter(|&&k| k < n) {
+            keep[k] = true;
         }
+        let kept: Vec<usize> = (0..n).filter(|&k| keep[k]).collect();
+        let eliminated: Vec<usize> = (0..n).filter(|&k| !keep[k]).collect();
+        let m = kept.len();
+        let (lu, recover) = if eliminated.is_empty() {
+            (factor(y_aug)?, DMatrix::from_element(0, m, ZERO))
+        } else {
+            let y_kk = y_aug.select_rows(kept.iter()).select_columns(kept.iter());
+            let y_ke = y_aug
+                .select_rows(kept.iter())
+                .select_columns(eliminated.iter());
+            let y_ek = y_aug
+                .select_rows(eliminated.iter())
+                .select_columns(kept.iter());
+            let y_ee = y_aug
+                .select_rows(eliminated.iter())
+                .select_columns(eliminated.iter());
+            let lu_ee = factor(y_ee)?;
+            let recover = -lu_ee.solve(&y_ek).ok_or(NetworkError::Singular)?;
+            let y_red = y_kk + y_ke * &recover;
+            (factor(y_red)?, recover)
+        };
         Ok(Self {
+            n,
+            kept,
+            eliminated,
             lu,
-            rhs: DVector::from_element(n, ZERO),
-            next: DVector::from_element(n, ZERO),
+            recover,
+            next: DVector::from_element(m, ZERO),
+            out: vec![ZERO; n],
             options,
+            warm: false,
         })
     }
 
-    /// Number of nodes.
+    /// Number of nodes (full numbering).
     pub fn size(&self) -> usize {
-        self.rhs.len()
+        self.n
+    }
+
+    /// Whether the next [`NetworkSolver::solve`] warm-starts from the `v` it is given.
+    pub fn is_warm(&self) -> bool {
+        self.warm
+    }
+
+    /// Set the warm-start flag (restoring a saved plant).
+    pub fn set_warm(&mut self, warm: bool) {
+        self.warm = warm;
+    }
+
+    /// Number of unknowns after the reduction.
+    pub fn reduced_size(&self) -> usize {
+        self.kept.len()
+    }
+
+    /// Fill the eliminated entries of `v` from the kept ones.
+    pub fn expand(&self, v: &mut [Complex64]) {
+        for (r, &e) in self.eliminated.iter().enumerate() {
+            let mut acc = ZERO;
+            for (c, &k) in self.kept.iter().enumerate() {
+                acc += self.recover[(r, c)] * v[k];
+            }
+            v[e] = acc;
+        }
+    }
+
+    /// One linear solve of `Y_red·V_k = rhs_k` (in `self.next`).
+    fn linear(&mut self) -> Result<(), NetworkError> {
+        if !self.lu.solve_mut(&mut self.next) {
+            return Err(NetworkError::Singular);
+        }
+        if self
+            .next
+            .iter()
+            .any(|c| !(c.re.is_finite() && c.im.is_finite()))
+        {
+            return Err(NetworkError::Diverged);
+        }
+        Ok(())
+    }
+
+    /// Solve the linear network `Y_aug·V = source` into `v` (no nonlinear injections).
+    pub fn solve_linear(
+        &mut self,
+        source: &[Complex64],
+        v: &mut [Complex64],
+    ) -> Result<usize, NetworkError> {
+        for (i, &k) in self.kept.iter().enumerate() {
+            self.next[i] = source[k];
+        }
+        self.linear()?;
+        for (i, &k) in self.kept.iter().enumerate() {
+            v[k] = self.next[i];
+        }
+        Ok(1)
     }
 
     /// Solve `Y_aug·V = source − correction(V)` into `v`; `correction(v, out)` adds the nonlinear
@@ -335,32 +459,34 @@ impl NetworkSolver {
         mut correction: impl FnMut(&[Complex64], &mut [Complex64]),
         v: &mut [Complex64],
     ) -> Result<usize, NetworkError> {
-        let n = self.size();
-        self.next.as_mut_slice().copy_from_slice(&source[..n]);
-        if !self.lu.solve_mut(&mut self.next) {
-            return Err(NetworkError::Singular);
+        let warm = self.warm
+            && self
+                .kept
+                .iter()
+                .all(|&k| v[k].re.is_finite() && v[k].im.is_finite());
+        self.warm = false;
+        if !warm {
+            self.solve_linear(source, v)?;
         }
-        v[..n].copy_from_slice(self.next.as_slice());
         let mut change = f64::INFINITY;
         for iteration in 1..=self.options.max_iterations {
-            self.rhs.fill(ZERO);
-            correction(&v[..n], self.rhs.as_mut_slice());
-            for k in 0..n {
-                self.next[k] = source[k] - self.rhs[k];
+            self.out.fill(ZERO);
+            correction(&v[..self.n], &mut self.out);
+            for (i, &k) in self.kept.iter().enumerate() {
+                self.next[i] = source[k] - self.out[k];
             }
-            if !self.lu.solve_mut(&mut self.next) {
-                return Err(NetworkError::Singular);
-            }
+            self.linear()?;
             change = 0.0;
-            for k in 0..n {
-                change = change.max((self.next[k] - v[k]).norm());
-                v[k] = self.next[k];
+            for (i, &k) in self.kept.iter().enumerate() {
+                change = change.max((self.next[i] - v[k]).norm());
+                v[k] = self.next[i];
             }
             if !change.is_finite() {
                 return Err(NetworkError::Diverged);
             }
             if change < self.options.tolerance_pu {
-                return Ok(iteration + 1);
+                self.warm = true;
+                return Ok(iteration + usize::from(!warm));
             }
         }
         Err(NetworkError::NotConverged {
@@ -464,6 +590,35 @@ mod tests {
             &mut v,
         );
         assert!(r.is_err(), "{r:?}");
+    }
+
+    #[test]
+    fn kron_reduction_gives_the_full_solution() {
+        let case = load_case("ne39-pai").expect("case");
+        let net = NetworkModel::from_case(&case);
+        let mut y = net.admittance(&Topology::default());
+        // Generator-like shunts at three nodes, sources there.
+        let kept = [0usize, 5, 30];
+        for &k in &kept {
+            y[(k, k)] += Complex64::new(0.0, -20.0);
+        }
+        let mut src = vec![ZERO; 39];
+        src[0] = Complex64::new(3.0, -20.0);
+        src[5] = Complex64::new(1.0, -19.0);
+        src[30] = Complex64::new(-2.0, -21.0);
+        let mut full = NetworkSolver::new(y.clone(), NetworkOptions::default()).expect("full");
+        let mut red = NetworkSolver::reduced(y, &kept, NetworkOptions::default()).expect("red");
+        assert_eq!(red.reduced_size(), 3);
+        let (mut v1, mut v2) = (vec![ZERO; 39], vec![ZERO; 39]);
+        full.solve_linear(&src, &mut v1).expect("solves");
+        red.solve_linear(&src, &mut v2).expect("solves");
+        red.expand(&mut v2);
+        let err = v1
+            .iter()
+            .zip(&v2)
+            .map(|(a, b)| (a - b).norm())
+            .fold(0.0, f64::max);
+        assert!(err < 1e-12, "{err}");
     }
 
     #[test]

@@ -1,0 +1,127 @@
+//! `gridfmu simulate`: run a scenario on the plant library (no FMU, no master) and write CSV.
+
+use std::io::Write as _;
+use std::path::PathBuf;
+use std::time::Instant;
+
+use anyhow::{Context, bail};
+use gridfmu::power::case::load_case;
+use gridfmu::power::disturbance::Scenario;
+use gridfmu::power::plant::config::Configuration;
+use gridfmu::power::plant::{PlantConfig, simulate};
+
+/// Arguments of `gridfmu simulate`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct SimulateArgs {
+    /// A named scenario (flat, fault-bus16, line16-19-3ph, line5-6-2lg, bus20-load-step,
+    /// bus20-3ph) or a scenario file (JSON or TOML: `name`, `default_stop`, `disturbances`).
+    #[arg(long, default_value = "flat")]
+    pub scenario: String,
+    /// Built-in case name (ne39-paper, ne39-pai) or a case file.
+    #[arg(long, default_value = "ne39-paper")]
+    pub case: String,
+    /// Configuration: none, avr, manual, or case (the modes as the case file has them).
+    #[arg(long, default_value = "none")]
+    pub config: Configuration,
+    /// Stop time (s); default: the scenario's.
+    #[arg(long)]
+    pub stop_time: Option<f64>,
+    /// Sampling interval of the CSV (s).
+    #[arg(long, default_value_t = 0.01)]
+    pub step: f64,
+    /// Internal integrator step (s).
+    #[arg(long)]
+    pub integrator_step: Option<f64>,
+    /// Comma-separated outputs to write (default: all).
+    #[arg(long, value_delimiter = ',')]
+    pub outputs: Vec<String>,
+    /// Output CSV.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+fn load_scenario(s: &str) -> anyhow::Result<Scenario> {
+    let p = std::path::Path::new(s);
+    if p.extension().is_some() && p.is_file() {
+        let text =
+            std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
+        return if s.ends_with(".toml") {
+            toml::from_str(&text).with_context(|| format!("scenario file {}", p.display()))
+        } else {
+            serde_json::from_str(&text).with_context(|| format!("scenario file {}", p.display()))
+        };
+    }
+    Ok(Scenario::named(s)?)
+}
+
+/// Run `gridfmu simulate`.
+pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
+    let case = load_case(&a.case).with_context(|| format!("loading case `{}`", a.case))?;
+    let scenario = load_scenario(&a.scenario)?;
+    let stop = a.stop_time.unwrap_or(scenario.default_stop);
+    let mut cfg = PlantConfig::new(a.config);
+    if let Some(h) = a.integrator_step {
+        if !(h.is_finite() && h > 0.0 && h <= a.step + 1e-12) {
+            bail!(
+                "--integrator-step {h} s must be > 0 and not longer than the sampling step {} s",
+                a.step
+            );
+        }
+        cfg.integrator.step = h;
+    }
+    let started = Instant::now();
+    let ts = simulate(&case, &cfg, &scenario, stop, a.step).with_context(|| {
+        format!(
+            "simulating `{}` on `{}` ({})",
+            scenario.name, case.name, a.config
+        )
+    })?;
+    let wall = started.elapsed().as_secs_f64();
+    let cols: Vec<usize> = if a.outputs.is_empty() {
+        (0..ts.names.len()).collect()
+    } else {
+        a.outputs
+            .iter()
+            .map(|o| {
+                ts.names.iter().position(|n| n == o).with_context(|| {
+                    format!("no output `{o}` (outputs look like G4.Vt, IM33.slip, Bus20.Vm, lossOfSynchronism)")
+                })
+            })
+            .collect::<anyhow::Result<_>>()?
+    };
+    let mut f = std::io::BufWriter::new(
+        std::fs::File::create(&a.out).with_context(|| format!("creating {}", a.out.display()))?,
+    );
+    let header: Vec<&str> = std::iter::once("time")
+        .chain(cols.iter().map(|&k| ts.names[k].as_str()))
+        .collect();
+    writeln!(f, "{}", header.join(","))?;
+    for (t, row) in ts.time.iter().zip(&ts.values) {
+        let line: Vec<String> = std::iter::once(format!("{t}"))
+            .chain(cols.iter().map(|&k| format!("{}", row[k])))
+            .collect();
+        writeln!(f, "{}", line.join(","))?;
+    }
+    f.flush()?;
+    println!(
+        "{} on {} ({}): {} samples to {:.3} s in {:.3} s wall ({:.0}× real time) -> {}",
+        scenario.name,
+        case.name,
+        a.config,
+        ts.time.len(),
+        ts.time.last().copied().unwrap_or(0.0),
+        wall,
+        ts.time.last().copied().unwrap_or(0.0) / wall.max(1e-9),
+        a.out.display()
+    );
+    for (t, bus) in &ts.stalls {
+        println!("warning: the motor at bus {bus} stalled at t = {t:.3} s (the run went on)");
+    }
+    if let Some(term) = &ts.termination {
+        println!(
+            "the run ended early at t = {:.3} s: {:?}",
+            term.time, term.reason
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,625 @@
+//! IEEE Std 421.5 type AC1A exciter (ESAC1A): alternator with non-controlled rectifiers, the baseline
+//! exciter of G4 (reconstruction.md §2; the AC1A block diagram is IEEE Std 421.5-2005 §6.1).
+//!
+//! ```text
+//! VM:    TR·dVM/dt = Vt − VM                        (transducer; TR = 0 → VM = Vt, algebraic)
+//!        u  = Vref − VM + Vs − VF                   (summing junction)
+//! x_LL:  TB·dx/dt = u − x,  y = x + (TC/TB)·(u − x) (lead-lag (1+sTC)/(1+sTB); TB = 0 → y = u)
+//! VA:    TA·dVA/dt = KA·y − VA, VAMIN ≤ VA ≤ VAMAX  (non-windup limits; TA = 0 → VA = clamp(KA·y))
+//!        VR = clamp(VA, VRMIN, VRMAX)
+//! VE:    TE·dVE/dt = VR − VFE,  VE ≥ 0              (exciter alternator; lower limit non-windup)
+//!        VFE = KE·VE + SE(VE)·VE + KD·IFD
+//! xF:    TF·dxF/dt = VFE − xF                       (rate feedback VF = sKF/(1+sTF)·VFE,
+//!        VF = (KF/TF)·(VFE − xF)                     realised as KF/TF·(1 − 1/(1+sTF))·VFE)
+//!        EFD = VE·FEX(IN),  IN = KC·IFD/VE          (rectifier regulation, IEEE 421.5 annex)
+//! ```
+//!
+//! The rate-feedback state is the lag `xF` (VFE seen through 1/(1+sTF)), not the signal VF itself:
+//! a state equal to VF would need dVFE/dt, hence dIFD/dt, which the exciter does not receive. In
+//! steady state xF = VFE and VF = 0.
+//!
+//! Everything is per unit on the machine's base (the same base as the plant's Efd, Ifd and Vt), times
+//! in seconds. The module is self-contained: it depends on no other gridfmu module.
+
+use serde::{Deserialize, Serialize};
+
+/// sqrt(3). IEEE Std 421.5 writes FEX with the rounded constants 0.577 (= 1/√3), 0.433 (= √3/4)
+/// and 1.732 (= √3); with the exact values the three arcs join continuously at IN = √3/4 and IN = 0.75.
+const SQRT3: f64 = 1.732_050_807_568_877_2;
+
+/// Parameters of the ESAC1A exciter (all pu on the machine base, times in s).
+///
+/// Defaults are the IEEE Std 421.5 sample data for AC1A quoted in reconstruction.md §2
+/// (KA 400, TA 0.02 s, TB = TC = 0, VAMAX/VAMIN ±14.5, TE 0.8 s, KF 0.03, TF 1 s, KC 0.20, KD 0.38,
+/// KE 1.0, VE1 4.18 / SE(VE1) 0.10, VE2 3.14 / SE(VE2) 0.03, VRMAX 6.03, VRMIN −5.43), with TR = 0.02 s
+/// (the upper end of the 0–0.02 s range the spec gives; the same Tr as the static exciters).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Esac1aParams {
+    /// Transducer time constant TR (s), ≥ 0; 0 makes VM = Vt algebraic.
+    pub tr: f64,
+    /// Lead time constant TC (s), ≥ 0.
+    pub tc: f64,
+    /// Lag time constant TB (s), ≥ 0; 0 bypasses the lead-lag (then TC must be 0).
+    pub tb: f64,
+    /// Regulator gain KA (pu/pu), ≥ 0 (> 0 to initialise).
+    pub ka: f64,
+    /// Regulator time constant TA (s), ≥ 0; 0 makes VA algebraic.
+    pub ta: f64,
+    /// Upper regulator (non-windup) limit VAMAX (pu).
+    pub vamax: f64,
+    /// Lower regulator (non-windup) limit VAMIN (pu).
+    pub vamin: f64,
+    /// Upper regulator-output limit VRMAX (pu).
+    pub vrmax: f64,
+    /// Lower regulator-output limit VRMIN (pu).
+    pub vrmin: f64,
+    /// Exciter time constant TE (s), > 0.
+    pub te: f64,
+    /// Rate-feedback gain KF (pu), ≥ 0.
+    pub kf: f64,
+    /// Rate-feedback time constant TF (s), > 0.
+    pub tf: f64,
+    /// Rectifier loading factor KC (pu), ≥ 0.
+    pub kc: f64,
+    /// Demagnetising factor KD (pu), ≥ 0.
+    pub kd: f64,
+    /// Exciter field constant KE (pu).
+    pub ke: f64,
+    /// First saturation point: exciter voltage VE1 (pu).
+    pub e1: f64,
+    /// Saturation function at VE1, SE(VE1) (≥ 0).
+    pub se1: f64,
+    /// Second saturation point: exciter voltage VE2 (pu).
+    pub e2: f64,
+    /// Saturation function at VE2, SE(VE2) (≥ 0).
+    pub se2: f64,
+}
+
+impl Default for Esac1aParams {
+    /// IEEE Std 421.5 AC1A sample data (reconstruction.md §2), TR = 0.02 s.
+    #[allow(clippy::approx_constant)] // VE2 = 3.14 pu is the standard's sample value, not π.
+    fn default() -> Self {
+        Self {
+            tr: 0.02,
+            tc: 0.0,
+            tb: 0.0,
+            ka: 400.0,
+            ta: 0.02,
+            vamax: 14.5,
+            vamin: -14.5,
+            vrmax: 6.03,
+            vrmin: -5.43,
+            te: 0.8,
+            kf: 0.03,
+            tf: 1.0,
+            kc: 0.20,
+            kd: 0.38,
+            ke: 1.0,
+            e1: 4.18,
+            se1: 0.10,
+            e2: 3.14,
+            se2: 0.03,
+        }
+    }
+}
+
+/// What can go wrong with ESAC1A data or its operating point. `field` names the parameter (or input).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum Esac1aError {
+    /// A parameter is out of its range.
+    #[error("ESAC1A parameter `{field}`: {reason}")]
+    Parameter {
+        /// The offending parameter, as spelt in [`Esac1aParams`].
+        field: &'static str,
+        /// Why it is rejected.
+        reason: String,
+    },
+    /// The operating point cannot be held by this exciter.
+    #[error("ESAC1A operating point (`{field}`): {reason}")]
+    OperatingPoint {
+        /// The quantity at fault (`efd0`, `ifd0`, `vt0`, `va0`, `vr0`, `ka`).
+        field: &'static str,
+        /// Why.
+        reason: String,
+    },
+}
+
+fn bad(field: &'static str, reason: impl Into<String>) -> Esac1aError {
+    Esac1aError::Parameter {
+        field,
+        reason: reason.into(),
+    }
+}
+
+fn bad_op(field: &'static str, reason: impl Into<String>) -> Esac1aError {
+    Esac1aError::OperatingPoint {
+        field,
+        reason: reason.into(),
+    }
+}
+
+impl Esac1aParams {
+    /// Check every parameter; the error names the first offending field.
+    pub fn validate(&self) -> Result<(), Esac1aError> {
+        let all = [
+            ("tr", self.tr),
+            ("tc", self.tc),
+            ("tb", self.tb),
+            ("ka", self.ka),
+            ("ta", self.ta),
+            ("vamax", self.vamax),
+            ("vamin", self.vamin),
+            ("vrmax", self.vrmax),
+            ("vrmin", self.vrmin),
+            ("te", self.te),
+            ("kf", self.kf),
+            ("tf", self.tf),
+            ("kc", self.kc),
+            ("kd", self.kd),
+            ("ke", self.ke),
+            ("e1", self.e1),
+            ("se1", self.se1),
+            ("e2", self.e2),
+            ("se2", self.se2),
+        ];
+        for (field, v) in all {
+            if !v.is_finite() {
+                return Err(bad(field, format!("must be finite, is {v}")));
+            }
+        }
+        for (field, v) in [
+            ("tr", self.tr),
+            ("tc", self.tc),
+            ("tb", self.tb),
+            ("ka", self.ka),
+            ("ta", self.ta),
+            ("kf", self.kf),
+            ("kc", self.kc),
+            ("kd", self.kd),
+            ("se1", self.se1),
+            ("se2", self.se2),
+        ] {
+            if v < 0.0 {
+                return Err(bad(field, format!("must be ≥ 0, is {v}")));
+            }
+        }
+        for (field, v) in [("te", self.te), ("tf", self.tf)] {
+            if v <= 0.0 {
+                return Err(bad(field, format!("must be > 0, is {v}")));
+            }
+        }
+        if self.tb == 0.0 && self.tc != 0.0 {
+            return Err(bad(
+                "tc",
+                format!(
+                    "TC = {} with TB = 0 is an improper (pure-derivative) lead",
+                    self.tc
+                ),
+            ));
+        }
+        if self.vamin >= self.vamax {
+            return Err(bad(
+                "vamin",
+                format!("VAMIN = {} must be < VAMAX = {}", self.vamin, self.vamax),
+            ));
+        }
+        if self.vrmin >= self.vrmax {
+            return Err(bad(
+                "vrmin",
+                format!("VRMIN = {} must be < VRMAX = {}", self.vrmin, self.vrmax),
+            ));
+        }
+        saturation_from_points(self.e1, self.se1, self.e2, self.se2)?;
+        Ok(())
+    }
+
+    /// The saturation curve of these parameters (see [`saturation_from_points`]).
+    pub fn saturation(&self) -> Result<Saturation, Esac1aError> {
+        saturation_from_points(self.e1, self.se1, self.e2, self.se2)
+    }
+}
+
+/// The five states, in the order of the block diagram.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Esac1aState {
+    /// Transducer output VM (pu). Unused (derivative 0) when TR = 0.
+    pub vm: f64,
+    /// Lead-lag state x_LL (pu of the summing-junction signal). Unused (derivative 0) when TB = 0.
+    pub x_ll: f64,
+    /// Regulator output VA (pu). Unused (derivative 0) when TA = 0.
+    pub va: f64,
+    /// Exciter alternator output voltage VE (pu), ≥ 0.
+    pub ve: f64,
+    /// Rate-feedback lag state xF: VFE through 1/(1+sTF) (pu); VF = (KF/TF)·(VFE − xF).
+    pub xf: f64,
+}
+
+/// Number of states.
+pub const STATES: usize = 5;
+
+impl Esac1aState {
+    /// The states as `[vm, x_ll, va, ve, xf]`.
+    pub fn to_array(&self) -> [f64; STATES] {
+        [self.vm, self.x_ll, self.va, self.ve, self.xf]
+    }
+
+    /// The states from `[vm, x_ll, va, ve, xf]`.
+    pub fn from_array(x: [f64; STATES]) -> Self {
+        Self {
+            vm: x[0],
+            x_ll: x[1],
+            va: x[2],
+            ve: x[3],
+            xf: x[4],
+        }
+    }
+}
+
+/// Signals entering the exciter, all absolute values (pu).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Esac1aInputs {
+    /// Terminal voltage magnitude Vt (pu).
+    pub vt: f64,
+    /// Field current IFD (pu; with the one-axis machine IFD = E'q + (Xd − X'd)·Id).
+    pub ifd: f64,
+    /// Stabiliser signal Vs (pu).
+    pub vs: f64,
+    /// Voltage reference Vref (pu).
+    pub vref: f64,
+}
+
+/// The algebraic signals of the block diagram at one instant (for outputs and checks).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Esac1aSignals {
+    /// Sensed voltage VM actually used (the state, or Vt when TR = 0) (pu).
+    pub vm: f64,
+    /// Rate feedback VF (pu).
+    pub vf: f64,
+    /// Summing-junction output u = Vref − VM + Vs − VF (pu).
+    pub u: f64,
+    /// Lead-lag output y (pu).
+    pub y: f64,
+    /// Regulator output VA actually used, within [VAMIN, VAMAX] (pu).
+    pub va: f64,
+    /// Regulator output after the VR limits (pu).
+    pub vr: f64,
+    /// Exciter field current VFE = KE·VE + SE(VE)·VE + KD·IFD (pu).
+    pub vfe: f64,
+    /// Rectifier loading IN = KC·IFD/VE.
+    pub in_: f64,
+    /// Field voltage EFD = VE·FEX(IN) (pu).
+    pub efd: f64,
+}
+
+/// Rectifier regulation characteristic FEX(IN) (IEEE Std 421.5, rectifier-regulation annex):
+///
+/// ```text
+/// FEX = 1                    IN ≤ 0
+///     = 1 − IN/√3            0 < IN ≤ √3/4      (standard: 1 − 0.577·IN, IN ≤ 0.433)
+///     = sqrt(0.75 − IN²)     √3/4 < IN < 0.75
+///     = √3·(1 − IN)          0.75 ≤ IN ≤ 1      (standard: 1.732·(1 − IN))
+///     = 0                    IN > 1
+/// ```
+///
+/// The exact constants of which the standard's are roundings make FEX continuous (and strictly
+/// decreasing on [0, 1]); with the rounded ones it jumps by 1.6·10⁻⁴ at IN = 0.433.
+pub fn fex(in_: f64) -> f64 {
+    if in_ <= 0.0 {
+        1.0
+    } else if in_ <= SQRT3 / 4.0 {
+        1.0 - in_ / SQRT3
+    } else if in_ < 0.75 {
+        (0.75 - in_ * in_).sqrt()
+    } else if in_ <= 1.0 {
+        SQRT3 * (1.0 - in_)
+    } else {
+        0.0
+    }
+}
+
+/// Field voltage EFD = VE·FEX(KC·IFD/VE) (pu). VE ≤ 0 gives 0 (the rectifier blocks).
+pub fn efd_of(kc: f64, ve: f64, ifd: f64) -> f64 {
+    if ve <= 0.0 {
+        0.0
+    } else {
+        ve * fex(kc * ifd / ve)
+    }
+}
+
+/// Inverse of [`efd_of`] for VE: the exciter voltage that gives `efd` (> 0) at field current
+/// `ifd` (≥ 0). Exact, per arc of FEX: `EFD = VE·FEX(KC·IFD/VE)` is strictly increasing in VE, and its
+/// values at the breakpoints IN = √3/4 and IN = 0.75 are √3·KC·IFD and KC·IFD/√3, so (with c = KC·IFD)
+///
+/// ```text
+/// EFD ≥ √3·c:          EFD = VE − c/√3           → VE = EFD + c/√3
+/// c/√3 ≤ EFD < √3·c:   EFD² = 0.75·VE² − c²      → VE = sqrt((EFD² + c²)/0.75)
+/// 0 < EFD < c/√3:      EFD = √3·(VE − c)         → VE = EFD/√3 + c
+/// ```
+///
+/// No iteration is needed (so no tolerance: the result is exact to rounding, checked by the tests).
+pub fn ve_for_efd(kc: f64, efd: f64, ifd: f64) -> f64 {
+    let c = (kc * ifd).max(0.0);
+    if efd >= SQRT3 * c {
+        efd + c / SQRT3
+    } else if efd >= c / SQRT3 {
+        ((efd * efd + c * c) / 0.75).sqrt()
+    } else {
+        efd / SQRT3 + c
+    }
+}
+
+/// Scaled quadratic exciter saturation, `SE(u)·u = B·(u − A)²` for u > A, 0 otherwise.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Saturation {
+    /// Threshold A (pu).
+    pub a: f64,
+    /// Curvature B (1/pu).
+    pub b: f64,
+}
+
+impl Saturation {
+    /// The product SE(u)·u (pu): B·(u − A)² for u > A, else 0.
+    pub fn se_times_u(&self, u: f64) -> f64 {
+        if u > self.a {
+            self.b * (u - self.a) * (u - self.a)
+        } else {
+            0.0
+        }
+    }
+
+    /// The saturation function SE(u) itself (0 for u ≤ 0).
+    pub fn se(&self, u: f64) -> f64 {
+        if u > 0.0 { self.se_times_u(u) / u } else { 0.0 }
+    }
+}
+
+/// Fit `SE(u)·u = B·(u − A)²` through (E1, SE(E1)) and (E2, SE(E2)).
+///
+/// With Pi = SEi·Ei, both points on the branch u > A give sqrt(P1/P2) = r = (E1 − A)/(E2 − A), so
+///
+/// ```text
+/// A = (r·E2 − E1)/(r − 1),   B = P1/(E1 − A)²
+/// ```
+///
+/// (the scaled-quadratic form used for AC exciters in PSS/E-style tools). Special cases: SE1 = SE2 = 0
+/// is no saturation (A = B = 0, and E1 = E2 is then allowed); a single zero, at the lower voltage,
+/// puts the threshold there (A = that E); the products must grow with the voltage (P at the larger E
+/// strictly greater) and E1 ≠ E2, else an error naming the field.
+pub fn saturation_from_points(
+    e1: f64,
+    se1: f64,
+    e2: f64,
+    se2: f64,
+) -> Result<Saturation, Esac1aError> {
+    if se1 < 0.0 {
+        return Err(bad("se1", format!("must be ≥ 0, is {se1}")));
+    }
+    if se2 < 0.0 {
+        return Err(bad("se2", format!("must be ≥ 0, is {se2}")));
+    }
+    if se1 == 0.0 && se2 == 0.0 {
+        return Ok(Saturation::default());
+    }
+    if e1 == e2 {
+        return Err(bad(
+            "e2",
+            format!("E1 = E2 = {e1}: two distinct saturation points are needed"),
+        ));
+    }
+    // Order the points so that (lo) has the smaller voltage.
+    let ((elo, selo, nlo), (ehi, sehi, nhi)) = if e1 < e2 {
+        ((e1, se1, "se1"), (e2, se2, "se2"))
+    } else {
+        ((e2, se2, "se2"), (e1, se1, "se1"))
+    };
+    if elo <= 0.0 {
+        let f = if e1 < e2 { "e1" } else { "e2" };
+        return Err(bad(f, format!("saturation voltages must be > 0, is {elo}")));
+    }
+    let (plo, phi) = (selo * elo, sehi * ehi);
+    if phi <= plo {
+        return Err(bad(
+            nhi,
+            format!(
+                "SE·E must grow with E: {phi} at E = {ehi} is not above {plo} at E = {elo} (`{nlo}`)"
+            ),
+        ));
+    }
+    if plo == 0.0 {
+        return Ok(Saturation {
+            a: elo,
+            b: phi / ((ehi - elo) * (ehi - elo)),
+        });
+    }
+    let r = (phi / plo).sqrt(); // = (ehi − A)/(elo − A) > 1
+    let a = (r * elo - ehi) / (r - 1.0);
+    Ok(Saturation {
+        a,
+        b: phi / ((ehi - a) * (ehi - a)),
+    })
+}
+
+/// The transducer output in use: the state, or Vt itself when TR = 0.
+fn sensed_voltage(p: &Esac1aParams, x: &Esac1aState, vt: f64) -> f64 {
+    if p.tr > 0.0 { x.vm } else { vt }
+}
+
+/// VFE = KE·VE + SE(VE)·VE + KD·IFD (VE taken ≥ 0).
+pub fn exciter_field_current(p: &Esac1aParams, sat: &Saturation, ve: f64, ifd: f64) -> f64 {
+    let ve = ve.max(0.0);
+    p.ke * ve + sat.se_times_u(ve) + p.kd * ifd
+}
+
+/// Every algebraic signal for the state and inputs. `p` must have passed [`Esac1aParams::validate`].
+pub fn signals(p: &Esac1aParams, x: &Esac1aState, u: &Esac1aInputs) -> Esac1aSignals {
+    let sat = p.saturation().unwrap_or_default();
+    signals_with(p, &sat, x, u)
+}
+
+fn signals_with(
+    p: &Esac1aParams,
+    sat: &Saturation,
+    x: &Esac1aState,
+    inp: &Esac1aInputs,
+) -> Esac1aSignals {
+    let vm = sensed_voltage(p, x, inp.vt);
+    let vfe = exciter_field_current(p, sat, x.ve, inp.ifd);
+    let vf = p.kf / p.tf * (vfe - x.xf);
+    let u = inp.vref - vm + inp.vs - vf;
+    let y = if p.tb > 0.0 {
+        x.x_ll + p.tc / p.tb * (u - x.x_ll)
+    } else {
+        u
+    };
+    let va = if p.ta > 0.0 { x.va } else { p.ka * y }.clamp(p.vamin, p.vamax);
+    let vr = va.clamp(p.vrmin, p.vrmax);
+    let ve = x.ve.max(0.0);
+    let in_ = if ve > 0.0 {
+        p.kc * inp.ifd / ve
+    } else {
+        f64::INFINITY
+    };
+    Esac1aSignals {
+        vm,
+        vf,
+        u,
+        y,
+        va,
+        vr,
+        vfe,
+        in_,
+        efd: efd_of(p.kc, ve, inp.ifd),
+    }
+}
+
+/// Field voltage EFD = VE·FEX(KC·IFD/VE) (pu) for the state and field current `ifd`.
+pub fn field_voltage(p: &Esac1aParams, x: &Esac1aState, ifd: f64) -> f64 {
+    efd_of(p.kc, x.ve, ifd)
+}
+
+/// Time derivatives of the five states (per second). `p` must have passed [`Esac1aParams::validate`].
+///
+/// Non-windup limits: dVA/dt = 0 when VA ≥ VAMAX and the derivative points up, or VA ≤ VAMIN and it
+/// points down; likewise dVE/dt = 0 when VE ≤ 0 and it points down, so VE stays ≥ 0. Bypassed blocks
+/// (TR = 0, TB = 0, TA = 0) have derivative 0.
+pub fn derivatives(p: &Esac1aParams, x: &Esac1aState, inp: &Esac1aInputs) -> Esac1aState {
+    let sat = p.saturation().unwrap_or_default();
+    let s = signals_with(p, &sat, x, inp);
+    let d_vm = if p.tr > 0.0 {
+        (inp.vt - x.vm) / p.tr
+    } else {
+        0.0
+    };
+    let d_xll = if p.tb > 0.0 {
+        (s.u - x.x_ll) / p.tb
+    } else {
+        0.0
+    };
+    let d_va = if p.ta > 0.0 {
+        let d = (p.ka * s.y - x.va) / p.ta;
+        if (x.va >= p.vamax && d > 0.0) || (x.va <= p.vamin && d < 0.0) {
+            0.0
+        } else {
+            d
+        }
+    } else {
+        0.0
+    };
+    let d_ve = {
+        let d = (s.vr - s.vfe) / p.te;
+        if x.ve <= 0.0 && d < 0.0 { 0.0 } else { d }
+    };
+    let d_xf = (s.vfe - x.xf) / p.tf;
+    Esac1aState {
+        vm: d_vm,
+        x_ll: d_xll,
+        va: d_va,
+        ve: d_ve,
+        xf: d_xf,
+    }
+}
+
+/// Steady state holding field voltage `efd0` (> 0) at field current `ifd0` (≥ 0) and terminal
+/// voltage `vt0` (> 0), and the reference Vref that keeps it.
+///
+/// VE0 from EFD0 = VE0·FEX(KC·IFD0/VE0) ([`ve_for_efd`], exact); VFE0 from VE0; VR0 = VA0 = VFE0
+/// (dVE/dt = 0), which must lie strictly inside [VRMIN, VRMAX] and [VAMIN, VAMAX]; xF0 = VFE0 (VF = 0);
+/// VM0 = Vt0; the lead-lag has unit DC gain, so y0 = u0 = x_LL0 = VA0/KA and Vref = VM0 + VA0/KA
+/// (with Vs = 0). Needs KA > 0.
+pub fn initialise(
+    p: &Esac1aParams,
+    efd0: f64,
+    ifd0: f64,
+    vt0: f64,
+) -> Result<(Esac1aState, f64), Esac1aError> {
+    p.validate()?;
+    if !(efd0.is_finite() && efd0 > 0.0) {
+        return Err(bad_op("efd0", format!("EFD0 must be > 0, is {efd0}")));
+    }
+    if !(ifd0.is_finite() && ifd0 >= 0.0) {
+        return Err(bad_op("ifd0", format!("IFD0 must be ≥ 0, is {ifd0}")));
+    }
+    if !(vt0.is_finite() && vt0 > 0.0) {
+        return Err(bad_op("vt0", format!("Vt0 must be > 0, is {vt0}")));
+    }
+    if p.ka <= 0.0 {
+        return Err(bad_op(
+            "ka",
+            "KA = 0 cannot hold a field voltage: no Vref exists",
+        ));
+    }
+    let sat = p.saturation()?;
+    let ve0 = ve_for_efd(p.kc, efd0, ifd0);
+    let vfe0 = exciter_field_current(p, &sat, ve0, ifd0);
+    let va0 = vfe0;
+    if !(va0 > p.vrmin && va0 < p.vrmax) {
+        return Err(bad_op(
+            "vr0",
+            format!(
+                "VR0 = VFE0 = {va0} lies outside ({}, {}) (VRMIN, VRMAX)",
+                p.vrmin, p.vrmax
+            ),
+        ));
+    }
+    if !(va0 > p.vamin && va0 < p.vamax) {
+        return Err(bad_op(
+            "va0",
+            format!(
+                "VA0 = {va0} lies outside ({}, {}) (VAMIN, VAMAX)",
+                p.vamin, p.vamax
+            ),
+        ));
+    }
+    let u0 = va0 / p.ka;
+    let state = Esac1aState {
+        vm: vt0,
+        x_ll: u0,
+        va: va0,
+        ve: ve0,
+        xf: vfe0,
+    };
+    Ok((state, vt0 + u0))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid_and_saturation_fits_both_points() {
+        let p = Esac1aParams::default();
+        p.validate().unwrap();
+        let s = p.saturation().unwrap();
+        assert!((s.se(p.e1) - 0.10).abs() < 1e-12);
+        assert!((s.se(p.e2) - 0.03).abs() < 1e-12);
+    }
+
+    #[test]
+    fn ve_inversion_is_exact_on_every_arc() {
+        for &(efd, ifd) in &[(2.0, 2.0), (0.3, 2.0), (0.1, 2.0), (0.02, 2.0), (1.0, 0.0)] {
+            let ve = ve_for_efd(0.2, efd, ifd);
+            assert!((efd_of(0.2, ve, ifd) - efd).abs() < 1e-14, "{efd} {ifd}");
+        }
+    }
+}
