@@ -180,4 +180,20 @@ fn simulate_writes_the_chosen_outputs_and_names_bad_ones() {
         out.to_str().unwrap(),
     ]);
     assert!(!ok && err.contains("weird"), "{err}");
+    let (ok, stdout, err) = run(&[
+        "simulate",
+        "--scenario",
+        "fault-bus16",
+        "--case",
+        "ne39-pai",
+        "--config",
+        "baseline",
+        "--stop-time",
+        "3",
+        "--outputs",
+        "G4.Efd",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(ok && !stdout.contains("ended early"), "{stdout}{err}");
 }

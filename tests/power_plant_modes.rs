@@ -53,7 +53,7 @@ fn nonzero(ev: &[(f64, f64)]) -> Vec<(f64, f64)> {
 }
 
 #[test]
-fn ne39_pai_is_small_signal_stable_in_none_avr_and_manual() {
+fn ne39_pai_is_small_signal_stable_in_every_configuration() {
     for config in Configuration::ALL {
         let ev = nonzero(&modes("ne39-pai", config));
         let worst = ev[0];

@@ -154,8 +154,9 @@ fn print_paper_fault() {
 }
 
 /// Flat runs of the configurations whose linearisation is stable (tests/power_plant_modes.rs):
-/// ne39-pai in none, avr and manual. ne39-paper is small-signal unstable in all three with the
-/// interim motor data (none/avr: +0.24 ± j7.0; manual: +0.12 real), so it is not flat-tested.
+/// ne39-pai in none, avr, manual and baseline. ne39-paper is small-signal unstable in the first three
+/// with the interim motor data (none/avr: +0.24 ± j7.0; manual: +0.12 real), so it is not
+/// flat-tested here; its `baseline` is stable and flat-tested in tests/power_plant_baseline.rs.
 #[test]
 fn sixty_second_flat_runs_stay_flat() {
     for config in Configuration::ALL {

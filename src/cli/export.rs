@@ -24,7 +24,7 @@ pub struct ExportArgs {
     #[arg(long, default_value = "ne39-paper")]
     pub case: String,
     /// Configuration whose excitation modes become the plant's start values (none, avr, manual,
-    /// case); every mode stays a parameter of the FMU.
+    /// baseline, case); every mode stays a parameter of the FMU.
     #[arg(long, default_value = "none")]
     pub plant_config: Configuration,
     /// Scenario whose disturbances become the start values of the plant's event slots.

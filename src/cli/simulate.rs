@@ -20,7 +20,8 @@ pub struct SimulateArgs {
     /// Built-in case name (ne39-paper, ne39-pai) or a case file.
     #[arg(long, default_value = "ne39-paper")]
     pub case: String,
-    /// Configuration: none, avr, manual, or case (the modes as the case file has them).
+    /// Configuration: none, avr, manual, baseline (G4 ESAC1A, G2 AVR + IEEEST, inside the plant), or
+    /// case (the modes as the case file has them).
     #[arg(long, default_value = "none")]
     pub config: Configuration,
     /// Stop time (s); default: the scenario's.

@@ -49,6 +49,7 @@ pub fn mode_code(m: ExcitationMode) -> i32 {
         ExcitationMode::Avr => 1,
         ExcitationMode::ExternalVc => 2,
         ExcitationMode::ExternalEfd => 3,
+        ExcitationMode::Esac1a => 4,
     }
 }
 
@@ -58,6 +59,7 @@ fn mode_of(code: i32) -> Option<ExcitationMode> {
         1 => ExcitationMode::Avr,
         2 => ExcitationMode::ExternalVc,
         3 => ExcitationMode::ExternalEfd,
+        4 => ExcitationMode::Esac1a,
         _ => return None,
     })
 }
@@ -247,8 +249,10 @@ fn table(cfg: &PlantFmuConfig, plant: &Plant) -> Result<(VariableTable, Layout),
                 mode_code(m.excitation),
                 false,
             )
-            .range(Some(0.0), Some(3.0))
-            .describe("0 fixed, 1 avr, 2 external_vc, 3 external_efd (reconstruction.md section 2)")
+            .range(Some(0.0), Some(4.0))
+            .describe(
+                "0 fixed, 1 avr, 2 external_vc, 3 external_efd, 4 esac1a (IEEE 421.5 ESAC1A inside the plant) (reconstruction.md section 2)",
+            )
             .vr() as usize,
         );
         ka.push(
@@ -539,7 +543,7 @@ impl NewEngland39 {
             };
             let code = v.integers[l.mode[k]];
             m.excitation = mode_of(code)
-                .ok_or_else(|| ModelError(format!("G{g}.excitationMode = {code} is not 0..3")))?;
+                .ok_or_else(|| ModelError(format!("G{g}.excitationMode = {code} is not 0..4")))?;
             m.exciter.ka = v.reals[l.ka[k]];
         }
         case.stability.loss_of_synchronism_deg = v.reals[l.los_angle];

@@ -30,6 +30,8 @@
 //! | damping D | 0 for every machine | reconstruction.md §1 (the source gives none) |
 //! | generator model | `one_axis` (also `classical`, `salient_one_axis`) | reconstruction.md §2, paper.md eqs 1–3 |
 //! | static exciter | Ka = 50, Tr = 0.02 s, Efd from −7 to 7 pu | reconstruction.md §2 ranges (Ka 50–200, Tr 0.01–0.02 s, limits ±5–7 pu); Ka and Tr are those of the measured facts of §2; ±7 keeps field-forcing headroom for G5, whose high Xd puts Efd0 at 3.5 pu (4.0 with the salient model) on `ne39-pai`; a thyristor bridge's negative ceiling mirrors its positive one |
+//! | ESAC1A exciter | mode `esac1a` (run inside the plant), data in the machine's optional `esac1a` table; absent: IEEE Std 421.5 AC1A sample data, KA 400, TA 0.02 s, TB = TC = 0, VAMAX/VAMIN ±14.5, VRMAX 6.03, VRMIN −5.43, TE 0.8 s, KF 0.03, TF 1 s, KC 0.20, KD 0.38, KE 1, (VE1, SE1) = (4.18, 0.10), (VE2, SE2) = (3.14, 0.03), TR 0.02 s; dEfd adds to its output, Vc is unused | reconstruction.md §2 (baseline); the files without the table parse unchanged |
+//! | IEEEST stabiliser | `pss = { kind = "ieeest", a1 … a6, t1 … t6, ks, ls_min, ls_max }`, run inside the plant by [`crate::power::devices::ieeest`] (field for field); the configuration `baseline` puts G2's tuned set on it: KS 6.5, T1 = T3 0.247 s, T2 = T4 0.0731 s, T5 = T6 10 s, no A-filter, ±0.1 pu — two lead-lags compensating GEP's 65.7° lag at G2's mode (7.447 rad/s on `ne39-pai`), KS for ζ = 0.150 ([`crate::power::plant::config::baseline_ieeest`]) | reconstruction.md §2 ("tune it for G2 by the conventional method") |
 //! | excitation modes | configuration `none`: G4 `fixed`; G2 `avr` without PSS; all others `avr` + conventional PSS | reconstruction.md §2 (the paper's open loop); commands apply other configurations on top |
 //! | conventional PSS | K = 20, Tw = 10 s, T1 = T3 = 0.15 s, T2 = T4 = 0.05 s, Vs from −0.1 to 0.1 pu | reconstruction.md §2 (measured facts) and §7 (limits ±0.1 pu) |
 //! | governor | `off` (constant Pm); `tgov1` available | reconstruction.md §1 |
@@ -58,6 +60,9 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
+
+use crate::power::devices::esac1a::Esac1aParams;
+use crate::power::devices::ieeest::IeeestParams;
 
 /// The built-in cases: (name, TOML text). Embedded so the binary works from any directory.
 pub const BUILTIN_CASES: [(&str, &str); 2] = [
@@ -274,11 +279,23 @@ pub struct Machine {
     pub exciter: Exciter,
     /// Excitation mode (reconstruction.md §2).
     pub excitation: ExcitationMode,
+    /// ESAC1A exciter data, used in mode `esac1a` only; absent means the IEEE Std 421.5 sample
+    /// data ([`Esac1aParams::default`], TR = 0.02 s). Not written when absent, so older files and
+    /// their serialisations are unchanged.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub esac1a: Option<Esac1aParams>,
     /// Power system stabiliser.
     pub pss: Pss,
     /// Speed governor (off by default).
     #[serde(default)]
     pub governor: Governor,
+}
+
+impl Machine {
+    /// The ESAC1A data in force: the machine's own `esac1a` table, else the IEEE sample data.
+    pub fn esac1a_params(&self) -> Esac1aParams {
+        self.esac1a.clone().unwrap_or_default()
+    }
 }
 
 /// Static exciter and terminal-voltage transducer (paper.md eq 4).
@@ -307,6 +324,10 @@ pub enum ExcitationMode {
     ExternalVc,
     /// Efd = Efd0 + dEfd, dEfd an input.
     ExternalEfd,
+    /// IEEE Std 421.5 ESAC1A exciter run inside the plant ([`crate::power::devices::esac1a`], the
+    /// machine's `esac1a` data): Efd = VE·FEX(KC·IFD/VE) + dEfd, Vs (internal PSS + input) at its
+    /// summing junction; Vc is not used.
+    Esac1a,
 }
 
 /// Power system stabiliser of one generator.
@@ -379,6 +400,50 @@ pub struct IeeestPss {
     pub ls_min: f64,
     /// Upper output limit LSMAX (pu).
     pub ls_max: f64,
+}
+
+impl IeeestPss {
+    /// The device parameters of [`crate::power::devices::ieeest`] (the same fields, field for field).
+    pub fn to_params(&self) -> IeeestParams {
+        IeeestParams {
+            a1: self.a1,
+            a2: self.a2,
+            a3: self.a3,
+            a4: self.a4,
+            a5: self.a5,
+            a6: self.a6,
+            t1: self.t1,
+            t2: self.t2,
+            t3: self.t3,
+            t4: self.t4,
+            t5: self.t5,
+            t6: self.t6,
+            ks: self.ks,
+            ls_min: self.ls_min,
+            ls_max: self.ls_max,
+        }
+    }
+
+    /// The case form of device parameters (field for field).
+    pub fn from_params(p: &IeeestParams) -> Self {
+        Self {
+            a1: p.a1,
+            a2: p.a2,
+            a3: p.a3,
+            a4: p.a4,
+            a5: p.a5,
+            a6: p.a6,
+            t1: p.t1,
+            t2: p.t2,
+            t3: p.t3,
+            t4: p.t4,
+            t5: p.t5,
+            t6: p.t6,
+            ks: p.ks,
+            ls_min: p.ls_min,
+            ls_max: p.ls_max,
+        }
+    }
 }
 
 /// Speed governor of one generator.
@@ -721,6 +786,14 @@ pub enum CaseError {
         value: f64,
         /// What is required.
         reason: &'static str,
+    },
+    /// A device's own check (ESAC1A, IEEEST) rejected a parameter.
+    #[error("{field}: {reason}")]
+    InvalidDevice {
+        /// Path of the field, e.g. `machines[3].esac1a.te`.
+        field: String,
+        /// The device's explanation.
+        reason: String,
     },
     /// `motors.parameter_set` names no entry of `motors.parameter_sets`.
     #[error("motors.parameter_set: unknown set '{name}' (available: {available})")]
@@ -1134,8 +1207,28 @@ fn check_machine(i: usize, m: &Machine) -> Result<(), CaseError> {
             if p.ls_min >= p.ls_max {
                 return Err(invalid(&f("pss.ls_min"), p.ls_min, "must be below ls_max"));
             }
+            p.to_params()
+                .validate()
+                .map_err(|e| CaseError::InvalidDevice {
+                    field: f(&format!("pss.{}", e.field)),
+                    reason: e.reason,
+                })?;
         }
         Pss::None | Pss::External => {}
+    }
+    if let Some(p) = &m.esac1a {
+        p.validate().map_err(|e| {
+            let (field, reason) = match e {
+                crate::power::devices::esac1a::Esac1aError::Parameter { field, reason }
+                | crate::power::devices::esac1a::Esac1aError::OperatingPoint { field, reason } => {
+                    (field, reason)
+                }
+            };
+            CaseError::InvalidDevice {
+                field: f(&format!("esac1a.{field}")),
+                reason,
+            }
+        })?;
     }
     if let Governor::Tgov1(g) = &m.governor {
         positive(&f("governor.r"), g.r)?;

@@ -9,6 +9,9 @@
 //! external_efd: Efd = Efd0 + dEfd                             (a whole exciter outside the plant)
 //! ```
 //!
+//! (Mode `esac1a` is not a static exciter: the plant runs [`super::esac1a`] for it; this module's
+//! [`field_voltage`] returns its operating-point value Efd0 + dEfd.)
+//!
 //! `clamp` limits Efd to Efd_min ≤ Efd ≤ Efd_max of the case. A static exciter has no dynamics of its own besides
 //! the transducer, so the limit is a plain output clamp. In `external_efd` the outside exciter (e.g.
 //! ESAC1A) applies its own limits, and `fixed` is the operating-point value itself: neither is
@@ -62,6 +65,9 @@ pub fn field_voltage(
         ExcitationMode::Avr => clamp(op.efd0 + exciter.ka * (op.vtr0 - u.vtr + u.vs), exciter),
         ExcitationMode::ExternalVc => clamp(op.efd0 + exciter.ka * (u.vc + u.vs), exciter),
         ExcitationMode::ExternalEfd => (op.efd0 + u.d_efd, LimitState::Free),
+        // Not a static exciter: the plant evaluates the ESAC1A from its own states
+        // (devices::esac1a); at its operating point it gives Efd0, plus dEfd, unclamped here.
+        ExcitationMode::Esac1a => (op.efd0 + u.d_efd, LimitState::Free),
     }
 }
 

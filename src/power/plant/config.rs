@@ -5,19 +5,25 @@
 //! | `none` (the paper's open loop) | `fixed` | `avr`, no PSS | `avr` + conventional PSS |
 //! | `avr` | `avr`, no PSS | `avr`, no PSS | `avr` + conventional PSS |
 //! | `manual` | `fixed` | `fixed` | `fixed` (no PSS anywhere) |
+//! | `baseline` | `esac1a` (IEEE 421.5 AC1A sample data, TR = 0.02 s), no PSS | `avr` + IEEEST ([`baseline_ieeest`]) | `avr` + conventional PSS |
+//!
+//! `baseline` is reconstruction.md §2's conventional comparison (G4 `external_efd` with an ESAC1A,
+//! G2 `avr` with an IEEEST) with the ESAC1A run inside the plant (mode `esac1a`), so that it is
+//! checked without a master. G4's ESAC1A data: the machine's own `esac1a` table if the case gives one, else the IEEE
+//! sample data ([`crate::power::devices::esac1a::Esac1aParams::default`]).
 //!
 //! "Conventional PSS" is the lead-lag PSS the case gives the machine; when the case gives it none
 //! (or another kind), [`conventional_pss`] (K = 20, Tw = 10 s, T1 = T3 = 0.15 s, T2 = T4 = 0.05 s,
 //! ±0.1 pu: reconstruction.md §2 measured facts, §7 limits). G2 and G4 are found by their generator
-//! number (`gen` of the machine table). The designed configurations (`vc`, `designed`, `design-b`,
-//! `baseline`) belong to the design issue and are not offered here.
+//! number (`gen` of the machine table). The designed configurations (`vc`, `designed`, `design-b`)
+//! belong to the design issue and are not offered here.
 
 use std::fmt;
 use std::str::FromStr;
 
 use serde::{Deserialize, Serialize};
 
-use crate::power::case::{Case, ExcitationMode, LeadLagPss, Pss};
+use crate::power::case::{Case, ExcitationMode, IeeestPss, LeadLagPss, Pss};
 
 /// A named configuration of the generators' excitation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -31,6 +37,8 @@ pub enum Configuration {
     Avr,
     /// Every machine at fixed field voltage.
     Manual,
+    /// The conventional comparison: G4 ESAC1A, G2 AVR + IEEEST.
+    Baseline,
 }
 
 impl Configuration {
@@ -41,11 +49,12 @@ impl Configuration {
             Self::None => "none",
             Self::Avr => "avr",
             Self::Manual => "manual",
+            Self::Baseline => "baseline",
         }
     }
 
     /// The configurations offered by this module.
-    pub const ALL: [Configuration; 3] = [Self::None, Self::Avr, Self::Manual];
+    pub const ALL: [Configuration; 4] = [Self::None, Self::Avr, Self::Manual, Self::Baseline];
 }
 
 impl fmt::Display for Configuration {
@@ -62,8 +71,9 @@ impl FromStr for Configuration {
             "none" => Ok(Self::None),
             "avr" => Ok(Self::Avr),
             "manual" => Ok(Self::Manual),
+            "baseline" => Ok(Self::Baseline),
             other => Err(format!(
-                "unknown configuration '{other}' (available here: case, none, avr, manual)"
+                "unknown configuration '{other}' (available here: case, none, avr, manual, baseline)"
             )),
         }
     }
@@ -83,6 +93,48 @@ pub fn conventional_pss() -> LeadLagPss {
     }
 }
 
+/// G2's IEEEST in configuration `baseline` (reconstruction.md §2: no standard sample set exists;
+/// tuned for G2 by the conventional method, phase compensation at the mode and a gain for ζ ≈ 0.15):
+///
+/// | parameter | value | how |
+/// |---|---|---|
+/// | A1..A6 | 0 (no filter) | the one-axis model has no torsional modes to filter |
+/// | T1 = T3 | 0.247 s | two equal lead-lags centred at the mode, ω_m = 1/(T2·√α), α = T1/T2 = 3.37 |
+/// | T2 = T4 | 0.0731 s | each giving half of the 65.7° lag of GEP at ω_m = 7.447 rad/s (sin(φ/2) = (α−1)/(α+1)) |
+/// | T5 = T6 | 10 s | washout of the conventional PSS (passes 0.1–2 Hz unaltered) |
+/// | KS | 6.5 | the gain that puts G2's mode at ζ = 0.150 (sweep: KS 5 → 0.133, 8 → 0.166, 10 → 0.191) |
+/// | LSMIN, LSMAX | ∓0.1 pu | the conventional PSS's limits (reconstruction.md §7) |
+///
+/// Measured on `ne39-pai` (tests/power_plant_baseline.rs, `tune_g2_ieeest`): the open loop — the
+/// `baseline` configuration with G2 on its AVR without PSS — has G2's mode at −0.193 ± j7.447
+/// (ζ = 0.026, reconstruction.md §2's 7.45 rad/s and ζ ≈ 0.026). GEP(jω) = ΔTe2/ΔVs2 with every
+/// rotor angle and speed held (Larsen & Swann's method; from the plant's finite-difference Jacobian,
+/// the rows and columns of every δ and ω removed, B = ∂f/∂Vs2 by finite difference) has the phase
+/// −65.7° at 7.447 rad/s (−32° at 2 rad/s, −74° at 12 rad/s); the two lead-lags give +66.6° there
+/// ([`crate::power::devices::ieeest::transfer_function`]), the washout +0.8°. With KS = 6.5 G2's
+/// mode moves to −1.198 ± j7.873 (ζ = 0.150). Every mode of `ne39-pai` `baseline` is then damped;
+/// the least damped, −0.183 ± j9.146 (ζ = 0.020), is G4's own mode on its high-gain ESAC1A, which
+/// the baseline gives no PSS (reconstruction.md §2 table).
+pub fn baseline_ieeest() -> IeeestPss {
+    IeeestPss {
+        a1: 0.0,
+        a2: 0.0,
+        a3: 0.0,
+        a4: 0.0,
+        a5: 0.0,
+        a6: 0.0,
+        t1: 0.247,
+        t2: 0.0731,
+        t3: 0.247,
+        t4: 0.0731,
+        t5: 10.0,
+        t6: 10.0,
+        ks: 6.5,
+        ls_min: -0.1,
+        ls_max: 0.1,
+    }
+}
+
 /// Set the excitation mode and PSS of every machine of `case` for `config`.
 pub fn apply_configuration(case: &mut Case, config: Configuration) {
     if config == Configuration::AsCase {
@@ -99,6 +151,8 @@ pub fn apply_configuration(case: &mut Case, config: Configuration) {
             (Configuration::None | Configuration::Avr, 2) | (Configuration::Avr, 4) => {
                 (ExcitationMode::Avr, Pss::None)
             }
+            (Configuration::Baseline, 4) => (ExcitationMode::Esac1a, Pss::None),
+            (Configuration::Baseline, 2) => (ExcitationMode::Avr, Pss::Ieeest(baseline_ieeest())),
             _ => (ExcitationMode::Avr, conventional),
         };
         m.excitation = mode;
@@ -143,5 +197,34 @@ mod tests {
         assert_eq!(g3.pss, Pss::LeadLag(conventional_pss()));
         assert_eq!("manual".parse::<Configuration>(), Ok(Configuration::Manual));
         assert!("vc".parse::<Configuration>().is_err());
+    }
+
+    #[test]
+    fn baseline_puts_esac1a_on_g4_and_ieeest_on_g2() {
+        let mut case = load_case("ne39-paper").expect("case");
+        apply_configuration(&mut case, Configuration::Baseline);
+        for m in &case.machines {
+            match m.generator {
+                4 => assert_eq!((m.excitation, &m.pss), (ExcitationMode::Esac1a, &Pss::None)),
+                2 => assert_eq!(
+                    (m.excitation, &m.pss),
+                    (ExcitationMode::Avr, &Pss::Ieeest(baseline_ieeest()))
+                ),
+                _ => {
+                    assert_eq!(m.excitation, ExcitationMode::Avr);
+                    assert!(matches!(m.pss, Pss::LeadLag(_)));
+                }
+            }
+        }
+        assert_eq!(
+            "baseline".parse::<Configuration>(),
+            Ok(Configuration::Baseline)
+        );
+        assert_eq!(Configuration::Baseline.to_string(), "baseline");
+        // The G2 set is a valid IEEEST.
+        baseline_ieeest()
+            .to_params()
+            .validate()
+            .expect("valid IEEEST");
     }
 }

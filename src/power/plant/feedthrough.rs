@@ -1,5 +1,7 @@
 //! The outputs that depend on the inputs at the same instant: the field voltages
 //! (Efd = Efd0 + Ka·(Vc + Vs) in mode `external_vc`, Efd0 + dEfd in `external_efd`, limited).
+//! In mode `esac1a` Efd = VE·FEX(KC·IFD/VE) + dEfd: it depends on the inputs at the same instant
+//! through dEfd only (Vs enters the ESAC1A's states, not its output).
 //! Everything else responds to the inputs only through the states.
 
 use super::{Plant, PlantInputs, model};

@@ -18,7 +18,9 @@
 //! contract, after every event (topology change) and after a state change from outside; the
 //! predictor is second-order Adams–Bashforth after a step of the same size (explicit Euler
 //! otherwise). Converged when `max |r| < tolerance` (default 1e-8, in the states' units), at most
-//! `max_iterations` (default 8) per attempt, two attempts (the second with a fresh Jacobian).
+//! `max_iterations` (default 8) per attempt, two attempts (the second with a fresh Jacobian). If
+//! both fail, the plant ([`super::Plant::step`]) retries the interval in 2, 4, 8, 16 substeps from
+//! the same state before it reports `IntegratorFailed` (a limiter kink crossed within one step).
 //! Everything is a fixed sequence of floating-point operations: results are deterministic.
 //!
 //! # Measured (release build, one core, `fault-bus16`, 5 ms step)

@@ -4,7 +4,7 @@
 //!
 //! - [`model`](self) assembly, initialisation and `f(x, u)`: see the `model` module docs;
 //! - [`integrator`]: implicit trapezoidal rule with quasi-Newton (why: see there);
-//! - [`config`]: the named configurations `none`, `avr`, `manual` (reconstruction.md §2).
+//! - [`config`]: the named configurations `none`, `avr`, `manual`, `baseline` (reconstruction.md §2).
 //!
 //! # Use
 //! ```no_run
@@ -35,16 +35,18 @@
 //! | `ne39-pai` | `none` | −0.100 (PSS washouts); every oscillatory mode damped | yes, 60 s |
 //! | `ne39-pai` | `avr` | −0.100 | yes, 60 s |
 //! | `ne39-pai` | `manual` | −0.0259 ± j9.630 (ζ = 0.0027), as the independent model of reconstruction.md §2 (−0.026 ± j9.63) | yes, 60 s |
+//! | `ne39-pai` | `baseline` | −0.100 (washouts); least damped −0.183 ± j9.146 (ζ = 0.020, G4 on its ESAC1A without PSS); G2's mode −1.198 ± j7.873 (ζ = 0.150, the IEEEST's tuning target) | yes, 60 s |
 //! | `ne39-paper` | `none` | **+0.243 ± j7.045** (unstable): G2's electromechanical mode (participation Δδ2 = Δω2 = 1, ΔE'q2 0.17, Δδ3 0.16, Δω3 0.14 — the pattern of the paper's Table 1, but negatively damped) | no |
 //! | `ne39-paper` | `avr` | **+0.241 ± j7.035** (unstable), the same mode | no |
+//! | `ne39-paper` | `baseline` | −0.100 (washouts): **stable**; least damped −0.311 ± j9.096 (ζ = 0.034, G4's), G2's mode −0.911 ± j6.350 (ζ = 0.142) | yes, 60 s |
 //! | `ne39-paper` | `manual` | **+0.123** real (unstable): a monotonic motor mode (E'd, E'q of the motors at buses 20 (1.0), 4 (0.67), 8 (0.66)) — the kind of mode of the paper's +0.45, but at load-bus motors, not at G4/IM4 | no |
 //!
 //! With the interim motor data (50 MW terminal motors, set (a), constant torque) `ne39-paper` is
 //! small-signal unstable in all three configurations (the paper's open loop is meant to be); the
 //! design issue calibrates the motors. Transient behaviour of `fault-bus16` (150 ms): `ne39-pai`
-//! `none` and `avr` ride through; `ne39-pai` `manual` loses synchronism at 2.3 s (reconstruction.md
+//! `none`, `avr` and `baseline` ride through; `ne39-pai` `manual` loses synchronism at 2.3 s (reconstruction.md
 //! §2: critical clearing time ≈ 0.125 s at fixed field); `ne39-paper` loses synchronism within a few
-//! seconds in every configuration.
+//! seconds in every configuration (`baseline`: G5 at 1.8 s).
 
 pub mod config;
 mod feedthrough;
@@ -142,6 +144,22 @@ pub enum PlantError {
         bus: u32,
         /// What went wrong.
         error: String,
+    },
+    /// An ESAC1A exciter that cannot hold its machine's operating point, or bad ESAC1A data.
+    #[error("G{generator}: {error}")]
+    Esac1a {
+        /// Generator number.
+        generator: u32,
+        /// The device's error (names the field).
+        error: crate::power::devices::esac1a::Esac1aError,
+    },
+    /// Bad IEEEST data.
+    #[error("G{generator}: {error}")]
+    Ieeest {
+        /// Generator number.
+        generator: u32,
+        /// The device's error (names the field).
+        error: crate::power::devices::ieeest::IeeestError,
     },
     /// A feature the plant does not model (yet).
     #[error("not supported: {what}")]
@@ -718,9 +736,7 @@ impl Plant {
                 }
             }
             let dt = t_next - self.time;
-            let (model, inputs) = (&mut self.model, &self.inputs);
-            let mut f = |x: &[f64], dx: &mut [f64]| model.rhs(x, inputs, dx);
-            match self.integrator.step(&mut self.x, dt, &mut f) {
+            match self.advance(dt) {
                 Ok(()) => {}
                 Err(failure) => {
                     let reason = match failure {
@@ -754,6 +770,38 @@ impl Plant {
             time: self.time,
             newly_stalled,
         })
+    }
+
+    /// One internal step of `dt`; if the iteration does not converge, the same interval again in
+    /// 2, 4, 8 and then 16 equal substeps from the same state (with a fresh Jacobian), before
+    /// giving up. The iteration fails when a limiter's kink is crossed within one step (an
+    /// ESAC1A's regulator swinging from one limit to the other at a fault clearing); shorter steps
+    /// resolve the crossing. Deterministic: the sequence of attempts is fixed.
+    fn advance(&mut self, dt: f64) -> Result<(), StepFailure<PlantError>> {
+        let x_start = self.x.clone();
+        let mut failure = {
+            let (model, inputs) = (&mut self.model, &self.inputs);
+            let mut f = |x: &[f64], dx: &mut [f64]| model.rhs(x, inputs, dx);
+            match self.integrator.step(&mut self.x, dt, &mut f) {
+                Ok(()) => return Ok(()),
+                Err(e @ StepFailure::Rhs(_)) => return Err(e),
+                Err(e) => e,
+            }
+        };
+        for pieces in [2_u32, 4, 8, 16] {
+            self.x.copy_from_slice(&x_start);
+            self.integrator.invalidate();
+            let h = dt / f64::from(pieces);
+            let (model, inputs) = (&mut self.model, &self.inputs);
+            let mut f = |x: &[f64], dx: &mut [f64]| model.rhs(x, inputs, dx);
+            match (0..pieces).try_for_each(|_| self.integrator.step(&mut self.x, h, &mut f)) {
+                Ok(()) => return Ok(()),
+                Err(e @ StepFailure::Rhs(_)) => return Err(e),
+                Err(e) => failure = e,
+            }
+        }
+        self.x.copy_from_slice(&x_start);
+        Err(failure)
     }
 
     fn terminate(&mut self, term: Termination) -> StepReport {
@@ -890,7 +938,7 @@ impl Plant {
             .map(|(i, g)| {
                 let s = model::gen_signals(g, &self.x, &self.model.v, &self.inputs, i);
                 let o = g.offset;
-                let ifd = crate::power::devices::one_axis::field_current(&g.p, self.x[o + 2], s.id);
+                let ifd = s.ifd;
                 GeneratorOutputs {
                     generator: g.number,
                     delta: self.x[o] - coi,

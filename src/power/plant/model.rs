@@ -5,7 +5,11 @@
 //! - generator: `δ` (rad), `ω` (pu), `E'q` (pu) (paper eqs 1–3; for the classical model E'q is
 //!   kept as a state with zero derivative), `Vtr` (pu) (transducer, paper.md §2);
 //! - then, if it carries the conventional PSS, its three states (`pss_w`, `pss_1`, `pss_2`,
-//!   [`crate::power::devices::lead_lag_pss`]); if a TGOV1 governor is on, `gov_1`, `gov_2`;
+//!   [`crate::power::devices::lead_lag_pss`]); if it carries an IEEEST, its
+//!   [`ieeest::state_count`] states `ieeest.x1`, `ieeest.x2`, … (filter, lead-lags, washout, in the
+//!   order of [`crate::power::devices::ieeest`]); in mode `esac1a`, the exciter's five states
+//!   `esac1a.VM`, `esac1a.xLL`, `esac1a.VA`, `esac1a.VE`, `esac1a.xF`
+//!   ([`crate::power::devices::esac1a`]); if a TGOV1 governor is on, `gov_1`, `gov_2`;
 //! - motor (dq form, reconstruction.md §3): `E'd`, `E'q`, `s`.
 //!
 //! # Initialisation (every derivative zero at t = 0)
@@ -18,13 +22,28 @@
 //!    share of Q0 (0 for a terminal motor) at the power-flow voltage (reconstruction.md §4).
 //! 3. Static loads: the listed load's static shares at the power-flow voltage.
 //! 4. Generators from the power flow's P + jQ and terminal voltage ([`one_axis::initialise`]):
-//!    `Pm = Pe0`, `Efd0 = Ifd0`, `Vtr0 = Vt0`; PSS states 0; governor states `Pm0`.
+//!    `Pm = Pe0`, `Efd0 = Ifd0`, `Vtr0 = Vt0`; PSS states 0 (lead-lag and IEEEST alike: both see
+//!    Δω = 0); governor states `Pm0`. An ESAC1A from [`esac1a::initialise`] at Efd0, the field
+//!    current `Ifd0 = E'q0 + (Xd − X'd)·Id0` (reconstruction.md §2; equal to Efd0 for the one-axis
+//!    machine) and Vt0: VE0 inverts EFD = VE·FEX(KC·IFD/VE), VA0 = VR0 = VFE0, xF0 = VFE0, VM0 = Vt0,
+//!    and `Vref = Vt0 + VA0/KA` held by the plant, so all five derivatives are zero.
+//!
+//! # ESAC1A inside the plant (mode `esac1a`)
+//! `Efd = VE·FEX(KC·IFD/VE) + dEfd` ([`esac1a::field_voltage`]): the input dEfd adds to the exciter's
+//! output (0 at the operating point), like `external_efd`'s Efd0 + dEfd; IFD is the machine's
+//! `E'q + (Xd − X'd)·Id` at the same instant; Vs at the summing junction is the internal PSS's output
+//! (lead-lag or IEEEST) plus the input Vs; Vc is not used. The static exciter's limits do not apply
+//! (the ESAC1A has its own: VAMIN/VAMAX, VRMIN/VRMAX, VE ≥ 0; the two non-windup ones written as
+//! continuous functions of the state for the implicit integrator, see [`esac1a_derivatives`]); its
+//! transducer state `Vtr` stays (an output), beside the ESAC1A's own VM.
 
 use nalgebra::{Complex, DMatrix};
 
 use crate::power::case::{
     Case, ExcitationMode, Exciter, Governor, LeadLagPss, LoadTorque, Pss, Tgov1,
 };
+use crate::power::devices::esac1a::{self, Esac1aInputs, Esac1aParams, Esac1aState};
+use crate::power::devices::ieeest::{self, IeeestParams};
 use crate::power::devices::induction_motor::{self, MotorConstants, MotorState};
 use crate::power::devices::one_axis::{self, GeneratorParams, GeneratorState};
 use crate::power::devices::static_exciter::{
@@ -51,6 +70,10 @@ pub(crate) struct GenUnit {
     pub exciter: Exciter,
     pub mode: ExcitationMode,
     pub pss: Option<LeadLagPss>,
+    /// IEEEST stabiliser (validated), its state count and offset.
+    pub ieeest: Option<IeeestUnit>,
+    /// ESAC1A exciter (mode `esac1a`).
+    pub esac1a: Option<Esac1aUnit>,
     pub governor: Option<Tgov1>,
     pub op: ExciterOperatingPoint,
     pub pm0: f64,
@@ -62,6 +85,27 @@ pub(crate) struct GenUnit {
     pub offset: usize,
     pub pss_offset: Option<usize>,
     pub gov_offset: Option<usize>,
+}
+
+/// An IEEEST stabiliser inside the plant.
+#[derive(Debug, Clone)]
+pub(crate) struct IeeestUnit {
+    pub p: IeeestParams,
+    /// Number of states ([`ieeest::state_count`]).
+    pub n: usize,
+    pub offset: usize,
+}
+
+/// An ESAC1A exciter inside the plant.
+#[derive(Debug, Clone)]
+pub(crate) struct Esac1aUnit {
+    pub p: Esac1aParams,
+    /// Voltage reference holding the operating point ([`esac1a::initialise`]).
+    pub vref: f64,
+    /// Offset of its five states.
+    pub offset: usize,
+    /// Initial states (for x0).
+    pub x0: [f64; esac1a::STATES],
 }
 
 /// An aggregate induction motor.
@@ -162,12 +206,32 @@ impl Model {
             }
             let pss = match &m.pss {
                 Pss::LeadLag(p) => Some(p.clone()),
-                Pss::None | Pss::External => None,
-                Pss::Ieeest(_) => {
-                    return Err(PlantError::Unsupported {
-                        what: format!("G{}: IEEEST stabiliser inside the plant", m.generator),
-                    });
+                Pss::None | Pss::External | Pss::Ieeest(_) => None,
+            };
+            let ieeest_params = match &m.pss {
+                Pss::Ieeest(p) => {
+                    let q = p.to_params();
+                    q.validate().map_err(|e| PlantError::Ieeest {
+                        generator: m.generator,
+                        error: e,
+                    })?;
+                    Some(q)
                 }
+                _ => None,
+            };
+            // ESAC1A: steady state at Efd0, Ifd0 = E'q0 + (Xd − X'd)·Id0, Vt0 (reconstruction.md §2).
+            let esac1a_init = if m.excitation == ExcitationMode::Esac1a {
+                let ep = m.esac1a_params();
+                let ifd0 = one_axis::field_current(&p, init.state.e_qp, init.id);
+                let (st, vref) = esac1a::initialise(&ep, init.efd, ifd0, init.vt).map_err(|e| {
+                    PlantError::Esac1a {
+                        generator: m.generator,
+                        error: e,
+                    }
+                })?;
+                Some((ep, st, vref))
+            } else {
+                None
             };
             let governor = match &m.governor {
                 Governor::Off => None,
@@ -196,6 +260,30 @@ impl Model {
                 offset += lead_lag_pss::STATES;
                 offset - lead_lag_pss::STATES
             });
+            let ieeest = ieeest_params.map(|q| {
+                let k = ieeest::state_count(&q);
+                for j in 1..=k {
+                    names.push(format!("G{n}.ieeest.x{j}"));
+                }
+                offset += k;
+                IeeestUnit {
+                    p: q,
+                    n: k,
+                    offset: offset - k,
+                }
+            });
+            let esac1a = esac1a_init.map(|(ep, st, vref)| {
+                for s in ["VM", "xLL", "VA", "VE", "xF"] {
+                    names.push(format!("G{n}.esac1a.{s}"));
+                }
+                offset += esac1a::STATES;
+                Esac1aUnit {
+                    p: ep,
+                    vref,
+                    offset: offset - esac1a::STATES,
+                    x0: st.to_array(),
+                }
+            });
             let gov_offset = governor.as_ref().map(|_| {
                 for s in ["gov_1", "gov_2"] {
                     names.push(format!("G{n}.{s}"));
@@ -212,6 +300,8 @@ impl Model {
                     exciter: m.exciter.clone(),
                     mode: m.excitation,
                     pss,
+                    ieeest,
+                    esac1a,
                     governor,
                     op: ExciterOperatingPoint {
                         efd0: init.efd,
@@ -301,6 +391,10 @@ impl Model {
                 x0[o] = g.pm0;
                 x0[o + 1] = g.pm0;
             }
+            if let Some(e) = &g.esac1a {
+                x0[e.offset..e.offset + esac1a::STATES].copy_from_slice(&e.x0);
+            }
+            // IEEEST states: 0 at Δω = 0 (ieeest::initial_state), already.
         }
         for (m, st) in motors.iter().zip(&motor_states) {
             x0[m.offset] = st.e_d;
@@ -429,6 +523,21 @@ impl Model {
                 let (_, dp) = lead_lag_pss::evaluate(p, &x[po..po + 3], x[o + 1] - 1.0);
                 dx[po..po + 3].copy_from_slice(&dp);
             }
+            if let Some(u) = &g.ieeest {
+                let r = u.offset..u.offset + u.n;
+                ieeest::derivatives_into(&u.p, &x[r.clone()], x[o + 1] - 1.0, &mut dx[r]);
+            }
+            if let Some(e) = &g.esac1a {
+                let r = e.offset..e.offset + esac1a::STATES;
+                let st = esac1a_state(&x[r.clone()]);
+                let inputs = Esac1aInputs {
+                    vt: s.vt,
+                    ifd: s.ifd,
+                    vs: s.vs,
+                    vref: e.vref,
+                };
+                dx[r].copy_from_slice(&esac1a_derivatives(&e.p, &st, &inputs));
+            }
             if let (Some(t), Some(go)) = (&g.governor, g.gov_offset) {
                 let (_, dg) = governor::evaluate(t, &x[go..go + 2], g.pm0, x[o + 1]);
                 dx[go..go + 2].copy_from_slice(&dg);
@@ -460,6 +569,10 @@ pub(crate) struct GenSignals {
     pub iq: f64,
     pub vt: f64,
     pub efd: f64,
+    /// Field current Ifd = E'q + (Xd − X'd)·Id (pu).
+    pub ifd: f64,
+    /// Stabiliser signal at the exciter: internal PSS + input Vs (pu).
+    pub vs: f64,
     pub pm: f64,
     pub p: f64,
     pub q: f64,
@@ -480,10 +593,22 @@ pub(crate) fn gen_signals(
     let (vd, vq) = one_axis::to_dq(vbus, delta);
     let id = (e_qp - vq) / g.p.xd_prime;
     let iq = vd / g.p.xq_stator();
-    let internal_vs = match (&g.pss, g.pss_offset) {
-        (Some(p), Some(po)) => lead_lag_pss::evaluate(p, &x[po..po + 3], omega - 1.0).0,
+    let internal_vs = match (&g.pss, g.pss_offset, &g.ieeest) {
+        (Some(p), Some(po), _) => lead_lag_pss::evaluate(p, &x[po..po + 3], omega - 1.0).0,
+        (_, _, Some(u)) => {
+            // IEEEST output, clamped to [LSMIN, LSMAX] (devices::ieeest).
+            let mut work = [0.0; ieeest::MAX_STATES];
+            let y = ieeest::derivatives_into(
+                &u.p,
+                &x[u.offset..u.offset + u.n],
+                omega - 1.0,
+                &mut work[..u.n],
+            );
+            y.clamp(u.p.ls_min, u.p.ls_max)
+        }
         _ => 0.0,
     };
+    let ifd = one_axis::field_current(&g.p, e_qp, id);
     let vs = internal_vs + u.vs.get(i).copied().unwrap_or(0.0);
     let inputs = ExciterInputs {
         vtr,
@@ -491,7 +616,14 @@ pub(crate) fn gen_signals(
         vs,
         d_efd: u.d_efd.get(i).copied().unwrap_or(0.0),
     };
-    let (efd, _) = static_exciter::field_voltage(g.mode, &g.exciter, &g.op, &inputs);
+    let efd = match &g.esac1a {
+        // ESAC1A: Efd = VE·FEX(KC·IFD/VE) + dEfd (module docs; IEEE 421.5 AC1A).
+        Some(e) => {
+            let st = esac1a_state(&x[e.offset..e.offset + esac1a::STATES]);
+            esac1a::field_voltage(&e.p, &st, ifd) + inputs.d_efd
+        }
+        None => static_exciter::field_voltage(g.mode, &g.exciter, &g.op, &inputs).0,
+    };
     let pm = match (&g.governor, g.gov_offset) {
         (Some(t), Some(go)) => governor::evaluate(t, &x[go..go + 2], g.pm0, omega).0,
         _ => g.pm0,
@@ -501,9 +633,53 @@ pub(crate) fn gen_signals(
         iq,
         vt: vbus.norm(),
         efd,
+        ifd,
+        vs,
         pm,
         p: vd * id + vq * iq,
         q: vq * id - vd * iq,
+    }
+}
+
+/// Rate (1/s) with which the plant's ESAC1A pushes VE back at its lower limit 0 (see
+/// [`esac1a_derivatives`]): the bound −K·VE binds only below VE ≈ 0.1 pu (the fastest free decline,
+/// (VRMIN − VFE)/TE, is about −15 pu/s with the sample data), and h·K/2 = 0.5 at the 5 ms step.
+pub(crate) const ESAC1A_VE_FLOOR_RATE: f64 = 200.0;
+
+/// The ESAC1A derivatives as the plant integrates them: [`esac1a::derivatives`] (IEEE 421.5 AC1A)
+/// for VM, x_LL and xF, with the two non-windup limits written as continuous functions of the
+/// state, because the implicit trapezoidal rule has no solution when dx/dt jumps at a limit (the
+/// standard's "derivative 0 on the limit" makes VA⁺ < VAMAX call for a large rise and VA⁺ ≥ VAMAX
+/// for none: a 150-ms fault at bus 16 stopped the integrator in its first step):
+/// - VA: `TA·dVA/dt = clamp(KA·y, VAMIN, VAMAX) − VA` (the lag's input clamped). From inside the
+///   limits VA never leaves them, sits on a limit while KA·y is beyond it and leaves it as soon as
+///   KA·y comes back, as the non-windup limit does; it approaches a limit exponentially (time
+///   constant TA) instead of at the free rate, e.g. 6 ms instead of 0.5 ms to carry VR from its
+///   operating value to VRMAX on a deep fault. TA = 0: as the device (VA algebraic).
+/// - VE ≥ 0: `dVE/dt = max((VR − VFE)/TE, −K·VE)`, K = [`ESAC1A_VE_FLOOR_RATE`]: equal to the free
+///   derivative except within ~0.1 pu of 0, and 0 at VE = 0.
+fn esac1a_derivatives(
+    p: &Esac1aParams,
+    x: &Esac1aState,
+    inputs: &Esac1aInputs,
+) -> [f64; esac1a::STATES] {
+    let mut d = esac1a::derivatives(p, x, inputs);
+    let s = esac1a::signals(p, x, inputs);
+    if p.ta > 0.0 {
+        d.va = ((p.ka * s.y).clamp(p.vamin, p.vamax) - x.va) / p.ta;
+    }
+    d.ve = ((s.vr - s.vfe) / p.te).max(-ESAC1A_VE_FLOOR_RATE * x.ve);
+    d.to_array()
+}
+
+/// The ESAC1A states from their five slots `[VM, xLL, VA, VE, xF]`.
+fn esac1a_state(x: &[f64]) -> Esac1aState {
+    Esac1aState {
+        vm: x[0],
+        x_ll: x[1],
+        va: x[2],
+        ve: x[3],
+        xf: x[4],
     }
 }
 
