@@ -189,3 +189,62 @@ fn a_restored_state_continues_bit_for_bit() {
     b.restore_serialized(&bytes).unwrap();
     assert_eq!(run(&b, t_save), rest_a, "restored trajectory differs");
 }
+
+#[test]
+fn the_papers_four_disturbances_run_through_the_fmu_as_in_the_library() {
+    // ne39-pai in `baseline` (stable, and rides through all of them); 3 s each, 10 ms steps.
+    let stop = 3.0;
+    for scenario in [
+        Scenario::line16_19_3ph(),
+        Scenario::line5_6_2lg(),
+        Scenario::bus20_load_step(),
+        Scenario::bus20_3ph(),
+    ] {
+        let path = export(
+            "ne39-pai",
+            Configuration::Baseline,
+            scenario.clone(),
+            &scenario.name,
+        );
+        let mut m = Master::new();
+        m.add_fmu("plant", &path, InstantiateOptions::default())
+            .unwrap();
+        for s in ["G4.Vt", "G2.delta", "Bus20.Vm"] {
+            m.record(&format!("plant.{s}")).unwrap();
+        }
+        let (rec, end) = m
+            .run(&Experiment {
+                start: 0.0,
+                stop,
+                step: 0.01,
+                ordering: Ordering::GaussSeidel,
+                record_every: 1,
+            })
+            .unwrap();
+        assert_eq!(end, RunEnd::Completed, "{}", scenario.name);
+        let case = load_case("ne39-pai").unwrap();
+        let lib = simulate(
+            &case,
+            &PlantConfig::new(Configuration::Baseline),
+            &scenario,
+            stop,
+            0.01,
+        )
+        .unwrap();
+        let a = rec.column("plant.G4.Vt").unwrap();
+        let b = lib.column("G4.Vt").unwrap();
+        let worst = a
+            .iter()
+            .zip(&b)
+            .fold(0.0f64, |w, (x, y)| w.max((x - y).abs()));
+        assert!(worst < 1e-9, "{}: FMU vs library {worst:e}", scenario.name);
+        // The disturbance is visible: G4's terminal voltage leaves its initial value by > 0.5 %
+        // (the load step is the mildest: ≈ 0.9 %).
+        let dev = a.iter().fold(0.0f64, |w, x| w.max((x - a[0]).abs()));
+        assert!(
+            dev > 0.005 * a[0],
+            "{}: G4.Vt moved only {dev}",
+            scenario.name
+        );
+    }
+}
