@@ -475,7 +475,7 @@ fn tune_g2_ieeest() {
             .iter_mut()
             .find(|m| m.generator == 2)
             .expect("G2");
-        g2.pss = Pss::Ieeest(gridfmu::power::case::IeeestPss::from_params(&ie));
+        g2.pss = Pss::Ieeest(ie.clone());
         let mut q = Plant::new(&case, &PlantConfig::new(Configuration::AsCase)).expect("plant");
         let jq = q.linearise(1e-6).expect("jacobian");
         let m2 = g2_mode(&q, &jq);

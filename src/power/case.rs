@@ -62,7 +62,6 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use crate::power::devices::esac1a::Esac1aParams;
-use crate::power::devices::ieeest::IeeestParams;
 
 /// The built-in cases: (name, TOML text). Embedded so the binary works from any directory.
 pub const BUILTIN_CASES: [(&str, &str); 2] = [
@@ -366,85 +365,9 @@ pub struct LeadLagPss {
     pub vs_max: f64,
 }
 
-/// IEEEST (IEEE Std 421.5), see reconstruction.md §2.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct IeeestPss {
-    /// Filter coefficients A1..A6.
-    pub a1: f64,
-    /// A2.
-    pub a2: f64,
-    /// A3.
-    pub a3: f64,
-    /// A4.
-    pub a4: f64,
-    /// A5.
-    pub a5: f64,
-    /// A6.
-    pub a6: f64,
-    /// Lead-lag and washout time constants T1..T6 (s).
-    pub t1: f64,
-    /// T2.
-    pub t2: f64,
-    /// T3.
-    pub t3: f64,
-    /// T4.
-    pub t4: f64,
-    /// T5 (washout numerator).
-    pub t5: f64,
-    /// T6 (washout denominator).
-    pub t6: f64,
-    /// Gain KS.
-    pub ks: f64,
-    /// Lower output limit LSMIN (pu).
-    pub ls_min: f64,
-    /// Upper output limit LSMAX (pu).
-    pub ls_max: f64,
-}
-
-impl IeeestPss {
-    /// The device parameters of [`crate::power::devices::ieeest`] (the same fields, field for field).
-    pub fn to_params(&self) -> IeeestParams {
-        IeeestParams {
-            a1: self.a1,
-            a2: self.a2,
-            a3: self.a3,
-            a4: self.a4,
-            a5: self.a5,
-            a6: self.a6,
-            t1: self.t1,
-            t2: self.t2,
-            t3: self.t3,
-            t4: self.t4,
-            t5: self.t5,
-            t6: self.t6,
-            ks: self.ks,
-            ls_min: self.ls_min,
-            ls_max: self.ls_max,
-        }
-    }
-
-    /// The case form of device parameters (field for field).
-    pub fn from_params(p: &IeeestParams) -> Self {
-        Self {
-            a1: p.a1,
-            a2: p.a2,
-            a3: p.a3,
-            a4: p.a4,
-            a5: p.a5,
-            a6: p.a6,
-            t1: p.t1,
-            t2: p.t2,
-            t3: p.t3,
-            t4: p.t4,
-            t5: p.t5,
-            t6: p.t6,
-            ks: p.ks,
-            ls_min: p.ls_min,
-            ls_max: p.ls_max,
-        }
-    }
-}
+/// IEEEST (IEEE Std 421.5), see reconstruction.md §2: the device's own parameters, so the case
+/// file and the device model share one definition.
+pub use crate::power::devices::ieeest::IeeestParams as IeeestPss;
 
 /// Speed governor of one generator.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
@@ -1207,7 +1130,7 @@ fn check_machine(i: usize, m: &Machine) -> Result<(), CaseError> {
             if p.ls_min >= p.ls_max {
                 return Err(invalid(&f("pss.ls_min"), p.ls_min, "must be below ls_max"));
             }
-            p.to_params()
+            p
                 .validate()
                 .map_err(|e| CaseError::InvalidDevice {
                     field: f(&format!("pss.{}", e.field)),

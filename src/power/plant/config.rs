@@ -223,7 +223,6 @@ mod tests {
         assert_eq!(Configuration::Baseline.to_string(), "baseline");
         // The G2 set is a valid IEEEST.
         baseline_ieeest()
-            .to_params()
             .validate()
             .expect("valid IEEEST");
     }

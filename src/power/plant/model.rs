@@ -210,7 +210,7 @@ impl Model {
             };
             let ieeest_params = match &m.pss {
                 Pss::Ieeest(p) => {
-                    let q = p.to_params();
+                    let q = p.clone();
                     q.validate().map_err(|e| PlantError::Ieeest {
                         generator: m.generator,
                         error: e,
