@@ -23,7 +23,13 @@ rm -rf "$fmus" && mkdir -p "$fmus"
 bash tests/fixtures/c_fmu/build_fmu.sh "$fmus" >/dev/null
 ls "$fmus"
 
-step "leak check: 1000 instantiate/run/free cycles under valgrind"
+step "conformance matrix: every function in every state, every FMU of the export"
+cargo run --release --quiet --example conformance -- "$fmus" | tail -n 3
+
+step "soak: plant + controller coupled for 1 hour of simulated time with four faults"
+cargo run --release --quiet --example soak -- --hours 1
+
+step "leak check: instantiate/run/free churn under valgrind (10 000 controller, 50 plant cycles)"
 if ! command -v valgrind >/dev/null; then
     if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
         (apt-get update -qq && apt-get install -y -qq valgrind) >/dev/null || true
@@ -31,8 +37,10 @@ if ! command -v valgrind >/dev/null; then
 fi
 if command -v valgrind >/dev/null; then
     cargo build --release --example instance_churn
-    valgrind --quiet --leak-check=full --errors-for-leak-kinds=definite,indirect \
-        --error-exitcode=97 ./target/release/examples/instance_churn "$fmus/RobustExcitation.fmu" 1000
+    for spec in RobustExcitation:10000 NewEngland39:50; do
+        valgrind --quiet --leak-check=full --errors-for-leak-kinds=definite,indirect \
+            --error-exitcode=97 ./target/release/examples/instance_churn "$fmus/${spec%%:*}.fmu" "${spec##*:}"
+    done
 else
     echo "valgrind not available: leak check skipped" >&2
 fi

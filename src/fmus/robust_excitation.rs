@@ -380,10 +380,19 @@ impl Model for RobustExcitation {
                 data.len()
             )));
         }
-        // The systems follow the (restored) parameters.
-        let (vc, pss) = self.read_params(values)?;
-        self.vc_sys = Some(vc);
-        self.pss_sys = Some(pss);
+        // The systems follow the (restored) parameters. A state taken after a failed
+        // initialisation (invalid parameters, Error phase) is still restorable: it then has no
+        // systems, and the state machine allows no step from it anyway.
+        match self.read_params(values) {
+            Ok((vc, pss)) => {
+                self.vc_sys = Some(vc);
+                self.pss_sys = Some(pss);
+            }
+            Err(_) => {
+                self.vc_sys = None;
+                self.pss_sys = None;
+            }
+        }
         self.disc.clear();
         self.x.copy_from_slice(&data[..self.l.n]);
         self.xp.copy_from_slice(&data[self.l.n..]);

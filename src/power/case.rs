@@ -1130,12 +1130,10 @@ fn check_machine(i: usize, m: &Machine) -> Result<(), CaseError> {
             if p.ls_min >= p.ls_max {
                 return Err(invalid(&f("pss.ls_min"), p.ls_min, "must be below ls_max"));
             }
-            p
-                .validate()
-                .map_err(|e| CaseError::InvalidDevice {
-                    field: f(&format!("pss.{}", e.field)),
-                    reason: e.reason,
-                })?;
+            p.validate().map_err(|e| CaseError::InvalidDevice {
+                field: f(&format!("pss.{}", e.field)),
+                reason: e.reason,
+            })?;
         }
         Pss::None | Pss::External => {}
     }

@@ -222,8 +222,6 @@ mod tests {
         );
         assert_eq!(Configuration::Baseline.to_string(), "baseline");
         // The G2 set is a valid IEEEST.
-        baseline_ieeest()
-            .validate()
-            .expect("valid IEEEST");
+        baseline_ieeest().validate().expect("valid IEEEST");
     }
 }
