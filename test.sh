@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Runs every test of gridfmu: formatting and lints, the Rust unit and integration tests, a leak
-# check of the FMUs under valgrind, and the Python validation with fmpy (in its own virtual
-# environment, created on first use). Needs Rust, Python 3 and gcc; installs the rest itself.
+# Runs every test of gridfmu: formatting and lints, the Rust unit and integration tests, the
+# conformance matrix, a one-hour soak, a leak check of the FMUs under valgrind, a bounded fuzz run
+# under AddressSanitizer, the fmi crate as a third importer, and the Python validation with fmpy (in
+# its own virtual environment, created on first use). Needs Rust, Python 3 and gcc; installs the
+# rest itself (valgrind, libclang for the fmi crate, fmpy) where it can.
 set -euo pipefail
 cd "$(dirname "$0")"
 root=$(pwd)
@@ -44,6 +46,9 @@ if command -v valgrind >/dev/null; then
 else
     echo "valgrind not available: leak check skipped" >&2
 fi
+
+step "fuzz: random call sequences and parser inputs, FMUs built with AddressSanitizer (bounded)"
+bash fuzz/run.sh 1500
 
 step "third importer: the fmi crate (own workspace; needs libclang, installed if missing)"
 bash tests/fmi_crate_importer/run.sh "$fmus/RobustExcitation.fmu"
