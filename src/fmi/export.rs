@@ -388,18 +388,10 @@ pub unsafe fn set_real(
             return i.fail(F, "vr or value is NULL while nvr > 0");
         };
         i.prepare_set(F, VarType::Real, vrs, Some(vals))?;
-        let old: Vec<_> = vrs.iter().map(|&k| i.values.reals[k as usize]).collect();
-        for (&k, &x) in vrs.iter().zip(vals) {
-            i.values.reals[k as usize] = x;
-        }
-        if let Err(s) = i.after_set(F, VarType::Real, vrs) {
-            // The model refused the new parameters: put the old ones back.
-            for (&k, x) in vrs.iter().zip(old) {
-                i.values.reals[k as usize] = x;
-            }
-            return Err(s);
-        }
-        Ok(Fmi2Status::Ok)
+        i.apply_set(F, VarType::Real, vrs, vals.iter().copied(), |v| {
+            &mut v.reals
+        })
+        .map(|_| Fmi2Status::Ok)
     })
 }
 
@@ -420,18 +412,10 @@ pub unsafe fn set_integer(
         };
         let as_real: Vec<f64> = vals.iter().map(|&x| x as f64).collect();
         i.prepare_set(F, VarType::Integer, vrs, Some(&as_real))?;
-        let old: Vec<_> = vrs.iter().map(|&k| i.values.integers[k as usize]).collect();
-        for (&k, &x) in vrs.iter().zip(vals) {
-            i.values.integers[k as usize] = x;
-        }
-        if let Err(s) = i.after_set(F, VarType::Integer, vrs) {
-            // The model refused the new parameters: put the old ones back.
-            for (&k, x) in vrs.iter().zip(old) {
-                i.values.integers[k as usize] = x;
-            }
-            return Err(s);
-        }
-        Ok(Fmi2Status::Ok)
+        i.apply_set(F, VarType::Integer, vrs, vals.iter().copied(), |v| {
+            &mut v.integers
+        })
+        .map(|_| Fmi2Status::Ok)
     })
 }
 
@@ -451,18 +435,14 @@ pub unsafe fn set_boolean(
             return i.fail(F, "vr or value is NULL while nvr > 0");
         };
         i.prepare_set(F, VarType::Boolean, vrs, None)?;
-        let old: Vec<_> = vrs.iter().map(|&k| i.values.booleans[k as usize]).collect();
-        for (&k, &x) in vrs.iter().zip(vals) {
-            i.values.booleans[k as usize] = x != 0;
-        }
-        if let Err(s) = i.after_set(F, VarType::Boolean, vrs) {
-            // The model refused the new parameters: put the old ones back.
-            for (&k, x) in vrs.iter().zip(old) {
-                i.values.booleans[k as usize] = x;
-            }
-            return Err(s);
-        }
-        Ok(Fmi2Status::Ok)
+        i.apply_set(
+            F,
+            VarType::Boolean,
+            vrs,
+            vals.iter().map(|&x| x != 0),
+            |v| &mut v.booleans,
+        )
+        .map(|_| Fmi2Status::Ok)
     })
 }
 
@@ -489,10 +469,10 @@ pub unsafe fn set_string(
                 None => return i.fail(F, "a string value is NULL or not UTF-8"),
             }
         }
-        for (&k, s) in vrs.iter().zip(strs) {
-            i.values.strings[k as usize] = s;
-        }
-        i.after_set(F, VarType::String, vrs).map(|_| Fmi2Status::Ok)
+        i.apply_set(F, VarType::String, vrs, strs.into_iter(), |v| {
+            &mut v.strings
+        })
+        .map(|_| Fmi2Status::Ok)
     })
 }
 

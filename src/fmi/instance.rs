@@ -412,18 +412,40 @@ impl Instance {
         Ok(())
     }
 
-    /// After a set: outputs must be refreshed, tunable parameters re-derived.
-    pub fn after_set(&mut self, func: &str, ty: VarType, vrs: &[u32]) -> CallResult {
+    /// Write validated values (see [`Instance::prepare_set`]) into `store(values)` at `vrs`, mark
+    /// the outputs stale, and let the model re-derive what depends on a tunable parameter set after
+    /// initialisation; if the model refuses, the old values are put back. Only that last case
+    /// keeps a copy of the old values: an input set (every communication step) allocates nothing.
+    pub fn apply_set<T: Clone>(
+        &mut self,
+        func: &str,
+        ty: VarType,
+        vrs: &[u32],
+        vals: impl ExactSizeIterator<Item = T>,
+        store: fn(&mut Values) -> &mut Vec<T>,
+    ) -> CallResult {
         self.outputs_stale = true;
-        if self.phase == Phase::StepComplete {
-            let tunable = vrs.iter().any(|&vr| {
+        let retune = self.phase == Phase::StepComplete
+            && vrs.iter().any(|&vr| {
                 self.table
                     .get(ty, vr)
                     .is_some_and(|v| v.causality == Causality::Parameter)
             });
-            if tunable && let Err(e) = self.model.parameters_changed(&self.values) {
-                return self.fail(func, &e.0);
+        let old: Vec<T> = if retune {
+            vrs.iter()
+                .map(|&k| store(&mut self.values)[k as usize].clone())
+                .collect()
+        } else {
+            Vec::new()
+        };
+        for (&k, x) in vrs.iter().zip(vals) {
+            store(&mut self.values)[k as usize] = x;
+        }
+        if retune && let Err(e) = self.model.parameters_changed(&self.values) {
+            for (&k, x) in vrs.iter().zip(old) {
+                store(&mut self.values)[k as usize] = x;
             }
+            return self.fail(func, &e.0);
         }
         Ok(())
     }
@@ -502,14 +524,16 @@ impl Instance {
     }
 
     fn first_non_finite_output(&mut self) -> Option<String> {
-        let bad = self
+        // A scan of the flat value vector (inputs and parameters are checked finite when set, so a
+        // non-finite value can only be an output); the table is consulted only on failure.
+        let k = self.values.reals.iter().position(|x| !x.is_finite())?;
+        let name = self
             .table
-            .variables()
-            .iter()
-            .find(|v| v.ty == VarType::Real && !self.values.reals[v.vr as usize].is_finite())?;
-        let name = bad.name.clone();
+            .get(VarType::Real, k as u32)
+            .map(|v| v.name.clone())
+            .unwrap_or_else(|| format!("Real vr {k}"));
         // Never hand a NaN to the host: zero it and report.
-        for x in self.values.reals.iter_mut() {
+        for x in self.values.reals.iter_mut().skip(k) {
             if !x.is_finite() {
                 *x = 0.0;
             }

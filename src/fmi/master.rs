@@ -315,7 +315,12 @@ impl Master {
         for r in &self.recorded {
             let inst = &self.instances[r.inst];
             row.push(match r.ty {
-                VarType::Real => inst.get_real(&[r.vr])?[0],
+                VarType::Real => {
+                    // Into a stack slot: recording every step allocates nothing per signal.
+                    let mut x = [0.0];
+                    inst.get_real_into(&[r.vr], &mut x)?;
+                    x[0]
+                }
                 VarType::Integer => inst.get_integer(&[r.vr])?[0] as f64,
                 VarType::Boolean => inst.get_boolean(&[r.vr])?[0] as u8 as f64,
                 VarType::String => unreachable!("refused in record()"),
