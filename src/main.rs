@@ -25,6 +25,8 @@ enum Command {
     Powerflow(cli::powerflow::PowerflowArgs),
     /// Run a scenario on the plant (library, no FMU) and write the outputs as CSV.
     Simulate(cli::simulate::SimulateArgs),
+    /// The paper's design pipeline: design model, uncertainty bound, minimax LQG, PSS tuning.
+    Design(cli::design::DesignArgs),
     /// Regenerate the checked-in modelDescription/ files of the default export.
     ModelDescriptions(cli::export::ModelDescriptionsArgs),
 }
@@ -37,6 +39,7 @@ fn main() {
         Command::Reproduce(a) => cli::reproduce::run(a),
         Command::Powerflow(a) => cli::powerflow::run(a),
         Command::Simulate(a) => cli::simulate::run(a),
+        Command::Design(a) => cli::design::run(a),
         Command::ModelDescriptions(a) => cli::export::run_model_descriptions(a),
     };
     if let Err(e) = r {

@@ -1,6 +1,7 @@
 //! The subcommands. Errors carry context here (anyhow); the library uses typed errors.
 
 pub mod cosim;
+pub mod design;
 pub mod export;
 pub mod powerflow;
 pub mod reproduce;

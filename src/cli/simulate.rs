@@ -8,7 +8,7 @@ use anyhow::{Context, bail};
 use gridfmu::power::case::load_case;
 use gridfmu::power::disturbance::Scenario;
 use gridfmu::power::plant::config::Configuration;
-use gridfmu::power::plant::{PlantConfig, simulate};
+use gridfmu::power::plant::simulate;
 
 /// Arguments of `gridfmu simulate`.
 #[derive(Debug, Clone, clap::Args)]
@@ -20,10 +20,15 @@ pub struct SimulateArgs {
     /// Built-in case name (ne39-paper, ne39-pai) or a case file.
     #[arg(long, default_value = "ne39-paper")]
     pub case: String,
-    /// Configuration: none, avr, manual, baseline (G4 ESAC1A, G2 AVR + IEEEST, inside the plant), or
-    /// case (the modes as the case file has them).
+    /// Configuration: none, avr, manual, baseline (G4 ESAC1A, G2 AVR + IEEEST, inside the plant),
+    /// vc, designed, design-b (the designed controllers inside the plant), or case (the modes as the
+    /// case file has them).
     #[arg(long, default_value = "none")]
     pub config: Configuration,
+    /// Design file for the designed configurations (vc, designed, design-b); default: computed by
+    /// `gridfmu design` with default settings.
+    #[arg(long)]
+    pub design: Option<PathBuf>,
     /// Stop time (s); default: the scenario's.
     #[arg(long)]
     pub stop_time: Option<f64>,
@@ -60,7 +65,7 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     let case = load_case(&a.case).with_context(|| format!("loading case `{}`", a.case))?;
     let scenario = load_scenario(&a.scenario)?;
     let stop = a.stop_time.unwrap_or(scenario.default_stop);
-    let mut cfg = PlantConfig::new(a.config);
+    let mut cfg = super::design::plant_config(&case, a.config, a.design.as_deref())?;
     if let Some(h) = a.integrator_step {
         if !(h.is_finite() && h > 0.0 && h <= a.step + 1e-12) {
             bail!(

@@ -288,6 +288,28 @@ pub struct Machine {
     /// Speed governor (off by default).
     #[serde(default)]
     pub governor: Governor,
+    /// A linear supplementary voltage controller run inside the plant (mode `external_vc` only):
+    /// the designed controller of configurations `vc`, `designed`, `design-b` when no FMU provides
+    /// Vc. Not written when absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub voltage_controller: Option<LinearVoltageController>,
+}
+
+/// A linear output-feedback voltage controller `dx/dt = Ac·x + Bc·(Vtr − Vtr0)`,
+/// `Vc = clamp(Cc·x, vc_min, vc_max)` (paper Fig. 1; Bc acts on dVtr, product.md design file).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LinearVoltageController {
+    /// Ac (n × n, rows) (1/s).
+    pub ac: Vec<Vec<f64>>,
+    /// Bc (n) (1/s per pu of dVtr).
+    pub bc: Vec<f64>,
+    /// Cc (n) (pu of Vc per unit state).
+    pub cc: Vec<f64>,
+    /// Lower output limit (pu).
+    pub vc_min: f64,
+    /// Upper output limit (pu).
+    pub vc_max: f64,
 }
 
 impl Machine {
@@ -1155,6 +1177,36 @@ fn check_machine(i: usize, m: &Machine) -> Result<(), CaseError> {
         positive(&f("governor.r"), g.r)?;
         positive(&f("governor.t1"), g.t1)?;
         positive(&f("governor.t3"), g.t3)?;
+    }
+    if let Some(c) = &m.voltage_controller {
+        let n = c.ac.len();
+        if n == 0 || c.ac.iter().any(|r| r.len() != n) || c.bc.len() != n || c.cc.len() != n {
+            return Err(invalid(
+                &f("voltage_controller.ac"),
+                n as f64,
+                "Ac must be square n × n with Bc and Cc of length n, n ≥ 1",
+            ));
+        }
+        let all = c.ac.iter().flatten().chain(&c.bc).chain(&c.cc);
+        if all.chain([&c.vc_min, &c.vc_max]).any(|v| !v.is_finite()) {
+            return Err(CaseError::NonFinite {
+                field: f("voltage_controller"),
+            });
+        }
+        if c.vc_min >= c.vc_max {
+            return Err(invalid(
+                &f("voltage_controller.vc_min"),
+                c.vc_min,
+                "must be below vc_max",
+            ));
+        }
+        if m.excitation != ExcitationMode::ExternalVc {
+            return Err(invalid(
+                &f("voltage_controller"),
+                n as f64,
+                "needs excitation = \"external_vc\" (the controller's Vc drives the exciter)",
+            ));
+        }
     }
     Ok(())
 }

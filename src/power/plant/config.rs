@@ -15,15 +15,38 @@
 //! "Conventional PSS" is the lead-lag PSS the case gives the machine; when the case gives it none
 //! (or another kind), [`conventional_pss`] (K = 20, Tw = 10 s, T1 = T3 = 0.15 s, T2 = T4 = 0.05 s,
 //! ±0.1 pu: reconstruction.md §2 measured facts, §7 limits). G2 and G4 are found by their generator
-//! number (`gen` of the machine table). The designed configurations (`vc`, `designed`, `design-b`)
-//! belong to the design issue and are not offered here.
+//! number (`gen` of the machine table).
+//!
+//! The designed configurations (`vc`, `designed`, `design-b`) put the designed voltage controller on
+//! G4 (`external_vc`) and, for `designed` and `design-b`, the designed PSS on G2 (on its AVR); `vc`
+//! leaves G2 on its AVR without PSS. Without [`Supplementary`] data they describe the plant side of a
+//! co-simulation: G4 `external_vc` reading its Vc input, G2 `avr` with its PSS outside (`external`,
+//! the Vs input); with it ([`apply_supplementary`], `PlantConfig::supplementary`) the controllers run
+//! inside the plant, linearised and integrated with it. The design pipeline
+//! (`crate::control::design`) makes the data (`designed`: Design A, `design-b`: Design B).
 
 use std::fmt;
 use std::str::FromStr;
 
 use serde::{Deserialize, Serialize};
 
-use crate::power::case::{Case, ExcitationMode, IeeestPss, LeadLagPss, Pss};
+use crate::power::case::{
+    Case, ExcitationMode, IeeestPss, LeadLagPss, LinearVoltageController, Pss,
+};
+
+/// The designed controllers of configurations `vc`, `designed` and `design-b`, to run inside the
+/// plant.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Supplementary {
+    /// Generator number carrying the voltage controller (G4 in the paper).
+    pub vc_generator: u32,
+    /// The voltage controller.
+    pub voltage_controller: LinearVoltageController,
+    /// Generator number carrying the PSS (G2 in the paper).
+    pub pss_generator: u32,
+    /// The PSS (paper Fig. 4; used by `designed` and `design-b`, not by `vc`).
+    pub pss: LeadLagPss,
+}
 
 /// A named configuration of the generators' excitation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -39,6 +62,12 @@ pub enum Configuration {
     Manual,
     /// The conventional comparison: G4 ESAC1A, G2 AVR + IEEEST.
     Baseline,
+    /// The paper's "voltage controller only": G4 on the designed voltage controller, G2 AVR.
+    Vc,
+    /// Design A: the voltage controller on G4 and the PSS tuned with it in the loop on G2.
+    Designed,
+    /// Design B: the voltage controller on G4 and the PSS tuned before it, on G2.
+    DesignB,
 }
 
 impl Configuration {
@@ -50,11 +79,22 @@ impl Configuration {
             Self::Avr => "avr",
             Self::Manual => "manual",
             Self::Baseline => "baseline",
+            Self::Vc => "vc",
+            Self::Designed => "designed",
+            Self::DesignB => "design-b",
         }
     }
 
-    /// The configurations offered by this module.
+    /// The configurations that need no design.
     pub const ALL: [Configuration; 4] = [Self::None, Self::Avr, Self::Manual, Self::Baseline];
+
+    /// The configurations that carry designed controllers ([`Supplementary`]).
+    pub const DESIGNED: [Configuration; 3] = [Self::Vc, Self::Designed, Self::DesignB];
+
+    /// Whether the configuration carries designed controllers.
+    pub fn is_designed(self) -> bool {
+        Self::DESIGNED.contains(&self)
+    }
 }
 
 impl fmt::Display for Configuration {
@@ -72,8 +112,11 @@ impl FromStr for Configuration {
             "avr" => Ok(Self::Avr),
             "manual" => Ok(Self::Manual),
             "baseline" => Ok(Self::Baseline),
+            "vc" => Ok(Self::Vc),
+            "designed" => Ok(Self::Designed),
+            "design-b" => Ok(Self::DesignB),
             other => Err(format!(
-                "unknown configuration '{other}' (available here: case, none, avr, manual, baseline)"
+                "unknown configuration '{other}' (available: case, none, avr, manual, baseline, vc, designed, design-b)"
             )),
         }
     }
@@ -153,10 +196,41 @@ pub fn apply_configuration(case: &mut Case, config: Configuration) {
             }
             (Configuration::Baseline, 4) => (ExcitationMode::Esac1a, Pss::None),
             (Configuration::Baseline, 2) => (ExcitationMode::Avr, Pss::Ieeest(baseline_ieeest())),
+            (Configuration::Vc | Configuration::Designed | Configuration::DesignB, 4) => {
+                (ExcitationMode::ExternalVc, Pss::None)
+            }
+            (Configuration::Vc, 2) => (ExcitationMode::Avr, Pss::None),
+            (Configuration::Designed | Configuration::DesignB, 2) => {
+                (ExcitationMode::Avr, Pss::External)
+            }
             _ => (ExcitationMode::Avr, conventional),
         };
         m.excitation = mode;
         m.pss = pss;
+        m.voltage_controller = None;
+    }
+}
+
+/// Install the designed controllers of `sup` for a designed configuration (after
+/// [`apply_configuration`]): the voltage controller on `sup.vc_generator` (mode `external_vc`) and,
+/// except for `vc`, the PSS on `sup.pss_generator` (mode `avr`). Other configurations: unchanged.
+pub fn apply_supplementary(case: &mut Case, config: Configuration, sup: &Supplementary) {
+    if !config.is_designed() {
+        return;
+    }
+    for m in &mut case.machines {
+        if m.generator == sup.vc_generator {
+            m.excitation = ExcitationMode::ExternalVc;
+            m.pss = Pss::None;
+            m.voltage_controller = Some(sup.voltage_controller.clone());
+        } else if m.generator == sup.pss_generator {
+            m.excitation = ExcitationMode::Avr;
+            m.pss = if config == Configuration::Vc {
+                Pss::None
+            } else {
+                Pss::LeadLag(sup.pss.clone())
+            };
+        }
     }
 }
 
@@ -196,7 +270,9 @@ mod tests {
         let g3 = case.machines.iter().find(|m| m.generator == 3).expect("G3");
         assert_eq!(g3.pss, Pss::LeadLag(conventional_pss()));
         assert_eq!("manual".parse::<Configuration>(), Ok(Configuration::Manual));
-        assert!("vc".parse::<Configuration>().is_err());
+        assert_eq!("vc".parse::<Configuration>(), Ok(Configuration::Vc));
+        assert_eq!("design-b".parse::<Configuration>(), Ok(Configuration::DesignB));
+        assert!("design-c".parse::<Configuration>().is_err());
     }
 
     #[test]

@@ -51,12 +51,13 @@
 pub mod config;
 mod feedthrough;
 pub mod integrator;
+pub mod local;
 mod model;
 
 use serde::Serialize;
 use thiserror::Error;
 
-pub use config::{Configuration, apply_configuration, conventional_pss};
+pub use config::{Configuration, Supplementary, apply_configuration, apply_supplementary, conventional_pss};
 pub use integrator::IntegratorOptions;
 
 use super::case::{Case, CaseError, FaultDefaults, SequenceAssumptions};
@@ -79,6 +80,9 @@ pub struct PlantConfig {
     pub network: NetworkOptions,
     /// Slip above which a motor counts as stalled (pu).
     pub stall_slip: f64,
+    /// Designed controllers run inside the plant (configurations `vc`, `designed`, `design-b`);
+    /// without them those configurations leave Vc and G2's Vs to the inputs.
+    pub supplementary: Option<Supplementary>,
 }
 
 impl PlantConfig {
@@ -89,6 +93,7 @@ impl PlantConfig {
             integrator: IntegratorOptions::default(),
             network: NetworkOptions::default(),
             stall_slip: 0.5,
+            supplementary: None,
         }
     }
 }
@@ -216,6 +221,27 @@ impl PlantInputs {
             vc: vec![0.0; n],
             vs: vec![0.0; n],
             d_efd: vec![0.0; n],
+        }
+    }
+}
+
+/// One of the plant's per-generator inputs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InputKind {
+    /// Supplementary voltage-controller signal Vc.
+    Vc,
+    /// Stabiliser signal Vs.
+    Vs,
+    /// Field-voltage deviation dEfd.
+    DEfd,
+}
+
+impl InputKind {
+    fn slot(self, u: &mut PlantInputs, g: usize) -> &mut f64 {
+        match self {
+            Self::Vc => &mut u.vc[g],
+            Self::Vs => &mut u.vs[g],
+            Self::DEfd => &mut u.d_efd[g],
         }
     }
 }
@@ -376,6 +402,9 @@ impl Plant {
     pub fn new(case: &Case, config: &PlantConfig) -> Result<Self, PlantError> {
         let mut case = case.clone();
         apply_configuration(&mut case, config.configuration);
+        if let Some(sup) = &config.supplementary {
+            apply_supplementary(&mut case, config.configuration, sup);
+        }
         case.validate()?;
         if !(config.integrator.step.is_finite() && config.integrator.step > 0.0) {
             return Err(PlantError::InvalidStep(config.integrator.step));
@@ -690,6 +719,32 @@ impl Plant {
             }
         }
         Ok(j)
+    }
+
+    /// Central finite-difference column ∂f/∂u of one input of generator index `gen` (G1 = 0) at
+    /// the current state and inputs, perturbation `eps` (pu).
+    pub fn input_column(
+        &mut self,
+        input: InputKind,
+        g: usize,
+        eps: f64,
+    ) -> Result<Vec<f64>, PlantError> {
+        let n = self.x.len();
+        if g >= self.inputs.vc.len() {
+            return Err(PlantError::Unsupported {
+                what: format!(
+                    "input column: generator index {g} out of range (0..{})",
+                    self.inputs.vc.len()
+                ),
+            });
+        }
+        let (mut up, mut um) = (self.inputs.clone(), self.inputs.clone());
+        *input.slot(&mut up, g) += eps;
+        *input.slot(&mut um, g) -= eps;
+        let (mut fp, mut fm) = (vec![0.0; n], vec![0.0; n]);
+        self.model.rhs(&self.x, &up, &mut fp)?;
+        self.model.rhs(&self.x, &um, &mut fm)?;
+        Ok(fp.iter().zip(&fm).map(|(a, b)| (a - b) / (2.0 * eps)).collect())
     }
 
     /// Advance from `t` (must be the plant's time) exactly to `t + h` with `inputs` held, in

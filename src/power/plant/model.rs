@@ -75,6 +75,8 @@ pub(crate) struct GenUnit {
     /// ESAC1A exciter (mode `esac1a`).
     pub esac1a: Option<Esac1aUnit>,
     pub governor: Option<Tgov1>,
+    /// Linear supplementary voltage controller inside the plant (mode `external_vc`).
+    pub vc_ctrl: Option<VcUnit>,
     pub op: ExciterOperatingPoint,
     pub pm0: f64,
     pub ifd0: f64,
@@ -85,6 +87,26 @@ pub(crate) struct GenUnit {
     pub offset: usize,
     pub pss_offset: Option<usize>,
     pub gov_offset: Option<usize>,
+}
+
+/// A linear voltage controller inside the plant ([`crate::power::case::LinearVoltageController`]).
+#[derive(Debug, Clone)]
+pub(crate) struct VcUnit {
+    pub ac: DMatrix<f64>,
+    pub bc: Vec<f64>,
+    pub cc: Vec<f64>,
+    pub vc_min: f64,
+    pub vc_max: f64,
+    pub offset: usize,
+}
+
+impl VcUnit {
+    /// Its output `clamp(Cc·x, vc_min, vc_max)`.
+    pub fn output(&self, x: &[f64]) -> f64 {
+        let n = self.cc.len();
+        let y: f64 = self.cc.iter().zip(&x[self.offset..self.offset + n]).map(|(c, v)| c * v).sum();
+        y.clamp(self.vc_min, self.vc_max)
+    }
 }
 
 /// An IEEEST stabiliser inside the plant.
@@ -284,6 +306,21 @@ impl Model {
                     x0: st.to_array(),
                 }
             });
+            let vc_ctrl = m.voltage_controller.as_ref().map(|c| {
+                let k = c.ac.len();
+                for j in 1..=k {
+                    names.push(format!("G{n}.vc.x{j}"));
+                }
+                offset += k;
+                VcUnit {
+                    ac: DMatrix::from_fn(k, k, |r, q| c.ac[r][q]),
+                    bc: c.bc.clone(),
+                    cc: c.cc.clone(),
+                    vc_min: c.vc_min,
+                    vc_max: c.vc_max,
+                    offset: offset - k,
+                }
+            });
             let gov_offset = governor.as_ref().map(|_| {
                 for s in ["gov_1", "gov_2"] {
                     names.push(format!("G{n}.{s}"));
@@ -303,6 +340,7 @@ impl Model {
                     ieeest,
                     esac1a,
                     governor,
+                    vc_ctrl,
                     op: ExciterOperatingPoint {
                         efd0: init.efd,
                         vtr0: init.vt,
@@ -542,6 +580,19 @@ impl Model {
                 let (_, dg) = governor::evaluate(t, &x[go..go + 2], g.pm0, x[o + 1]);
                 dx[go..go + 2].copy_from_slice(&dg);
             }
+            if let Some(c) = &g.vc_ctrl {
+                // dxc/dt = Ac·xc + Bc·(Vtr − Vtr0) (paper Fig. 1, Bc on dVtr).
+                let k = c.bc.len();
+                let xc = &x[c.offset..c.offset + k];
+                let dvtr = x[o + 3] - g.op.vtr0;
+                for r in 0..k {
+                    let mut acc = c.bc[r] * dvtr;
+                    for (q, xq) in xc.iter().enumerate() {
+                        acc += c.ac[(r, q)] * xq;
+                    }
+                    dx[c.offset + r] = acc;
+                }
+            }
         }
         for m in &self.motors {
             let o = m.offset;
@@ -610,9 +661,10 @@ pub(crate) fn gen_signals(
     };
     let ifd = one_axis::field_current(&g.p, e_qp, id);
     let vs = internal_vs + u.vs.get(i).copied().unwrap_or(0.0);
+    let internal_vc = g.vc_ctrl.as_ref().map_or(0.0, |c| c.output(x));
     let inputs = ExciterInputs {
         vtr,
-        vc: u.vc.get(i).copied().unwrap_or(0.0),
+        vc: internal_vc + u.vc.get(i).copied().unwrap_or(0.0),
         vs,
         d_efd: u.d_efd.get(i).copied().unwrap_or(0.0),
     };
@@ -717,6 +769,17 @@ fn augmented_admittance(
         y[(l.node, l.node)] += (l.y_eq + Complex::new(0.0, l.shunt_b)) * l.scale;
     }
     y
+}
+
+/// `Y_aug` of the model's current topology and load scales.
+pub(crate) fn augmented_admittance_of(model: &Model) -> DMatrix<Complex64> {
+    augmented_admittance(
+        &model.network,
+        &model.topology,
+        &model.gens,
+        &model.motors,
+        &model.loads,
+    )
 }
 
 /// Negative-sequence admittance matrix (reconstruction.md §5): the positive-sequence network of the

@@ -1,0 +1,194 @@
+//! `gridfmu design`: the paper's design pipeline, from the plant to a design file; and the helper
+//! that gives `simulate`, `modes` and `export` the designed controllers of a configuration.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::Context;
+use gridfmu::control::design::{
+    self, Design, DesignOrder, DesignSettings, dominant, supplementary_from_file,
+};
+use gridfmu::control::design_file::DesignFile;
+use gridfmu::power::case::{Case, load_case};
+use gridfmu::power::plant::config::Configuration;
+use gridfmu::power::plant::{PlantConfig, Supplementary};
+
+/// Arguments of `gridfmu design`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct DesignArgs {
+    /// Built-in case name (ne39-paper, ne39-pai) or a case file.
+    #[arg(long, default_value = "ne39-paper")]
+    pub case: String,
+    /// Design order: A (voltage controller first, then the PSS with it in the loop) or B (PSS first).
+    #[arg(long, default_value = "A")]
+    pub order: DesignOrder,
+    /// Design settings (TOML; every key optional, defaults in docs/design.md).
+    #[arg(long)]
+    pub settings: Option<PathBuf>,
+    /// The design file to write.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+/// Read design settings (defaults if `None`).
+pub fn load_settings(path: Option<&Path>) -> anyhow::Result<DesignSettings> {
+    match path {
+        None => Ok(DesignSettings::default()),
+        Some(p) => {
+            let text =
+                std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
+            toml::from_str(&text).with_context(|| format!("design settings {}", p.display()))
+        }
+    }
+}
+
+/// Run the pipeline.
+pub fn compute(case: &Case, settings: &DesignSettings, order: DesignOrder) -> anyhow::Result<Design> {
+    design::design(case, settings, order)
+        .with_context(|| format!("designing on `{}` (order {order:?})", case.name))
+}
+
+/// Run `gridfmu design`.
+pub fn run(a: &DesignArgs) -> anyhow::Result<()> {
+    let case = load_case(&a.case).with_context(|| format!("loading case `{}`", a.case))?;
+    let settings = load_settings(a.settings.as_deref())?;
+    let started = Instant::now();
+    let d = compute(&case, &settings, a.order)?;
+    let wall = started.elapsed().as_secs_f64();
+    let file = d.to_file(&case.name, &settings);
+    std::fs::write(&a.out, format!("{}\n", file.to_json()))
+        .with_context(|| format!("writing {}", a.out.display()))?;
+    print!("{}", summary(&d, &settings));
+    println!("design computed in {wall:.3} s -> {}", a.out.display());
+    Ok(())
+}
+
+/// A text summary of a design, beside the paper's numbers.
+pub fn summary(d: &Design, settings: &DesignSettings) -> String {
+    use std::fmt::Write as _;
+    let mut s = String::new();
+    let vc = &d.vc;
+    let m = &vc.minimax;
+    let u = &vc.local.unit;
+    let _ = writeln!(
+        s,
+        "design model: G{} + exciter (Ka = {}, Tr = {} s) + transducer{} against Z_th = {:.5}{:+.5}j pu",
+        u.generator,
+        u.exciter.ka,
+        u.exciter.tr,
+        if u.motor.is_some() { " + IM at its terminal" } else { "" },
+        u.thevenin.z.re,
+        u.thevenin.z.im
+    );
+    let names = vc.local.state_names();
+    let nl: Vec<&str> = vc.bound.nonlinear.iter().map(|&i| names[i].as_str()).collect();
+    let _ = writeln!(
+        s,
+        "polytope scale {} of the paper's Ω; nonlinear states (C̃1): {}",
+        vc.scale,
+        nl.join(", ")
+    );
+    let _ = writeln!(
+        s,
+        "alpha* = {:.4} (grid alone {:.4}; paper 0.925)  ->  ||phi~|| <= {:.4}",
+        vc.bound.alpha,
+        vc.bound.alpha_grid,
+        vc.bound.alpha.sqrt()
+    );
+    let _ = writeln!(
+        s,
+        "tau interval [{:.6e}, {:.6e}], tau* = {:.6e}, V_tau* = {:.6e}, rho(XY) = {:.4e}, Riccati residuals {:.1e} / {:.1e}",
+        m.tau_interval.0, m.tau_interval.1, m.tau, m.v_tau, m.rho_xy, m.residuals.0, m.residuals.1
+    );
+    let _ = writeln!(
+        s,
+        "design model in closed loop: spectral abscissa {:.4} 1/s",
+        m.closed_loop_abscissa
+    );
+    let p = &d.pss;
+    let _ = writeln!(
+        s,
+        "PSS on G{} ({:?}): Kstab = {:.4}, Tw = {} s, T1 = T3 = {:.4} s, T2 = T4 = {:.4} s (paper: 0.43, 5, 0.25/0.252, 0.02/0.039)",
+        settings.pss_generator, settings.pss, p.Kstab, p.Tw, p.T1, p.T2
+    );
+    if let Some(t) = &d.tuning {
+        let _ = writeln!(
+            s,
+            "  tuned at G{}'s mode {:+.4} ± j{:.4} (ζ {:.4}): GEP phase {:.1}°, lead {:.1}°, -> {:+.4} ± j{:.4} (ζ {:.4}{})",
+            settings.pss_generator,
+            t.mode_before.re,
+            t.mode_before.im,
+            t.mode_before.damping,
+            t.gep_phase_deg,
+            t.lead_deg,
+            t.mode_after.re,
+            t.mode_after.im,
+            t.mode_after.damping,
+            if t.reached_target { "" } else { ", target not reached" }
+        );
+    }
+    let (right, osc) = dominant(&d.closed_loop);
+    let paper = match d.order {
+        DesignOrder::A => "-0.51 ± j0.326",
+        DesignOrder::B => "-0.0091 ± j3.04",
+    };
+    let fmt = |m: Option<gridfmu::control::pss_tuning::ModeSummary>| {
+        m.map_or("none".to_string(), |m| {
+            format!("{:+.4} ± j{:.4} ({:.3} Hz, ζ {:.4})", m.re, m.im, m.freq_hz, m.damping)
+        })
+    };
+    let _ = writeln!(
+        s,
+        "full plant, Design {:?}: rightmost {}, rightmost oscillatory {}  (paper's dominant mode {paper})",
+        d.order,
+        fmt(right),
+        fmt(osc)
+    );
+    let (vr, vo) = dominant(&d.vc_only);
+    let _ = writeln!(
+        s,
+        "full plant, voltage controller only (vc): rightmost {}, rightmost oscillatory {}",
+        fmt(vr),
+        fmt(vo)
+    );
+    s
+}
+
+/// The designed controllers for `config`: from `design_file` if given (its PSS for `designed` and
+/// `design-b` alike), else computed by the pipeline with default settings (order A for
+/// `designed` and `vc`, B for `design-b`). `None` for configurations without designed controllers.
+pub fn supplementary_for(
+    case: &Case,
+    config: Configuration,
+    design_file: Option<&Path>,
+) -> anyhow::Result<Option<Supplementary>> {
+    if !config.is_designed() {
+        return Ok(None);
+    }
+    if let Some(p) = design_file {
+        let f = DesignFile::load(p).with_context(|| format!("design file {}", p.display()))?;
+        let sup = supplementary_from_file(&f)
+            .map_err(anyhow::Error::msg)
+            .with_context(|| format!("design file {}", p.display()))?;
+        return Ok(Some(sup));
+    }
+    let order = if config == Configuration::DesignB {
+        DesignOrder::B
+    } else {
+        DesignOrder::A
+    };
+    let settings = DesignSettings::default();
+    let d = compute(case, &settings, order)?;
+    Ok(Some(design::supplementary(&d.vc, &d.pss, &settings)))
+}
+
+/// A plant configuration with the designed controllers of `config`.
+pub fn plant_config(
+    case: &Case,
+    config: Configuration,
+    design_file: Option<&Path>,
+) -> anyhow::Result<PlantConfig> {
+    let mut c = PlantConfig::new(config);
+    c.supplementary = supplementary_for(case, config, design_file)?;
+    Ok(c)
+}

@@ -1,0 +1,683 @@
+//! The design pipeline of the paper (§4–6), from the plant to a design file:
+//!
+//! 1. the local design model of the controlled unit (G4 with exciter, transducer and IM4 against
+//!    the Thevenin equivalent of the rest, [`LocalModel`]): A = ∂f/∂x and B1 = ∂f/∂u at the
+//!    operating point (analytic), B2 = diag(0, 1/(2H), (Xd − X'd)/T'd0, 1/Tr, (X − X')/T'dom,
+//!    1/(2Hm), (X − X')/T'dom) (paper eq 15), C2 = e_Vtrᵀ, D2 = d·e1ᵀ (reconstruction.md §6);
+//! 2. the Cauchy-remainder bound over the polytope Ω ([`uncertainty`]): α* = ‖W‖₂², C1 = √α·C̃1;
+//! 3. the polytope iteration of paper §5 steps 2–4: if no controller exists at Ω, shrink Ω (scale
+//!    bisection) until one does; if one does and `enlarge_up_to` > 1, enlarge it up to that scale;
+//! 4. minimax LQG with the τ line search ([`minimax_lqg::optimise`]);
+//! 5. the PSS of G2: tuned by phase compensation ([`pss_tuning`]) with the voltage controller in
+//!    the loop (Design A) or with G4 at fixed field before it (Design B), or the paper's constants;
+//! 6. the closed-loop modes of the full plant with both controllers inside it.
+//!
+//! Every setting is in [`DesignSettings`] (defaults documented there and in docs/design.md).
+
+use nalgebra::DMatrix;
+use serde::{Deserialize, Serialize};
+use serde_json::json;
+
+use super::design_file::{ControllerMatrices, DesignFile, VectorOrRows};
+use super::minimax_lqg::{self, DesignModel, MinimaxDesign, MinimaxError, MinimaxOptions, Weights};
+use super::pss::PssParams;
+use super::pss_tuning::{self, ModeSummary, PssTuning, PssTuningOptions, TuningError, as_lead_lag};
+use super::rows_of;
+use super::uncertainty::{Bound, BoundOptions, cauchy_remainder_bound};
+use crate::power::case::{Case, LinearVoltageController};
+use crate::power::modal::{self, ModalError, Mode};
+use crate::power::plant::local::{LocalModel, idx};
+use crate::power::plant::{Configuration, Plant, PlantConfig, PlantError, Supplementary};
+
+/// Half-widths of the polytope Ω around the operating point (paper.md §4, the paper's own Ω).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Polytope {
+    /// |δ − δ0| (degrees).
+    pub delta_deg: f64,
+    /// |ω − ω0| (pu).
+    pub omega_pu: f64,
+    /// |E'q − E'q0| (pu).
+    pub eqp_pu: f64,
+    /// |Vtr − Vtr0| (pu).
+    pub vtr_pu: f64,
+    /// |δm − δm0| (degrees).
+    pub delta_m_deg: f64,
+    /// |s − s0| (pu).
+    pub slip_pu: f64,
+    /// |E'm − E'm0| (pu).
+    pub em_pu: f64,
+}
+
+impl Default for Polytope {
+    fn default() -> Self {
+        // paper.md §4: the polytope of the paper's feasible design (α = 0.925).
+        Self {
+            delta_deg: 45.0,
+            omega_pu: 0.375,
+            eqp_pu: 0.435,
+            vtr_pu: 0.275,
+            delta_m_deg: 41.19,
+            slip_pu: 0.225,
+            em_pu: 0.25,
+        }
+    }
+}
+
+impl Polytope {
+    /// Half-widths in state units (rad, pu), state order of the local model, times `scale`.
+    pub fn half_widths(&self, n: usize, scale: f64) -> Vec<f64> {
+        let all = [
+            self.delta_deg.to_radians(),
+            self.omega_pu,
+            self.eqp_pu,
+            self.vtr_pu,
+            self.delta_m_deg.to_radians(),
+            self.slip_pu,
+            self.em_pu,
+        ];
+        all[..n].iter().map(|h| h * scale).collect()
+    }
+}
+
+/// The polytope iteration (paper §5 steps 2–4).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PolytopeSearch {
+    /// Largest scale of Ω tried when the design is feasible at scale 1 (1 = keep the paper's Ω).
+    pub enlarge_up_to: f64,
+    /// Smallest scale tried when it is not (the shrinking bisection is geometric).
+    pub shrink_to: f64,
+    /// Bisection steps of the scale.
+    pub bisections: usize,
+}
+
+impl Default for PolytopeSearch {
+    fn default() -> Self {
+        Self {
+            enlarge_up_to: 1.0,
+            shrink_to: 1e-4,
+            bisections: 12,
+        }
+    }
+}
+
+/// Which PSS the design carries.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PssChoice {
+    /// Tuned by phase compensation for the design order ([`pss_tuning`]).
+    Tuned,
+    /// The paper's constants (paper.md §6).
+    Paper,
+}
+
+/// Design order (paper §7): A = voltage controller first, then the PSS with it in the loop; B = the
+/// PSS first (G4 at fixed field), then the voltage controller.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum DesignOrder {
+    /// Design A.
+    A,
+    /// Design B.
+    B,
+}
+
+impl std::str::FromStr for DesignOrder {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "A" | "a" => Ok(Self::A),
+            "B" | "b" => Ok(Self::B),
+            o => Err(format!("unknown design order '{o}' (A or B)")),
+        }
+    }
+}
+
+/// Every setting of the pipeline, with the project's defaults (docs/design.md).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct DesignSettings {
+    /// Generator carrying the voltage controller (paper: G4).
+    pub vc_generator: u32,
+    /// Generator carrying the PSS (paper: G2).
+    pub pss_generator: u32,
+    /// Ω.
+    pub polytope: Polytope,
+    /// The bound's search.
+    pub bound: BoundOptions,
+    /// The polytope iteration.
+    pub polytope_search: PolytopeSearch,
+    /// Diagonal of R (state weights; empty = identity). Units: 1/(state unit)².
+    pub r_diag: Vec<f64>,
+    /// G (input weight, 1/pu²).
+    pub g: f64,
+    /// d of D2 = d·e1ᵀ (pu): as small as the solvers allow (reconstruction.md §6).
+    pub d2: f64,
+    /// The τ search.
+    pub tau: MinimaxOptions,
+    /// Vc output limits (pu).
+    pub vc_limits: [f64; 2],
+    /// The PSS.
+    pub pss: PssChoice,
+    /// PSS tuning options.
+    pub pss_tuning: PssTuningOptions,
+}
+
+impl Default for DesignSettings {
+    fn default() -> Self {
+        Self {
+            vc_generator: 4,
+            pss_generator: 2,
+            polytope: Polytope::default(),
+            bound: BoundOptions::default(),
+            polytope_search: PolytopeSearch::default(),
+            r_diag: Vec::new(),
+            g: 1.0,
+            d2: 0.01,
+            tau: MinimaxOptions::default(),
+            vc_limits: [-0.1, 0.1],
+            pss: PssChoice::Tuned,
+            pss_tuning: PssTuningOptions::default(),
+        }
+    }
+}
+
+/// Why the pipeline failed (an infeasible design is one of these, with its reason).
+#[derive(Debug, thiserror::Error)]
+pub enum PipelineError {
+    /// The plant could not be built.
+    #[error(transparent)]
+    Plant(#[from] PlantError),
+    /// Modal analysis failed.
+    #[error(transparent)]
+    Modal(#[from] ModalError),
+    /// No minimax controller at any polytope scale tried.
+    #[error("infeasible: no minimax LQG controller down to polytope scale {scale}: {source}")]
+    Infeasible {
+        /// Smallest scale tried.
+        scale: f64,
+        /// Why (at that scale).
+        source: MinimaxError,
+    },
+    /// The PSS tuning failed.
+    #[error(transparent)]
+    Tuning(#[from] TuningError),
+    /// Settings out of range.
+    #[error("design settings: {0}")]
+    Settings(String),
+}
+
+/// One step of the polytope iteration.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PolytopeStep {
+    /// Scale of Ω.
+    pub scale: f64,
+    /// α* there.
+    pub alpha: f64,
+    /// Whether a controller exists.
+    pub feasible: bool,
+    /// If not, why.
+    pub reason: Option<String>,
+}
+
+/// The voltage-controller half of the design (shared by both orders).
+#[derive(Debug, Clone)]
+pub struct VoltageDesign {
+    /// The local model.
+    pub local: LocalModel,
+    /// The design model at the chosen Ω.
+    pub model: DesignModel,
+    /// The weights.
+    pub weights: Weights,
+    /// The bound at the chosen Ω.
+    pub bound: Bound,
+    /// The chosen scale of Ω.
+    pub scale: f64,
+    /// The iteration.
+    pub steps: Vec<PolytopeStep>,
+    /// The minimax design.
+    pub minimax: MinimaxDesign,
+}
+
+/// A finished design of one order.
+#[derive(Debug, Clone)]
+pub struct Design {
+    /// The order.
+    pub order: DesignOrder,
+    /// The voltage controller.
+    pub vc: VoltageDesign,
+    /// The PSS.
+    pub pss: PssParams,
+    /// The tuning, if tuned.
+    pub tuning: Option<PssTuning>,
+    /// Closed-loop modes of the full plant with both controllers (configuration `designed` or
+    /// `design-b`).
+    pub closed_loop: Vec<Mode>,
+    /// Closed-loop modes with the voltage controller only (`vc`).
+    pub vc_only: Vec<Mode>,
+}
+
+/// Magnitude below which an eigenvalue counts as one of the structural zeros (the angle reference
+/// and the uniform frequency drift of a system with constant Pm and D = 0: a double zero that the
+/// finite-difference linearisation splits into ±√ε ≈ ±1e-3).
+pub const ZERO_MODE_TOLERANCE: f64 = 5e-3;
+
+/// The design model and bound at one polytope scale.
+pub fn model_at(
+    local: &LocalModel,
+    settings: &DesignSettings,
+    scale: f64,
+) -> (DesignModel, Weights, Bound) {
+    let n = local.n();
+    let x0 = local.x0();
+    let a = DMatrix::from_fn(n, n, |r, c| local.jacobian(&x0)[r][c]);
+    let b1 = DMatrix::from_column_slice(n, 1, &local.input_column());
+    let b2 = uncertainty_input(local);
+    let b2_pinv = DMatrix::from_fn(n, n, |r, c| {
+        if r == c && b2[(r, r)] != 0.0 {
+            1.0 / b2[(r, r)]
+        } else {
+            0.0
+        }
+    });
+    let half = settings.polytope.half_widths(n, scale);
+    let jac = |x: &[f64]| local.jacobian(x);
+    let bound = cauchy_remainder_bound(&jac, &x0, &half, &b2_pinv, &settings.bound);
+    let c1 = &bound.c1_tilde * bound.alpha.sqrt();
+    let mut c2 = DMatrix::zeros(1, n);
+    c2[(0, idx::VTR)] = 1.0;
+    let mut d2 = DMatrix::zeros(1, n);
+    d2[(0, idx::DELTA)] = settings.d2;
+    let r = if settings.r_diag.is_empty() {
+        DMatrix::identity(n, n)
+    } else {
+        DMatrix::from_diagonal(&nalgebra::DVector::from_vec(settings.r_diag.clone()))
+    };
+    let weights = Weights {
+        r,
+        g: DMatrix::from_element(1, 1, settings.g),
+    };
+    (
+        DesignModel {
+            a,
+            b1,
+            b2,
+            c1,
+            c2,
+            d2,
+        },
+        weights,
+        bound,
+    )
+}
+
+/// B2 of paper eq 15 (diagonal), for 4 or 7 states.
+pub fn uncertainty_input(local: &LocalModel) -> DMatrix<f64> {
+    let u = &local.unit;
+    let p = &u.machine;
+    let mut d = vec![
+        0.0,
+        1.0 / (2.0 * p.h),
+        (p.xd - p.xd_prime) / p.td0_prime,
+        1.0 / u.exciter.tr,
+    ];
+    if let Some(m) = &u.motor {
+        let dx = (m.c.xs - m.c.x_prime) / m.c.t_dom;
+        d.extend([dx, 1.0 / (2.0 * m.c.hm), dx]);
+    }
+    DMatrix::from_diagonal(&nalgebra::DVector::from_vec(d))
+}
+
+/// The voltage controller: local model, bound, polytope iteration, minimax LQG.
+pub fn voltage_design(case: &Case, settings: &DesignSettings) -> Result<VoltageDesign, PipelineError> {
+    if settings.r_diag.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {
+        return Err(PipelineError::Settings(
+            "r_diag: R must be positive semidefinite (every diagonal entry ≥ 0)".into(),
+        ));
+    }
+    if !(settings.g.is_finite() && settings.g > 0.0) {
+        return Err(PipelineError::Settings(format!(
+            "g = {}: G must be positive definite",
+            settings.g
+        )));
+    }
+    if !(settings.d2.is_finite() && settings.d2 != 0.0) {
+        return Err(PipelineError::Settings(format!(
+            "d2 = {}: D2·D2ᵀ must be positive (d ≠ 0)",
+            settings.d2
+        )));
+    }
+    let plant = Plant::new(case, &PlantConfig::new(Configuration::None))?;
+    let local = LocalModel::new(plant.local_unit(settings.vc_generator)?);
+    if !settings.r_diag.is_empty() && settings.r_diag.len() != local.n() {
+        return Err(PipelineError::Settings(format!(
+            "r_diag has {} entries, the design model {} states",
+            settings.r_diag.len(),
+            local.n()
+        )));
+    }
+    let mut steps = Vec::new();
+    let attempt = |scale: f64, steps: &mut Vec<PolytopeStep>| {
+        let (model, weights, bound) = model_at(&local, settings, scale);
+        let r = minimax_lqg::optimise(&model, &weights, &settings.tau);
+        steps.push(PolytopeStep {
+            scale,
+            alpha: bound.alpha,
+            feasible: r.is_ok(),
+            reason: r.as_ref().err().map(|e| e.to_string()),
+        });
+        (model, weights, bound, r)
+    };
+    let ps = &settings.polytope_search;
+    let (model, weights, bound, r) = attempt(1.0, &mut steps);
+    let mut best = match r {
+        Ok(d) => Some((1.0, model, weights, bound, d)),
+        Err(_) => None,
+    };
+    if best.is_none() {
+        // Shrink: largest feasible scale in [shrink_to, 1).
+        let (model, weights, bound, r) = attempt(ps.shrink_to, &mut steps);
+        match r {
+            Ok(d) => best = Some((ps.shrink_to, model, weights, bound, d)),
+            Err(e) => {
+                return Err(PipelineError::Infeasible {
+                    scale: ps.shrink_to,
+                    source: e,
+                });
+            }
+        }
+        let (mut lo, mut hi) = (ps.shrink_to, 1.0);
+        for _ in 0..ps.bisections {
+            // Geometric: the feasible scale may be orders of magnitude below 1.
+            let mid = (lo * hi).sqrt();
+            let (model, weights, bound, r) = attempt(mid, &mut steps);
+            match r {
+                Ok(d) => {
+                    lo = mid;
+                    best = Some((mid, model, weights, bound, d));
+                }
+                Err(_) => hi = mid,
+            }
+        }
+    } else if ps.enlarge_up_to > 1.0 {
+        let (model, weights, bound, r) = attempt(ps.enlarge_up_to, &mut steps);
+        if let Ok(d) = r {
+            best = Some((ps.enlarge_up_to, model, weights, bound, d));
+        } else {
+            let (mut lo, mut hi) = (1.0, ps.enlarge_up_to);
+            for _ in 0..ps.bisections {
+                let mid = 0.5 * (lo + hi);
+                let (model, weights, bound, r) = attempt(mid, &mut steps);
+                match r {
+                    Ok(d) => {
+                        lo = mid;
+                        best = Some((mid, model, weights, bound, d));
+                    }
+                    Err(_) => hi = mid,
+                }
+            }
+        }
+    }
+    let (scale, model, weights, bound, minimax) = best.expect("a feasible scale was found");
+    Ok(VoltageDesign {
+        local,
+        model,
+        weights,
+        bound,
+        scale,
+        steps,
+        minimax,
+    })
+}
+
+impl VoltageDesign {
+    /// The controller as the plant's linear voltage controller.
+    pub fn controller(&self, vc_limits: [f64; 2]) -> LinearVoltageController {
+        let m = &self.minimax;
+        LinearVoltageController {
+            ac: rows_of(&m.ac),
+            bc: m.bc.column(0).iter().copied().collect(),
+            cc: m.cc.row(0).iter().copied().collect(),
+            vc_min: vc_limits[0],
+            vc_max: vc_limits[1],
+        }
+    }
+}
+
+/// Both controllers for the plant.
+pub fn supplementary(vc: &VoltageDesign, pss: &PssParams, settings: &DesignSettings) -> Supplementary {
+    Supplementary {
+        vc_generator: settings.vc_generator,
+        voltage_controller: vc.controller(settings.vc_limits),
+        pss_generator: settings.pss_generator,
+        pss: as_lead_lag(pss),
+    }
+}
+
+/// The modes of the full plant under a designed configuration.
+pub fn plant_modes(
+    case: &Case,
+    configuration: Configuration,
+    sup: &Supplementary,
+) -> Result<Vec<Mode>, PipelineError> {
+    let mut cfg = PlantConfig::new(configuration);
+    cfg.supplementary = Some(sup.clone());
+    let mut plant = Plant::new(case, &cfg)?;
+    let j = plant.linearise(1e-6)?;
+    Ok(modal::modes(&j, plant.state_names(), 5)?)
+}
+
+/// The design of one order, given the voltage controller.
+pub fn finish(
+    case: &Case,
+    vc: VoltageDesign,
+    order: DesignOrder,
+    settings: &DesignSettings,
+) -> Result<Design, PipelineError> {
+    let (pss, tuning) = match settings.pss {
+        PssChoice::Paper => (PssParams::default(), None),
+        PssChoice::Tuned => {
+            let base = match order {
+                DesignOrder::A => {
+                    let mut c = PlantConfig::new(Configuration::Vc);
+                    c.supplementary = Some(supplementary(&vc, &PssParams::default(), settings));
+                    c
+                }
+                DesignOrder::B => PlantConfig::new(Configuration::None),
+            };
+            let t =
+                pss_tuning::tune_pss(case, &base, settings.pss_generator, &settings.pss_tuning)?;
+            (t.pss.clone(), Some(t))
+        }
+    };
+    let sup = supplementary(&vc, &pss, settings);
+    let config = match order {
+        DesignOrder::A => Configuration::Designed,
+        DesignOrder::B => Configuration::DesignB,
+    };
+    let closed_loop = plant_modes(case, config, &sup)?;
+    let vc_only = plant_modes(case, Configuration::Vc, &sup)?;
+    Ok(Design {
+        order,
+        vc,
+        pss,
+        tuning,
+        closed_loop,
+        vc_only,
+    })
+}
+
+/// The whole pipeline for one order.
+pub fn design(
+    case: &Case,
+    settings: &DesignSettings,
+    order: DesignOrder,
+) -> Result<Design, PipelineError> {
+    let vc = voltage_design(case, settings)?;
+    finish(case, vc, order, settings)
+}
+
+/// Modes without the structural zeros, rightmost first.
+pub fn nonzero(modes: &[Mode]) -> Vec<&Mode> {
+    modes
+        .iter()
+        .filter(|m| m.magnitude() >= ZERO_MODE_TOLERANCE)
+        .collect()
+}
+
+/// The dominant modes: the rightmost mode and the rightmost oscillatory one (structural zeros
+/// excluded).
+pub fn dominant(modes: &[Mode]) -> (Option<ModeSummary>, Option<ModeSummary>) {
+    let nz = nonzero(modes);
+    let right = nz
+        .iter()
+        .max_by(|a, b| a.re.total_cmp(&b.re))
+        .map(|m| ModeSummary::from(*m));
+    let osc = nz
+        .iter()
+        .filter(|m| m.im > 0.0)
+        .max_by(|a, b| a.re.total_cmp(&b.re))
+        .map(|m| ModeSummary::from(*m));
+    (right, osc)
+}
+
+impl Design {
+    /// The design file (spec/product.md keys, plus the pipeline's record).
+    pub fn to_file(&self, case_name: &str, settings: &DesignSettings) -> DesignFile {
+        let vc = &self.vc;
+        let m = &vc.minimax;
+        let ctrl = vc.controller(settings.vc_limits);
+        let modes_json = |ms: &[Mode]| {
+            serde_json::to_value(
+                ms.iter()
+                    .filter(|m| m.magnitude() >= ZERO_MODE_TOLERANCE)
+                    .take(12)
+                    .collect::<Vec<_>>(),
+            )
+            .expect("modes serialise")
+        };
+        let (right, osc) = dominant(&self.closed_loop);
+        let paper = match self.order {
+            DesignOrder::A => json!({"re": -0.51, "im": 0.326}),
+            DesignOrder::B => json!({"re": -0.0091, "im": 3.04}),
+        };
+        let mut extra = serde_json::Map::new();
+        let mut put = |k: &str, v: serde_json::Value| {
+            extra.insert(k.to_string(), v);
+        };
+        put(
+            "design_order",
+            json!(match self.order {
+                DesignOrder::A => "A",
+                DesignOrder::B => "B",
+            }),
+        );
+        put(
+            "design_model",
+            json!({
+                "states": vc.local.state_names(),
+                "A": rows_of(&vc.model.a), "B1": rows_of(&vc.model.b1), "B2": rows_of(&vc.model.b2),
+                "C1": rows_of(&vc.model.c1), "C2": rows_of(&vc.model.c2), "D2": rows_of(&vc.model.d2),
+                "C1_tilde": rows_of(&vc.bound.c1_tilde),
+                "thevenin": {"v_re": vc.local.unit.thevenin.v.re, "v_im": vc.local.unit.thevenin.v.im,
+                             "z_re": vc.local.unit.thevenin.z.re, "z_im": vc.local.unit.thevenin.z.im},
+                "x0": vc.local.x0(),
+            }),
+        );
+        put(
+            "weights",
+            json!({"R": rows_of(&vc.weights.r), "G": rows_of(&vc.weights.g), "d2": settings.d2}),
+        );
+        put(
+            "polytope",
+            json!({
+                "half_widths": settings.polytope, "scale": vc.scale,
+                "half_widths_state_units": settings.polytope.half_widths(vc.local.n(), vc.scale),
+                "iteration": vc.steps, "search": settings.bound,
+            }),
+        );
+        put("alpha", json!(vc.bound.alpha));
+        put("alpha_grid", json!(vc.bound.alpha_grid));
+        put("alpha_paper", json!(0.925));
+        put(
+            "uncertainty",
+            json!({"W": rows_of(&vc.bound.w), "nonlinear_states": vc.bound.nonlinear.iter()
+                .map(|&i| vc.local.state_names()[i].clone()).collect::<Vec<_>>(),
+                "jacobian_evaluations": vc.bound.evaluations}),
+        );
+        put("tau_interval", json!([m.tau_interval.0, m.tau_interval.1]));
+        put("tau", json!(m.tau));
+        put("v_tau", json!(m.v_tau));
+        put("X", json!(rows_of(&m.x)));
+        put("Y", json!(rows_of(&m.y)));
+        put("rho_xy", json!(m.rho_xy));
+        put("riccati_residuals", json!([m.residuals.0, m.residuals.1]));
+        put(
+            "design_model_closed_loop_abscissa",
+            json!(m.closed_loop_abscissa),
+        );
+        put("tau_solves", json!(m.solves));
+        put("pss_tuning", serde_json::to_value(&self.tuning).expect("tuning"));
+        put(
+            "closed_loop_modes",
+            json!({
+                "configuration": match self.order { DesignOrder::A => "designed", DesignOrder::B => "design-b" },
+                "modes": modes_json(&self.closed_loop),
+                "dominant": {"rightmost": right, "rightmost_oscillatory": osc, "paper": paper},
+                "vc_only": modes_json(&self.vc_only),
+            }),
+        );
+        put("settings", serde_json::to_value(settings).expect("settings"));
+        DesignFile {
+            case: case_name.to_string(),
+            vc_generator: format!("G{}", settings.vc_generator),
+            pss_generator: format!("G{}", settings.pss_generator),
+            vtr0: vc.local.unit.vtr0,
+            order: ctrl.ac.len(),
+            controller: ControllerMatrices {
+                Ac: ctrl.ac.clone(),
+                Bc: VectorOrRows::Flat(ctrl.bc.clone()),
+                Cc: VectorOrRows::Flat(ctrl.cc.clone()),
+            },
+            vc_limits: settings.vc_limits,
+            pss: self.pss.clone(),
+            note: Some(format!(
+                "Computed by gridfmu design (order {:?}) from case {case_name}: minimax LQG voltage controller on G{} (alpha = {:.4} at polytope scale {}, tau* = {:.5}), PSS on G{} ({}).",
+                self.order,
+                settings.vc_generator,
+                vc.bound.alpha,
+                vc.scale,
+                m.tau,
+                settings.pss_generator,
+                match settings.pss {
+                    PssChoice::Tuned => "tuned by phase compensation",
+                    PssChoice::Paper => "the paper's constants",
+                }
+            )),
+            extra,
+        }
+    }
+}
+
+/// The designed controllers of a design file, for the plant (configurations `vc`, `designed`,
+/// `design-b`).
+pub fn supplementary_from_file(file: &DesignFile) -> Result<Supplementary, String> {
+    let num = |s: &str| {
+        s.trim_start_matches('G')
+            .parse::<u32>()
+            .map_err(|_| format!("generator name '{s}' is not G<number>"))
+    };
+    let c = file.controller().map_err(|e| e.to_string())?;
+    Ok(Supplementary {
+        vc_generator: num(&file.vc_generator)?,
+        voltage_controller: LinearVoltageController {
+            ac: rows_of(&c.vc.a),
+            bc: c.vc.b.iter().copied().collect(),
+            cc: c.vc.c.iter().copied().collect(),
+            vc_min: file.vc_limits[0],
+            vc_max: file.vc_limits[1],
+        },
+        pss_generator: num(&file.pss_generator)?,
+        pss: as_lead_lag(&file.pss),
+    })
+}

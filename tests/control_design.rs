@@ -1,0 +1,144 @@
+//! The design pipeline end to end on the full plant: Design A and B stabilise every mode of the
+//! linearised plant; the design file carries the pipeline's record and rebuilds the same closed
+//! loop; infeasible and bad settings are reported with their reason.
+
+use std::sync::OnceLock;
+
+use gridfmu::control::design::{
+    self, Design, DesignOrder, DesignSettings, PipelineError, ZERO_MODE_TOLERANCE,
+    supplementary_from_file,
+};
+use gridfmu::control::design_file::DesignFile;
+use gridfmu::power::case::{Case, load_case};
+use gridfmu::power::plant::Configuration;
+
+fn case() -> Case {
+    load_case("ne39-paper").expect("case")
+}
+
+fn designs() -> &'static (Design, Design) {
+    static D: OnceLock<(Design, Design)> = OnceLock::new();
+    D.get_or_init(|| {
+        let s = DesignSettings::default();
+        let vc = design::voltage_design(&case(), &s).expect("voltage design");
+        let a = design::finish(&case(), vc.clone(), DesignOrder::A, &s).expect("design A");
+        let b = design::finish(&case(), vc, DesignOrder::B, &s).expect("design B");
+        (a, b)
+    })
+}
+
+fn rightmost(modes: &[gridfmu::power::modal::Mode]) -> f64 {
+    design::nonzero(modes)
+        .iter()
+        .map(|m| m.re)
+        .fold(f64::NEG_INFINITY, f64::max)
+}
+
+#[test]
+fn both_designs_stabilise_every_mode_of_the_full_plant() {
+    let (a, b) = designs();
+    for d in [a, b] {
+        let r = rightmost(&d.closed_loop);
+        assert!(r < 0.0, "{:?}: rightmost mode {r}", d.order);
+        // The structural zeros are the only modes left out, and there are exactly two.
+        let zeros = d
+            .closed_loop
+            .iter()
+            .filter(|m| m.magnitude() < ZERO_MODE_TOLERANCE)
+            .map(|m| if m.im > 0.0 { 2 } else { 1 })
+            .sum::<usize>();
+        assert!(zeros <= 2, "{:?}: {zeros} near-zero eigenvalues", d.order);
+        // The Riccati solutions were checked and the design model's loop is stable.
+        let m = &d.vc.minimax;
+        assert!(m.residuals.0 < 1e-10 && m.residuals.1 < 1e-10);
+        assert!(m.closed_loop_abscissa < 0.0);
+        assert!(m.rho_xy < m.tau);
+        assert!(m.tau >= m.tau_interval.0 && m.tau <= m.tau_interval.1);
+        // The tuned PSS reached its target on the linearisation it was tuned on.
+        let t = d.tuning.as_ref().expect("tuned");
+        assert!(t.reached_target && (t.mode_after.damping - 0.15).abs() < 1e-3);
+    }
+}
+
+#[test]
+fn the_bound_is_the_least_alpha_and_the_iteration_shrinks_until_feasible() {
+    let (a, _) = designs();
+    let vc = &a.vc;
+    // The paper's Ω itself (scale 1) was tried first, found infeasible with a reason, and the
+    // chosen scale is feasible with a smaller α.
+    let first = &vc.steps[0];
+    assert_eq!(first.scale, 1.0);
+    if !first.feasible {
+        assert!(first.reason.as_deref().unwrap_or("").contains("τ"));
+        assert!(vc.scale < 1.0 && vc.bound.alpha < first.alpha);
+    }
+    let chosen = vc.steps.iter().find(|s| s.scale == vc.scale).expect("chosen step");
+    assert!(chosen.feasible);
+    // Every tried scale above the chosen one that was refused is recorded as infeasible.
+    assert!(vc.steps.iter().any(|s| !s.feasible && s.scale > vc.scale) || first.feasible);
+    // C̃1 selects δ, E'q, δm, E'm (reconstruction.md §6), derived from the Jacobian.
+    assert_eq!(vc.bound.nonlinear, vec![0, 2, 4, 6]);
+    // The refined α is at least the grid's (the compass search only climbs).
+    assert!(vc.bound.alpha >= vc.bound.alpha_grid);
+    // C1 = √α·C̃1.
+    let c1 = &vc.model.c1;
+    assert!((c1[(0, 0)] - vc.bound.alpha.sqrt()).abs() < 1e-12);
+}
+
+#[test]
+fn the_design_file_rebuilds_the_same_closed_loop() {
+    let (a, _) = designs();
+    let s = DesignSettings::default();
+    let f = a.to_file("ne39-paper", &s);
+    let text = f.to_json();
+    let back = DesignFile::from_json(&text).expect("parses");
+    for key in [
+        "design_model", "weights", "polytope", "alpha", "tau_interval", "tau", "v_tau", "X", "Y",
+        "closed_loop_modes",
+    ] {
+        assert!(back.extra.contains_key(key), "missing {key}");
+    }
+    assert_eq!(back.order, 7);
+    let sup = supplementary_from_file(&back).expect("supplementary");
+    let modes = design::plant_modes(&case(), Configuration::Designed, &sup).expect("modes");
+    let (r1, r2) = (rightmost(&modes), rightmost(&a.closed_loop));
+    assert!((r1 - r2).abs() < 1e-9, "{r1} vs {r2}");
+}
+
+#[test]
+fn infeasible_polytopes_and_bad_settings_are_reported_with_the_reason() {
+    // No shrinking allowed: the paper's Ω (α ≈ 436 here) has no controller.
+    let mut s = DesignSettings::default();
+    s.polytope_search.shrink_to = 0.5;
+    s.polytope_search.bisections = 2;
+    match design::voltage_design(&case(), &s) {
+        Err(PipelineError::Infeasible { scale, source }) => {
+            assert_eq!(scale, 0.5);
+            let msg = source.to_string();
+            assert!(msg.contains("no feasible") || msg.contains("τ"), "{msg}");
+        }
+        other => panic!("expected infeasible, got {:?}", other.map(|d| d.scale)),
+    }
+    for (what, f) in [
+        ("g", Box::new(|s: &mut DesignSettings| s.g = 0.0) as Box<dyn Fn(&mut DesignSettings)>),
+        ("d2", Box::new(|s: &mut DesignSettings| s.d2 = 0.0)),
+        ("r_diag", Box::new(|s: &mut DesignSettings| s.r_diag = vec![1.0, -1.0, 1.0, 1.0, 1.0, 1.0, 1.0])),
+        ("r_diag", Box::new(|s: &mut DesignSettings| s.r_diag = vec![1.0; 3])),
+    ] {
+        let mut s = DesignSettings::default();
+        f(&mut s);
+        match design::voltage_design(&case(), &s) {
+            Err(PipelineError::Settings(m)) => assert!(m.contains(what), "{m}"),
+            other => panic!("{what}: expected a settings error, got {:?}", other.map(|d| d.scale)),
+        }
+    }
+}
+
+#[test]
+fn the_pipeline_also_runs_without_a_motor() {
+    // ne39-pai has no motors: a 4-state design model (δ, ω, E'q, Vtr).
+    let s = DesignSettings::default();
+    let d = design::design(&load_case("ne39-pai").unwrap(), &s, DesignOrder::A).expect("design");
+    assert_eq!(d.vc.local.n(), 4);
+    assert!(rightmost(&d.closed_loop) < 0.0);
+}
