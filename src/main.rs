@@ -25,6 +25,9 @@ enum Command {
     Powerflow(cli::powerflow::PowerflowArgs),
     /// Run a scenario on the plant (library, no FMU) and write the outputs as CSV.
     Simulate(cli::simulate::SimulateArgs),
+    /// Modal analysis of the linearised plant: eigenvalues, damping, participation factors, and
+    /// the paper's critical modes beside the project's.
+    Modes(cli::modes::ModesArgs),
     /// Regenerate the checked-in modelDescription/ files of the default export.
     ModelDescriptions(cli::export::ModelDescriptionsArgs),
 }
@@ -37,6 +40,7 @@ fn main() {
         Command::Reproduce(a) => cli::reproduce::run(a),
         Command::Powerflow(a) => cli::powerflow::run(a),
         Command::Simulate(a) => cli::simulate::run(a),
+        Command::Modes(a) => cli::modes::run(a),
         Command::ModelDescriptions(a) => cli::export::run_model_descriptions(a),
     };
     if let Err(e) = r {

@@ -2,6 +2,7 @@
 
 pub mod cosim;
 pub mod export;
+pub mod modes;
 pub mod powerflow;
 pub mod reproduce;
 pub mod simulate;

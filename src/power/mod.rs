@@ -5,11 +5,13 @@
 //! - [`devices`]: generator, exciter, motor and load models, one per file;
 //! - [`network`]: the algebraic network of the dynamic plant (Y-bus with device Norton equivalents);
 //! - [`disturbance`]: faults, line trips, load steps and the named scenarios;
-//! - [`plant`]: assembly, initialisation, integration, loss of synchronism.
+//! - [`plant`]: assembly, initialisation, integration, loss of synchronism;
+//! - [`modal`]: eigenvalues, eigenvectors and participation factors of the linearised plant.
 
 pub mod case;
 pub mod devices;
 pub mod disturbance;
+pub mod modal;
 pub mod network;
 pub mod plant;
 pub mod powerflow;

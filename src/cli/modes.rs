@@ -1,0 +1,191 @@
+//! `gridfmu modes`: the modes of the plant linearised at its operating point (eigenvalues,
+//! frequency, damping, participation factors), and the paper's two critical modes (paper.md §3,
+//! Table 1) beside the project's.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use anyhow::Context;
+use gridfmu::power::case::load_case;
+use gridfmu::power::modal::{self, CriticalMode, ModalOptions, ModalReport, Mode};
+use gridfmu::power::plant::config::Configuration;
+
+/// Arguments of `gridfmu modes`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct ModesArgs {
+    /// Built-in case name (ne39-paper, ne39-pai) or a case file.
+    #[arg(long, default_value = "ne39-paper")]
+    pub case: String,
+    /// Configuration, as for `simulate` (none, avr, manual, baseline, case, …).
+    #[arg(long, default_value = "none")]
+    pub config: Configuration,
+    /// Print the report as JSON instead of tables.
+    #[arg(long)]
+    pub json: bool,
+    /// Also write the JSON report to this file.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Participation factors listed per mode.
+    #[arg(long, default_value_t = 5)]
+    pub top: usize,
+    /// List both members of every complex-conjugate pair (default: once, im > 0).
+    #[arg(long)]
+    pub all: bool,
+}
+
+/// Run `gridfmu modes`.
+pub fn run(a: &ModesArgs) -> anyhow::Result<()> {
+    let case = load_case(&a.case).with_context(|| format!("loading case `{}`", a.case))?;
+    let options = ModalOptions {
+        top: a.top.max(1),
+        conjugates: a.all,
+        ..ModalOptions::default()
+    };
+    let report = modal::analyse(&case, a.config, &options)
+        .with_context(|| format!("modal analysis of `{}` ({})", case.name, a.config))?;
+    let json = serde_json::to_string_pretty(&report)?;
+    if let Some(p) = &a.out {
+        std::fs::write(p, format!("{json}\n"))
+            .with_context(|| format!("writing {}", p.display()))?;
+    }
+    if a.json {
+        println!("{json}");
+    } else {
+        print!("{}", text(&report));
+    }
+    Ok(())
+}
+
+fn participants(m: &Mode) -> String {
+    m.participation
+        .iter()
+        .map(|p| format!("{} {:.2}", p.state, p.factor))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn eigenvalue(re: f64, im: f64) -> String {
+    if im == 0.0 {
+        format!("{re:+.4}")
+    } else {
+        format!("{re:+.4} ± j{:.4}", im.abs())
+    }
+}
+
+fn critical(out: &mut String, title: &str, c: &CriticalMode) {
+    let paper: Vec<String> = c
+        .paper_participation
+        .iter()
+        .map(|p| format!("{} = {}", p.paper, p.factor))
+        .collect();
+    let _ = writeln!(out, "{title}");
+    let _ = writeln!(
+        out,
+        "  paper:   {:<22} ζ {:<8.4} {}",
+        eigenvalue(c.paper_re, c.paper_im),
+        c.paper_damping,
+        paper.join(", ")
+    );
+    match &c.project {
+        Some(m) => {
+            let _ = writeln!(
+                out,
+                "  project: {:<22} ζ {:<8.4} {:.3} Hz; {}",
+                eigenvalue(m.re, m.im),
+                m.damping,
+                m.freq_hz,
+                participants(m)
+            );
+            let same: Vec<String> = c
+                .paper_participation
+                .iter()
+                .map(|p| match p.project_factor {
+                    Some(f) => format!("{} ({}) {f:.2}", p.state, p.paper),
+                    None => format!("{} ({}) no such state", p.state, p.paper),
+                })
+                .collect();
+            let _ = writeln!(
+                out,
+                "           the paper's participants here: {}",
+                same.join(", ")
+            );
+        }
+        None => {
+            let _ = writeln!(out, "  project: none ({})", c.selection);
+        }
+    }
+    let _ = writeln!(out, "  ({})", c.selection);
+}
+
+/// The text form of a report.
+pub fn text(r: &ModalReport) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "{} ({}): {} states, {} modes; finite-difference Jacobian (eps {:e}) vs eps×10: max |ΔJ| {:.2e}, relative to ‖J‖_F {:.2e}",
+        r.case,
+        r.configuration,
+        r.states,
+        r.modes.len(),
+        r.jacobian_error.eps,
+        r.jacobian_error.max_abs_difference,
+        r.jacobian_error.relative
+    );
+    let _ = writeln!(
+        out,
+        "{:>4}  {:>11}  {:>11}  {:>8}  {:>8}  participation (normalised)",
+        "#", "re (1/s)", "im (rad/s)", "f (Hz)", "ζ"
+    );
+    for (k, m) in r.modes.iter().enumerate() {
+        let zero = if m.magnitude() < r.paper_comparison.zero_tolerance {
+            "  [≈ 0: the common angle and speed]"
+        } else {
+            ""
+        };
+        let _ = writeln!(
+            out,
+            "{:>4}  {:>11.5}  {:>11.5}  {:>8.4}  {:>8.4}  {}{zero}",
+            k + 1,
+            m.re,
+            m.im,
+            m.freq_hz,
+            m.damping,
+            participants(m)
+        );
+    }
+    let pc = &r.paper_comparison;
+    let _ = writeln!(
+        out,
+        "\nThe paper's critical modes (paper.md §3, Table 1) beside the project's (|λ| < {} left out: the zero pair of the common angle and speed):",
+        pc.zero_tolerance
+    );
+    if let Some(p) = pc.real.paper_participation.get(1) {
+        let _ = writeln!(
+            out,
+            "(motors are named by their bus: the paper's IM4, at G4's terminal, is {})",
+            p.state.trim_end_matches(".Eqp")
+        );
+    }
+    critical(&mut out, "electromechanical mode", &pc.electromechanical);
+    critical(&mut out, "unstable real mode", &pc.real);
+    critical(
+        &mut out,
+        "unstable real mode, G4's and its motor's",
+        &pc.real_g4,
+    );
+    match &pc.rightmost {
+        Some(m) => {
+            let _ = writeln!(
+                out,
+                "rightmost mode overall: {} (ζ {:.4}); {}",
+                eigenvalue(m.re, m.im),
+                m.damping,
+                participants(m)
+            );
+        }
+        None => {
+            let _ = writeln!(out, "rightmost mode overall: none");
+        }
+    }
+    out
+}
