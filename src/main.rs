@@ -27,6 +27,9 @@ enum Command {
     Simulate(cli::simulate::SimulateArgs),
     /// The paper's design pipeline: design model, uncertainty bound, minimax LQG, PSS tuning.
     Design(cli::design::DesignArgs),
+    /// Modal analysis of the linearised plant: eigenvalues, damping, participation factors, and
+    /// the paper's critical modes beside the project's.
+    Modes(cli::modes::ModesArgs),
     /// Regenerate the checked-in modelDescription/ files of the default export.
     ModelDescriptions(cli::export::ModelDescriptionsArgs),
 }
@@ -40,6 +43,7 @@ fn main() {
         Command::Powerflow(a) => cli::powerflow::run(a),
         Command::Simulate(a) => cli::simulate::run(a),
         Command::Design(a) => cli::design::run(a),
+        Command::Modes(a) => cli::modes::run(a),
         Command::ModelDescriptions(a) => cli::export::run_model_descriptions(a),
     };
     if let Err(e) = r {

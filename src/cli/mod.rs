@@ -3,6 +3,7 @@
 pub mod cosim;
 pub mod design;
 pub mod export;
+pub mod modes;
 pub mod powerflow;
 pub mod reproduce;
 pub mod simulate;

@@ -3,6 +3,7 @@
 pub mod care;
 pub mod design;
 pub mod design_file;
+pub mod identification;
 pub mod lti;
 pub mod minimax_lqg;
 pub mod pss;
