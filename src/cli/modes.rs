@@ -19,6 +19,10 @@ pub struct ModesArgs {
     /// Configuration, as for `simulate` (none, avr, manual, baseline, case, …).
     #[arg(long, default_value = "none")]
     pub config: Configuration,
+    /// Design file for the designed configurations (vc, designed, design-b); default: computed by
+    /// `gridfmu design` with default settings.
+    #[arg(long)]
+    pub design: Option<PathBuf>,
     /// Print the report as JSON instead of tables.
     #[arg(long)]
     pub json: bool,
@@ -41,7 +45,10 @@ pub fn run(a: &ModesArgs) -> anyhow::Result<()> {
         conjugates: a.all,
         ..ModalOptions::default()
     };
-    let report = modal::analyse(&case, a.config, &options)
+    let cfg = super::design::plant_config(&case, a.config, a.design.as_deref())?;
+    let mut plant = gridfmu::power::plant::Plant::new(&case, &cfg)
+        .with_context(|| format!("building the plant `{}` ({})", case.name, a.config))?;
+    let report = modal::analyse_plant(&mut plant, &options)
         .with_context(|| format!("modal analysis of `{}` ({})", case.name, a.config))?;
     let json = serde_json::to_string_pretty(&report)?;
     if let Some(p) = &a.out {
