@@ -163,6 +163,29 @@ fn main() {
         opt_ms * 1e3 / design.solves as f64
     );
 
+    // The whole pipeline on ne39-paper: bound + polytope iteration + τ search, then both orders
+    // (PSS tuning on the full plant and its closed-loop modes).
+    {
+        use gridfmu::control::design::{self, DesignOrder, DesignSettings};
+        let case = gridfmu::power::case::load_case("ne39-paper").expect("case");
+        let s = DesignSettings::default();
+        let whole = median(
+            (0..3)
+                .map(|_| {
+                    let t = std::time::Instant::now();
+                    let vc = design::voltage_design(&case, &s).expect("voltage design");
+                    design::finish(&case, vc.clone(), DesignOrder::A, &s).expect("A");
+                    design::finish(&case, vc, DesignOrder::B, &s).expect("B");
+                    t.elapsed().as_secs_f64()
+                })
+                .collect(),
+        );
+        println!(
+            "whole design on ne39-paper (bound, polytope iteration, τ search, Design A and B with\n  \
+             PSS tuning and full-plant modes): {whole:8.3} s   (target < 1 s)"
+        );
+    }
+
     // scipy on the same equation: B = [B1 B2], R = diag(G, −τI).
     let mut b = DMatrix::zeros(7, 8);
     b.view_mut((0, 0), (7, 1)).copy_from(&m.b1);

@@ -817,7 +817,7 @@
       <Real unit="pu" min="0.0" start="50.0"/>
     </ScalarVariable>
     <ScalarVariable name="G4.excitationMode" valueReference="3" description="0 fixed, 1 avr, 2 external_vc, 3 external_efd, 4 esac1a (IEEE 421.5 ESAC1A inside the plant) (reconstruction.md section 2)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="4" start="0"/>
+      <Integer min="0" max="4" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="G4.Ka" valueReference="257" description="static exciter gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="pu" min="0.0" start="50.0"/>

@@ -20,12 +20,23 @@ fn run(args: &[&str]) -> (bool, String, String) {
 }
 
 #[test]
-fn export_needs_a_valid_design_file() {
+fn export_computes_the_design_or_takes_a_valid_design_file() {
     let dir = common::temp_dir("cli-export");
     let out = dir.to_str().unwrap();
-    let (ok, _, err) = run(&["export", "--out", out]);
-    assert!(ok && err.contains("needs a design file"), "{err}");
-    assert!(dir.join("NewEngland39.fmu").is_file() && !dir.join("RobustExcitation.fmu").exists());
+    // Without --design: the pipeline's design, written beside the FMUs.
+    let (ok, stdout, err) = run(&["export", "--out", out]);
+    assert!(ok, "{err}");
+    assert!(
+        stdout.contains("design.json") && stdout.contains("RobustExcitation.fmu"),
+        "{stdout}"
+    );
+    assert!(dir.join("NewEngland39.fmu").is_file() && dir.join("RobustExcitation.fmu").is_file());
+    let computed = gridfmu::control::design_file::DesignFile::load(&dir.join("design.json"))
+        .expect("the written design file is valid");
+    assert!(computed.extra.contains_key("alpha") && computed.extra.contains_key("tau"));
+    std::fs::remove_file(dir.join("RobustExcitation.fmu")).unwrap();
+    let (ok, _, err) = run(&["export", "--out", out, "--order", "C"]);
+    assert!(!ok && err.contains("design order"), "{err}");
     let (ok, _, err) = run(&["export", "--out", out, "--scenario", "no-such-scenario"]);
     assert!(!ok && err.contains("no-such-scenario"), "{err}");
     let (ok, _, err) = run(&[
@@ -196,4 +207,46 @@ fn simulate_writes_the_chosen_outputs_and_names_bad_ones() {
         out.to_str().unwrap(),
     ]);
     assert!(ok && !stdout.contains("ended early"), "{stdout}{err}");
+}
+
+#[test]
+fn design_and_modes_run_as_a_user_would() {
+    let dir = common::temp_dir("cli-design");
+    let out = dir.join("design-b.json");
+    let (ok, stdout, err) = run(&["design", "--order", "B", "--out", out.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    assert!(
+        stdout.contains("alpha*") && stdout.contains("paper 0.925"),
+        "{stdout}"
+    );
+    let f = gridfmu::control::design_file::DesignFile::load(&out).expect("valid design file");
+    assert_eq!(f.extra["design_order"], "B");
+    // modes with the designed controllers of that file, as JSON.
+    let (ok, stdout, err) = run(&[
+        "modes",
+        "--config",
+        "design-b",
+        "--design",
+        out.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&stdout).expect("JSON");
+    let modes = v["modes"].as_array().expect("modes");
+    assert!(
+        modes.iter().all(|m| m["re"].as_f64().unwrap() < 5e-3),
+        "an unstable mode"
+    );
+    assert!(v["states"].as_u64().unwrap() > 100);
+    // Bad settings are named.
+    let bad = dir.join("bad.toml");
+    std::fs::write(&bad, "g = -1.0\n").unwrap();
+    let (ok, _, err) = run(&[
+        "design",
+        "--settings",
+        bad.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(!ok && err.contains("G must be positive definite"), "{err}");
 }

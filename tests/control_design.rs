@@ -72,7 +72,11 @@ fn the_bound_is_the_least_alpha_and_the_iteration_shrinks_until_feasible() {
         assert!(first.reason.as_deref().unwrap_or("").contains("τ"));
         assert!(vc.scale < 1.0 && vc.bound.alpha < first.alpha);
     }
-    let chosen = vc.steps.iter().find(|s| s.scale == vc.scale).expect("chosen step");
+    let chosen = vc
+        .steps
+        .iter()
+        .find(|s| s.scale == vc.scale)
+        .expect("chosen step");
     assert!(chosen.feasible);
     // Every tried scale above the chosen one that was refused is recorded as infeasible.
     assert!(vc.steps.iter().any(|s| !s.feasible && s.scale > vc.scale) || first.feasible);
@@ -93,7 +97,15 @@ fn the_design_file_rebuilds_the_same_closed_loop() {
     let text = f.to_json();
     let back = DesignFile::from_json(&text).expect("parses");
     for key in [
-        "design_model", "weights", "polytope", "alpha", "tau_interval", "tau", "v_tau", "X", "Y",
+        "design_model",
+        "weights",
+        "polytope",
+        "alpha",
+        "tau_interval",
+        "tau",
+        "v_tau",
+        "X",
+        "Y",
         "closed_loop_modes",
     ] {
         assert!(back.extra.contains_key(key), "missing {key}");
@@ -120,16 +132,28 @@ fn infeasible_polytopes_and_bad_settings_are_reported_with_the_reason() {
         other => panic!("expected infeasible, got {:?}", other.map(|d| d.scale)),
     }
     for (what, f) in [
-        ("g", Box::new(|s: &mut DesignSettings| s.g = 0.0) as Box<dyn Fn(&mut DesignSettings)>),
+        (
+            "g",
+            Box::new(|s: &mut DesignSettings| s.g = 0.0) as Box<dyn Fn(&mut DesignSettings)>,
+        ),
         ("d2", Box::new(|s: &mut DesignSettings| s.d2 = 0.0)),
-        ("r_diag", Box::new(|s: &mut DesignSettings| s.r_diag = vec![1.0, -1.0, 1.0, 1.0, 1.0, 1.0, 1.0])),
-        ("r_diag", Box::new(|s: &mut DesignSettings| s.r_diag = vec![1.0; 3])),
+        (
+            "r_diag",
+            Box::new(|s: &mut DesignSettings| s.r_diag = vec![1.0, -1.0, 1.0, 1.0, 1.0, 1.0, 1.0]),
+        ),
+        (
+            "r_diag",
+            Box::new(|s: &mut DesignSettings| s.r_diag = vec![1.0; 3]),
+        ),
     ] {
         let mut s = DesignSettings::default();
         f(&mut s);
         match design::voltage_design(&case(), &s) {
             Err(PipelineError::Settings(m)) => assert!(m.contains(what), "{m}"),
-            other => panic!("{what}: expected a settings error, got {:?}", other.map(|d| d.scale)),
+            other => panic!(
+                "{what}: expected a settings error, got {:?}",
+                other.map(|d| d.scale)
+            ),
         }
     }
 }

@@ -77,12 +77,22 @@ fn ne39_pai_manual_matches_the_independent_model_of_reconstruction_md() {
 }
 
 #[test]
-fn ne39_paper_open_loop_is_small_signal_unstable() {
-    // The paper's open loop (`none`) is meant to be unstable (paper.md §3: +0.45). With the interim
-    // motor data the rightmost mode is oscillatory, +0.24 ± j7.0 (not the paper's real mode).
+fn ne39_paper_open_loop_has_the_calibrated_lightly_damped_mode() {
+    // docs/design.md, motor calibration: with 25-MW terminal motors the open loop (`none`) is
+    // stable, its least-damped mode G2's at −0.017 ± j7.31 (ζ ≈ 0.0023, the paper's ζ 0.0029), and
+    // it has no positive real mode (the paper's +0.45 is not found); with every machine at fixed
+    // field (`manual`) the motors' rotor emfs give a positive real mode.
     let ev = nonzero(&modes("ne39-paper", Configuration::None));
     println!("ne39-paper none rightmost: {:?}", &ev[..2]);
-    assert!(ev[0].0 > 0.1, "{:?}", ev[0]);
+    let (re, im) = ev[0];
+    let zeta = -re / re.hypot(im);
+    assert!(
+        re < 0.0 && zeta < 0.005 && (im.abs() - 7.31).abs() < 0.05,
+        "{re} {im}"
+    );
+    let manual = nonzero(&modes("ne39-paper", Configuration::Manual));
+    let real = manual.iter().find(|l| l.1 == 0.0).expect("a real mode");
+    assert!(real.0 > 0.05, "manual: rightmost real {real:?}");
 }
 
 /// Largest normalised participation factors of the mode nearest `lambda` (inverse iteration for

@@ -43,7 +43,11 @@ pub fn load_settings(path: Option<&Path>) -> anyhow::Result<DesignSettings> {
 }
 
 /// Run the pipeline.
-pub fn compute(case: &Case, settings: &DesignSettings, order: DesignOrder) -> anyhow::Result<Design> {
+pub fn compute(
+    case: &Case,
+    settings: &DesignSettings,
+    order: DesignOrder,
+) -> anyhow::Result<Design> {
     design::design(case, settings, order)
         .with_context(|| format!("designing on `{}` (order {order:?})", case.name))
 }
@@ -76,12 +80,21 @@ pub fn summary(d: &Design, settings: &DesignSettings) -> String {
         u.generator,
         u.exciter.ka,
         u.exciter.tr,
-        if u.motor.is_some() { " + IM at its terminal" } else { "" },
+        if u.motor.is_some() {
+            " + IM at its terminal"
+        } else {
+            ""
+        },
         u.thevenin.z.re,
         u.thevenin.z.im
     );
     let names = vc.local.state_names();
-    let nl: Vec<&str> = vc.bound.nonlinear.iter().map(|&i| names[i].as_str()).collect();
+    let nl: Vec<&str> = vc
+        .bound
+        .nonlinear
+        .iter()
+        .map(|&i| names[i].as_str())
+        .collect();
     let _ = writeln!(
         s,
         "polytope scale {} of the paper's Ω; nonlinear states (C̃1): {}",
@@ -124,7 +137,11 @@ pub fn summary(d: &Design, settings: &DesignSettings) -> String {
             t.mode_after.re,
             t.mode_after.im,
             t.mode_after.damping,
-            if t.reached_target { "" } else { ", target not reached" }
+            if t.reached_target {
+                ""
+            } else {
+                ", target not reached"
+            }
         );
     }
     let (right, osc) = dominant(&d.closed_loop);
@@ -134,7 +151,10 @@ pub fn summary(d: &Design, settings: &DesignSettings) -> String {
     };
     let fmt = |m: Option<gridfmu::control::pss_tuning::ModeSummary>| {
         m.map_or("none".to_string(), |m| {
-            format!("{:+.4} ± j{:.4} ({:.3} Hz, ζ {:.4})", m.re, m.im, m.freq_hz, m.damping)
+            format!(
+                "{:+.4} ± j{:.4} ({:.3} Hz, ζ {:.4})",
+                m.re, m.im, m.freq_hz, m.damping
+            )
         })
     };
     let _ = writeln!(

@@ -17,15 +17,23 @@ pub struct ExportArgs {
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
     /// Design file (JSON, spec/product.md "The design file") for RobustExcitation.fmu; without
-    /// it only the plant is exported.
+    /// it the design is computed (`gridfmu design` with --order and --settings) and written
+    /// beside the FMUs as design.json.
     #[arg(long, value_name = "FILE")]
     pub design: Option<PathBuf>,
+    /// Design order when the design is computed: A or B.
+    #[arg(long, default_value = "A")]
+    pub order: gridfmu::control::design::DesignOrder,
+    /// Design settings (TOML) when the design is computed.
+    #[arg(long)]
+    pub settings: Option<PathBuf>,
     /// Case of NewEngland39.fmu: a built-in name (ne39-paper, ne39-pai) or a case file.
     #[arg(long, default_value = "ne39-paper")]
     pub case: String,
     /// Configuration whose excitation modes become the plant's start values (none, avr, manual,
-    /// baseline, case); every mode stays a parameter of the FMU.
-    #[arg(long, default_value = "none")]
+    /// baseline, case; vc, designed, design-b: the plant side, G4 `external_vc` and G2's PSS outside,
+    /// so that RobustExcitation.fmu connects to it); every mode stays a parameter of the FMU.
+    #[arg(long, default_value = "designed")]
     pub plant_config: Configuration,
     /// Scenario whose disturbances become the start values of the plant's event slots.
     #[arg(long, default_value = "flat")]
@@ -147,18 +155,23 @@ pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
         &args.out,
     )?;
     println!("wrote {}", path.display());
-    match &args.design {
-        Some(design_path) => {
-            let design = DesignFile::load(design_path)?;
-            let path = export_controller(&design, &lib, &args.out)?;
-            println!("wrote {}", path.display());
+    let design = match &args.design {
+        Some(design_path) => DesignFile::load(design_path)?,
+        None => {
+            let case =
+                load_case(&args.case).with_context(|| format!("loading case `{}`", args.case))?;
+            let settings = super::design::load_settings(args.settings.as_deref())?;
+            let d = super::design::compute(&case, &settings, args.order)?;
+            let file = d.to_file(&case.name, &settings);
+            let p = args.out.join("design.json");
+            std::fs::write(&p, format!("{}\n", file.to_json()))
+                .with_context(|| format!("writing {}", p.display()))?;
+            println!("wrote {} (computed: order {:?})", p.display(), args.order);
+            file
         }
-        None => eprintln!(
-            "note: RobustExcitation.fmu not written: it needs a design file (--design FILE). The \
-             design pipeline that computes the paper's controller is not implemented yet; \
-             data/designs/test-diagonal-7.json is a test design with a closed-form response"
-        ),
-    }
+    };
+    let path = export_controller(&design, &lib, &args.out)?;
+    println!("wrote {}", path.display());
     Ok(())
 }
 

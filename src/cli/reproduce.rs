@@ -29,7 +29,7 @@ pub struct ReproduceArgs {
     pub library: Option<PathBuf>,
 }
 
-const STEPS: usize = 5;
+const STEPS: usize = 6;
 
 fn progress(k: usize, what: &str) {
     println!("[{k}/{STEPS}] {what}");
@@ -44,9 +44,10 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
     writeln!(
         report,
         "What exists so far: the FMI 2.0 machinery, `RobustExcitation.fmu`, gridfmu's own master, \
-         the power flow of the shipped cases and the plant FMU `NewEngland39.fmu`. Not yet built: the \
-         design pipeline that computes the paper's controller (issue 4), the paper's experiments and \
-         figures (issue 5). No result of the paper is claimed here.\n"
+         the power flow of the shipped cases, the plant FMU `NewEngland39.fmu` and the design \
+         pipeline (section 5: Design A and B computed from the plant, beside the paper's numbers). \
+         Not yet built: the paper's experiments and figures (issue 5). Sections 1–2 exercise the \
+         controller FMU with the closed-form test design.\n"
     )?;
 
     progress(
@@ -272,7 +273,28 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
         t_end / wall.max(1e-9)
     )?;
 
-    progress(5, "writing report.md");
+    progress(
+        5,
+        "the design pipeline: Design A and Design B on ne39-paper",
+    );
+    {
+        use gridfmu::control::design::{self, DesignOrder, DesignSettings};
+        let case = gridfmu::power::case::load_case("ne39-paper")?;
+        let settings = DesignSettings::default();
+        let vc = design::voltage_design(&case, &settings)?;
+        writeln!(report, "## 5. The design pipeline (docs/design.md)\n")?;
+        for order in [DesignOrder::A, DesignOrder::B] {
+            let d = design::finish(&case, vc.clone(), order, &settings)?;
+            let name = format!("design-{order:?}.json");
+            let file = d.to_file(&case.name, &settings);
+            std::fs::write(a.out.join(&name), format!("{}\n", file.to_json()))?;
+            writeln!(report, "Design {order:?} (`{name}`):\n\n```text")?;
+            write!(report, "{}", super::design::summary(&d, &settings))?;
+            writeln!(report, "```\n")?;
+        }
+    }
+
+    progress(6, "writing report.md");
     writeln!(report, "Total time: {:.2} s.", t0.elapsed().as_secs_f64())?;
     let path = a.out.join("report.md");
     std::fs::write(&path, report)?;

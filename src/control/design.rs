@@ -329,8 +329,15 @@ pub fn uncertainty_input(local: &LocalModel) -> DMatrix<f64> {
 }
 
 /// The voltage controller: local model, bound, polytope iteration, minimax LQG.
-pub fn voltage_design(case: &Case, settings: &DesignSettings) -> Result<VoltageDesign, PipelineError> {
-    if settings.r_diag.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {
+pub fn voltage_design(
+    case: &Case,
+    settings: &DesignSettings,
+) -> Result<VoltageDesign, PipelineError> {
+    if settings
+        .r_diag
+        .iter()
+        .any(|v| !(v.is_finite() && *v >= 0.0))
+    {
         return Err(PipelineError::Settings(
             "r_diag: R must be positive semidefinite (every diagonal entry ≥ 0)".into(),
         ));
@@ -445,7 +452,11 @@ impl VoltageDesign {
 }
 
 /// Both controllers for the plant.
-pub fn supplementary(vc: &VoltageDesign, pss: &PssParams, settings: &DesignSettings) -> Supplementary {
+pub fn supplementary(
+    vc: &VoltageDesign,
+    pss: &PssParams,
+    settings: &DesignSettings,
+) -> Supplementary {
     Supplementary {
         vc_generator: settings.vc_generator,
         voltage_controller: vc.controller(settings.vc_limits),
@@ -617,7 +628,10 @@ impl Design {
             json!(m.closed_loop_abscissa),
         );
         put("tau_solves", json!(m.solves));
-        put("pss_tuning", serde_json::to_value(&self.tuning).expect("tuning"));
+        put(
+            "pss_tuning",
+            serde_json::to_value(&self.tuning).expect("tuning"),
+        );
         put(
             "closed_loop_modes",
             json!({
@@ -627,7 +641,10 @@ impl Design {
                 "vc_only": modes_json(&self.vc_only),
             }),
         );
-        put("settings", serde_json::to_value(settings).expect("settings"));
+        put(
+            "settings",
+            serde_json::to_value(settings).expect("settings"),
+        );
         DesignFile {
             case: case_name.to_string(),
             vc_generator: format!("G{}", settings.vc_generator),

@@ -135,12 +135,14 @@ pub fn tune_pss(
     generator: u32,
     opts: &PssTuningOptions,
 ) -> Result<PssTuning, TuningError> {
-    if !(opts.target_damping > 0.0 && opts.target_damping < 1.0)
-        || !(opts.tw > 0.0)
-        || !(opts.k_range[0] > 0.0 && opts.k_range[1] > opts.k_range[0])
-        || opts.k_points < 2
-        || opts.vs_limits[0] >= opts.vs_limits[1]
-    {
+    let valid = opts.target_damping > 0.0
+        && opts.target_damping < 1.0
+        && opts.tw > 0.0
+        && opts.k_range[0] > 0.0
+        && opts.k_range[1] > opts.k_range[0]
+        && opts.k_points >= 2
+        && opts.vs_limits[0] < opts.vs_limits[1];
+    if !valid {
         return Err(TuningError::Options(format!("{opts:?}")));
     }
     let mut c = configured_case(case, base);

@@ -204,7 +204,10 @@ mod tests {
         let b = cauchy_remainder_bound(&jac, &x0, &half, &b2, &BoundOptions::default());
         assert_eq!(b.nonlinear, vec![0]);
         assert!((b.w[(1, 0)] - 1.0).abs() < 1e-6, "W = {}", b.w);
-        let corners = (x0[0] - half[0]).cos().abs().max((x0[0] + half[0]).cos().abs());
+        let corners = (x0[0] - half[0])
+            .cos()
+            .abs()
+            .max((x0[0] + half[0]).cos().abs());
         assert!(corners < 0.95, "corners alone would give {corners}");
         assert!((b.alpha - 1.0).abs() < 1e-6);
     }

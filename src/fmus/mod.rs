@@ -62,15 +62,27 @@ impl FmuConfig {
 /// pipeline exists: a test design with a closed-form response (see its `note`).
 pub const TEST_DESIGN: &str = include_str!("../../data/designs/test-diagonal-7.json");
 
-/// The configurations of the default export (one per FMU).
+/// The design of the default export: `gridfmu design` with default settings, order A, on the
+/// default case (deterministic).
+pub fn default_design() -> Result<DesignFile, String> {
+    use crate::control::design::{self, DesignOrder, DesignSettings};
+    let case = crate::power::case::load_case(crate::power::case::DEFAULT_CASE)
+        .map_err(|e| format!("default case: {e}"))?;
+    let settings = DesignSettings::default();
+    let d = design::design(&case, &settings, DesignOrder::A).map_err(|e| e.to_string())?;
+    Ok(d.to_file(&case.name, &settings))
+}
+
+/// The configurations of the default export (one per FMU): the controller of [`default_design`]
+/// and the plant side of configuration `designed` (G4 `external_vc`, G2 `avr` with its PSS
+/// outside), so that the two connect as they are.
 pub fn default_configs() -> Result<Vec<FmuConfig>, String> {
-    let design =
-        DesignFile::from_json(TEST_DESIGN).map_err(|e| format!("built-in test design: {e}"))?;
+    let design = default_design()?;
     let case = crate::power::case::load_case(crate::power::case::DEFAULT_CASE)
         .map_err(|e| format!("default case: {e}"))?;
     let plant = new_england39::PlantFmuConfig::new(
         case,
-        crate::power::plant::config::Configuration::None,
+        crate::power::plant::config::Configuration::Designed,
         crate::power::disturbance::Scenario::flat(),
     )?;
     Ok(vec![

@@ -271,7 +271,10 @@ mod tests {
         assert_eq!(g3.pss, Pss::LeadLag(conventional_pss()));
         assert_eq!("manual".parse::<Configuration>(), Ok(Configuration::Manual));
         assert_eq!("vc".parse::<Configuration>(), Ok(Configuration::Vc));
-        assert_eq!("design-b".parse::<Configuration>(), Ok(Configuration::DesignB));
+        assert_eq!(
+            "design-b".parse::<Configuration>(),
+            Ok(Configuration::DesignB)
+        );
         assert!("design-c".parse::<Configuration>().is_err());
     }
 

@@ -14,7 +14,7 @@ use nalgebra::Complex;
 
 use super::model::Model;
 use super::{Plant, PlantError};
-use crate::power::case::{Exciter, ExcitationMode, LoadTorque, MachineModel};
+use crate::power::case::{ExcitationMode, Exciter, LoadTorque, MachineModel};
 use crate::power::devices::induction_motor::{self, MotorConstants, MotorPolarState, MotorState};
 use crate::power::devices::one_axis::GeneratorParams;
 use crate::power::network::{Complex64, driving_point_impedance};
@@ -143,7 +143,10 @@ fn local_unit(model: &Model, number: u32) -> Result<LocalUnit, PlantError> {
         pm0: g.pm0,
         v0,
         motor,
-        thevenin: Thevenin { v: v0 - z * i_net, z },
+        thevenin: Thevenin {
+            v: v0 - z * i_net,
+            z,
+        },
     })
 }
 
@@ -217,7 +220,10 @@ impl LocalModel {
 
     /// State names.
     pub fn state_names(&self) -> Vec<String> {
-        LOCAL_STATES[..self.n()].iter().map(|s| s.to_string()).collect()
+        LOCAL_STATES[..self.n()]
+            .iter()
+            .map(|s| s.to_string())
+            .collect()
     }
 
     /// The operating point x0.
@@ -290,6 +296,7 @@ impl LocalModel {
     /// The analytic Jacobian ∂f/∂x at `x` (row-major n × n), by the chain rule through the
     /// single-node network: V is linear in the two emfs, so each state's sensitivity is a complex
     /// number carried through the currents.
+    #[allow(clippy::needless_range_loop)] // k is a state index used in every row's formula
     pub fn jacobian(&self, x: &[f64]) -> Vec<Vec<f64>> {
         let n = self.n();
         let p = &self.unit.machine;
@@ -305,7 +312,10 @@ impl LocalModel {
             // Sensitivities of the emfs to state k.
             let (de_g, de_m) = match k {
                 idx::DELTA => (j_unit * e_g, Complex64::new(0.0, 0.0)),
-                idx::EQP => (Complex64::from_polar(1.0, x[idx::DELTA]), Complex64::new(0.0, 0.0)),
+                idx::EQP => (
+                    Complex64::from_polar(1.0, x[idx::DELTA]),
+                    Complex64::new(0.0, 0.0),
+                ),
                 idx::DELTA_M => (Complex64::new(0.0, 0.0), j_unit * e_m),
                 idx::EM => (
                     Complex64::new(0.0, 0.0),
@@ -344,8 +354,8 @@ impl LocalModel {
                 let (iqm, d_em) = (s.i_m.im, if k == idx::EM { 1.0 } else { 0.0 });
                 let d_slip = if k == idx::SLIP { 1.0 } else { 0.0 };
                 // Row δm: −s·ωs + (X − X')·Iqm/(T'dom·E'm).
-                jac[idx::DELTA_M][k] = -d_slip * m.c.omega_s
-                    + dxm / m.c.t_dom * (diqm / em - iqm * d_em / (em * em));
+                jac[idx::DELTA_M][k] =
+                    -d_slip * m.c.omega_s + dxm / m.c.t_dom * (diqm / em - iqm * d_em / (em * em));
                 // Row s: (Tm(s) − E'm·Iqm)/(2Hm), Tm = T0·(a + b(1 − s)²).
                 let dtm = -2.0 * m.t0 * m.torque.b * (1.0 - slip) * d_slip;
                 jac[idx::SLIP][k] = (dtm - d_em * iqm - em * diqm) / (2.0 * m.c.hm);
@@ -390,10 +400,7 @@ mod tests {
         let m = LocalModel::new(unit("ne39-paper"));
         let x0 = m.x0();
         // At the operating point and at a point well inside the paper's polytope.
-        let offsets = [
-            [0.0; 7],
-            [0.5, 0.01, -0.2, 0.1, -0.4, 0.05, 0.15],
-        ];
+        let offsets = [[0.0; 7], [0.5, 0.01, -0.2, 0.1, -0.4, 0.05, 0.15]];
         for off in offsets {
             let x: Vec<f64> = x0.iter().zip(off).map(|(a, b)| a + b).collect();
             let j = m.jacobian(&x);

@@ -57,7 +57,9 @@ mod model;
 use serde::Serialize;
 use thiserror::Error;
 
-pub use config::{Configuration, Supplementary, apply_configuration, apply_supplementary, conventional_pss};
+pub use config::{
+    Configuration, Supplementary, apply_configuration, apply_supplementary, conventional_pss,
+};
 pub use integrator::IntegratorOptions;
 
 use super::case::{Case, CaseError, FaultDefaults, SequenceAssumptions};
@@ -744,7 +746,11 @@ impl Plant {
         let (mut fp, mut fm) = (vec![0.0; n], vec![0.0; n]);
         self.model.rhs(&self.x, &up, &mut fp)?;
         self.model.rhs(&self.x, &um, &mut fm)?;
-        Ok(fp.iter().zip(&fm).map(|(a, b)| (a - b) / (2.0 * eps)).collect())
+        Ok(fp
+            .iter()
+            .zip(&fm)
+            .map(|(a, b)| (a - b) / (2.0 * eps))
+            .collect())
     }
 
     /// Advance from `t` (must be the plant's time) exactly to `t + h` with `inputs` held, in

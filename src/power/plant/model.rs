@@ -104,7 +104,12 @@ impl VcUnit {
     /// Its output `clamp(Cc·x, vc_min, vc_max)`.
     pub fn output(&self, x: &[f64]) -> f64 {
         let n = self.cc.len();
-        let y: f64 = self.cc.iter().zip(&x[self.offset..self.offset + n]).map(|(c, v)| c * v).sum();
+        let y: f64 = self
+            .cc
+            .iter()
+            .zip(&x[self.offset..self.offset + n])
+            .map(|(c, v)| c * v)
+            .sum();
         y.clamp(self.vc_min, self.vc_max)
     }
 }

@@ -1,0 +1,98 @@
+//! The computed design exported as RobustExcitation.fmu, coupled with NewEngland39.fmu (plant side
+//! of configuration `designed`) through our master: the paper's disturbances that the plant rides
+//! through run to the end, and the trajectories agree with the library plant running the same
+//! controllers inside (configuration `designed`).
+
+mod common;
+
+use gridfmu::control::design::{self, DesignOrder, DesignSettings, supplementary_from_file};
+use gridfmu::fmi::import::InstantiateOptions;
+use gridfmu::fmi::master::{Experiment, Master, Ordering, RunEnd};
+use gridfmu::fmus::new_england39::PlantFmuConfig;
+use gridfmu::fmus::{self, FmuConfig};
+use gridfmu::power::case::load_case;
+use gridfmu::power::disturbance::Scenario;
+use gridfmu::power::plant::{Configuration, PlantConfig, simulate};
+
+#[test]
+fn the_designed_pair_rides_through_and_matches_the_library() {
+    let case = load_case("ne39-paper").unwrap();
+    let settings = DesignSettings::default();
+    let file = design::design(&case, &settings, DesignOrder::A)
+        .expect("design")
+        .to_file("ne39-paper", &settings);
+    let dir = common::temp_dir("designed-pair");
+    let ctrl = common::export_controller(&file, &dir);
+    let (stop, step) = (10.0, 0.005);
+    for scenario in [Scenario::line5_6_2lg(), Scenario::bus20_load_step()] {
+        let cfg =
+            PlantFmuConfig::new(case.clone(), Configuration::Designed, scenario.clone()).unwrap();
+        let plant = fmus::export(
+            &FmuConfig::NewEngland39 {
+                plant: Box::new(cfg),
+            },
+            &common::library(),
+            &common::temp_dir(&format!("designed-{}", scenario.name)),
+            "test",
+        )
+        .unwrap();
+        let mut m = Master::new();
+        m.add_fmu("plant", &plant, InstantiateOptions::default())
+            .unwrap();
+        m.add_fmu("ctrl", &ctrl, InstantiateOptions::default())
+            .unwrap();
+        m.connect("plant.G4.dVtr", "ctrl.G4.dVtr").unwrap();
+        m.connect("plant.G2.dOmega", "ctrl.G2.dOmega").unwrap();
+        m.connect("ctrl.G4.Vc", "plant.G4.Vc").unwrap();
+        m.connect("ctrl.G2.Vs", "plant.G2.Vs").unwrap();
+        for s in ["plant.G4.Vt", "plant.G2.delta", "ctrl.G4.Vc"] {
+            m.record(s).unwrap();
+        }
+        let (rec, end) = m
+            .run(&Experiment {
+                start: 0.0,
+                stop,
+                step,
+                ordering: Ordering::GaussSeidel,
+                record_every: 1,
+            })
+            .unwrap();
+        assert_eq!(end, RunEnd::Completed, "{}", scenario.name);
+        let mut pc = PlantConfig::new(Configuration::Designed);
+        pc.supplementary = Some(supplementary_from_file(&file).unwrap());
+        let lib = simulate(&case, &pc, &scenario, stop, step).unwrap();
+        assert!(lib.termination.is_none(), "{}", scenario.name);
+        let a = rec.column("plant.G4.Vt").unwrap();
+        let b = lib.column("G4.Vt").unwrap();
+        let worst = a
+            .iter()
+            .zip(&b)
+            .fold(0.0f64, |w, (x, y)| w.max((x - y).abs()));
+        let swing = b.iter().fold(0.0f64, |w, y| w.max((y - b[0]).abs()));
+        println!(
+            "{}: G4.Vt co-simulation vs library max |diff| {worst:.3e} pu (swing {swing:.3e} pu)",
+            scenario.name
+        );
+        // The co-simulation holds Vc and Vs over each 5 ms step (one step behind the plant in
+        // Gauss–Seidel order): a small difference, well under the disturbance's own swing.
+        assert!(
+            worst < 0.05 * swing,
+            "{}: {worst} vs swing {swing}",
+            scenario.name
+        );
+        // The controller acts.
+        let vc = rec.column("ctrl.G4.Vc").unwrap();
+        assert!(
+            vc.iter().any(|v| v.abs() > 1e-4),
+            "{}: Vc stayed 0",
+            scenario.name
+        );
+        // It ends near its operating point (well damped, no drift of G4's voltage).
+        let last = *a.last().unwrap();
+        assert!(
+            (last - a[0]).abs() < 0.05,
+            "{}: G4.Vt ends at {last}",
+            scenario.name
+        );
+    }
+}
