@@ -166,3 +166,33 @@ fn the_pipeline_also_runs_without_a_motor() {
     assert_eq!(d.vc.local.n(), 4);
     assert!(rightmost(&d.closed_loop) < 0.0);
 }
+
+#[test]
+fn omega_can_come_from_the_excursions_of_simulated_faults() {
+    // Paper §5 step 1: Ω from simulated faults (configuration `avr`); the 3-phase fault at bus 20
+    // loses synchronism (G5) and is left out, the other three bound Ω.
+    let opts = design::FaultPolytope::default();
+    let (poly, runs) = design::fault_polytope(&case(), 4, &opts).expect("fault polytope");
+    let rode: Vec<&str> = runs
+        .iter()
+        .filter(|r| r.rode_through)
+        .map(|r| r.scenario.as_str())
+        .collect();
+    assert_eq!(rode, ["line16-19-3ph", "line5-6-2lg", "bus20-load-step"]);
+    // Ω = margin × the largest excursion of the runs that rode through.
+    let worst_delta = runs
+        .iter()
+        .filter(|r| r.rode_through)
+        .map(|r| r.excursion[0])
+        .fold(0.0, f64::max);
+    assert!((poly.delta_deg - (worst_delta * opts.margin).to_degrees()).abs() < 1e-9);
+    assert!(poly.vtr_pu > 0.1 && poly.omega_pu > 0.0 && poly.em_pu > 0.0);
+    // The pipeline designs on it.
+    let s = DesignSettings {
+        polytope_source: design::PolytopeSource::Faults,
+        ..DesignSettings::default()
+    };
+    let vc = design::voltage_design(&case(), &s).expect("design on the fault polytope");
+    assert_eq!(vc.polytope, poly);
+    assert_eq!(vc.fault_runs.len(), 4);
+}

@@ -97,8 +97,12 @@ pub fn summary(d: &Design, settings: &DesignSettings) -> String {
         .collect();
     let _ = writeln!(
         s,
-        "polytope scale {} of the paper's Ω; nonlinear states (C̃1): {}",
+        "polytope scale {} of Ω ({}); nonlinear states (C̃1): {}",
         vc.scale,
+        match settings.polytope_source {
+            design::PolytopeSource::Paper => "the paper's corners",
+            design::PolytopeSource::Faults => "the simulated faults' excursions",
+        },
         nl.join(", ")
     );
     let _ = writeln!(
@@ -121,8 +125,8 @@ pub fn summary(d: &Design, settings: &DesignSettings) -> String {
     let p = &d.pss;
     let _ = writeln!(
         s,
-        "PSS on G{} ({:?}): Kstab = {:.4}, Tw = {} s, T1 = T3 = {:.4} s, T2 = T4 = {:.4} s (paper: 0.43, 5, 0.25/0.252, 0.02/0.039)",
-        settings.pss_generator, settings.pss, p.Kstab, p.Tw, p.T1, p.T2
+        "PSS on G{} ({:?}): Kstab = {:.4}, Tw = {} s, T1 = {:.4} s, T2 = {:.4} s, T3 = {:.4} s, T4 = {:.4} s (paper: 0.43, 5, 0.25, 0.02, 0.252, 0.039)",
+        settings.pss_generator, settings.pss, p.Kstab, p.Tw, p.T1, p.T2, p.T3, p.T4
     );
     if let Some(t) = &d.tuning {
         let _ = writeln!(

@@ -80,6 +80,63 @@ impl Polytope {
     }
 }
 
+/// Where Ω comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PolytopeSource {
+    /// The paper's corners ([`Polytope::default`], or the `[polytope]` settings).
+    Paper,
+    /// The largest excursions of simulated faults (paper §5 step 1), times a margin
+    /// ([`FaultPolytope`]).
+    Faults,
+}
+
+/// Ω from the excursions of simulated faults (paper §5 step 1): each scenario run on the plant
+/// under `configuration`, the largest |x − x0| of the controlled unit's seven states over the runs
+/// that ride through (angles measured from the centre of inertia; the motor's δm and E'm from its
+/// dq emf), times `margin`. Runs that end early (loss of synchronism) are left out and reported.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct FaultPolytope {
+    /// Scenario names (reconstruction.md §5 and product.md).
+    pub scenarios: Vec<String>,
+    /// Configuration the faults are simulated in.
+    pub configuration: Configuration,
+    /// Simulated time per run (s).
+    pub stop: f64,
+    /// Factor on the largest excursion.
+    pub margin: f64,
+}
+
+impl Default for FaultPolytope {
+    fn default() -> Self {
+        Self {
+            scenarios: [
+                "line16-19-3ph",
+                "line5-6-2lg",
+                "bus20-load-step",
+                "bus20-3ph",
+            ]
+            .map(String::from)
+            .to_vec(),
+            configuration: Configuration::Avr,
+            stop: 10.0,
+            margin: 1.2,
+        }
+    }
+}
+
+/// One simulated fault of [`FaultPolytope`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FaultRun {
+    /// Scenario.
+    pub scenario: String,
+    /// Whether it rode through (else left out of Ω).
+    pub rode_through: bool,
+    /// Largest |x − x0| per state of the local model (rad, pu).
+    pub excursion: Vec<f64>,
+}
+
 /// The polytope iteration (paper §5 steps 2–4).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -141,8 +198,12 @@ pub struct DesignSettings {
     pub vc_generator: u32,
     /// Generator carrying the PSS (paper: G2).
     pub pss_generator: u32,
-    /// Ω.
+    /// Where Ω comes from.
+    pub polytope_source: PolytopeSource,
+    /// Ω when `polytope_source = "paper"`.
     pub polytope: Polytope,
+    /// How Ω is made when `polytope_source = "faults"`.
+    pub fault_polytope: FaultPolytope,
     /// The bound's search.
     pub bound: BoundOptions,
     /// The polytope iteration.
@@ -168,7 +229,9 @@ impl Default for DesignSettings {
         Self {
             vc_generator: 4,
             pss_generator: 2,
+            polytope_source: PolytopeSource::Paper,
             polytope: Polytope::default(),
+            fault_polytope: FaultPolytope::default(),
             bound: BoundOptions::default(),
             polytope_search: PolytopeSearch::default(),
             r_diag: Vec::new(),
@@ -235,6 +298,10 @@ pub struct VoltageDesign {
     pub scale: f64,
     /// The iteration.
     pub steps: Vec<PolytopeStep>,
+    /// Ω at scale 1 (the paper's, or from the faults).
+    pub polytope: Polytope,
+    /// The simulated faults Ω came from (empty for the paper's Ω).
+    pub fault_runs: Vec<FaultRun>,
     /// The minimax design.
     pub minimax: MinimaxDesign,
 }
@@ -311,6 +378,121 @@ pub fn model_at(
     )
 }
 
+/// Ω from simulated faults ([`FaultPolytope`]) for generator `generator` (and its terminal motor).
+pub fn fault_polytope(
+    case: &Case,
+    generator: u32,
+    opts: &FaultPolytope,
+) -> Result<(Polytope, Vec<FaultRun>), PipelineError> {
+    use crate::power::disturbance::Scenario;
+    use crate::power::plant::{PlantInputs, StepReport};
+    if !(opts.margin.is_finite() && opts.margin > 0.0 && opts.stop > 0.0)
+        || opts.scenarios.is_empty()
+    {
+        return Err(PipelineError::Settings(format!(
+            "fault_polytope: margin and stop must be positive and scenarios not empty ({opts:?})"
+        )));
+    }
+    let mut runs = Vec::new();
+    for name in &opts.scenarios {
+        let scenario = Scenario::named(name)
+            .map_err(|e| PipelineError::Settings(format!("fault_polytope.scenarios: {e}")))?;
+        let mut plant = Plant::new(case, &PlantConfig::new(opts.configuration))?;
+        let names = plant.state_names().to_vec();
+        let find = |s: &str| names.iter().position(|n| n == s);
+        let g = format!("G{generator}");
+        let bus = plant.local_unit(generator)?.bus;
+        let ix = |s: &str| find(&format!("{g}.{s}"));
+        let (d, w, e, v) = (ix("delta"), ix("omega"), ix("Eqp"), ix("Vtr"));
+        let m = (
+            find(&format!("IM{bus}.Edp")),
+            find(&format!("IM{bus}.slip")),
+        );
+        // (index of δ, H) of every machine, for the centre of inertia.
+        let gens: Vec<(usize, f64)> = plant
+            .generator_numbers()
+            .iter()
+            .filter_map(|n| {
+                let h = case.machines.iter().find(|mm| mm.generator == *n)?.h;
+                Some((find(&format!("G{n}.delta"))?, h))
+            })
+            .collect();
+        let local = |x: &[f64]| -> Vec<f64> {
+            let (num, den) = gens
+                .iter()
+                .fold((0.0, 0.0), |(a, b), (k, h)| (a + h * x[*k], b + h));
+            let coi = num / den;
+            let mut y = vec![
+                x[d.unwrap()] - coi,
+                x[w.unwrap()],
+                x[e.unwrap()],
+                x[v.unwrap()],
+            ];
+            if let (Some(ed), Some(sl)) = m {
+                let emf = nalgebra::Complex::new(x[ed], x[ed + 1]);
+                y.extend([
+                    emf.arg() - std::f64::consts::FRAC_PI_2 - coi,
+                    x[sl],
+                    emf.norm(),
+                ]);
+            }
+            y
+        };
+        let x0 = local(plant.state());
+        let mut exc = vec![0.0f64; x0.len()];
+        plant.schedule(&scenario)?;
+        let u = PlantInputs::zeros(plant.generator_count());
+        let (mut t, step) = (0.0, 0.01);
+        let mut rode = true;
+        while t < opts.stop - 1e-9 {
+            match plant.step(t, step, &u)? {
+                StepReport::Completed { time, .. } => t = time,
+                StepReport::Terminated(_) => {
+                    rode = false;
+                    break;
+                }
+            }
+            let y = local(plant.state());
+            for (k, (a, b)) in y.iter().zip(&x0).enumerate() {
+                let mut dv = a - b;
+                if k == 0 || k == 4 {
+                    dv = (dv + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI)
+                        - std::f64::consts::PI;
+                }
+                exc[k] = exc[k].max(dv.abs());
+            }
+        }
+        runs.push(FaultRun {
+            scenario: name.clone(),
+            rode_through: rode,
+            excursion: exc,
+        });
+    }
+    let kept: Vec<&FaultRun> = runs.iter().filter(|r| r.rode_through).collect();
+    if kept.is_empty() {
+        return Err(PipelineError::Settings(
+            "fault_polytope: no scenario rode through, so no excursion bounds Ω".into(),
+        ));
+    }
+    let n = kept[0].excursion.len();
+    let mx: Vec<f64> = (0..n)
+        .map(|k| kept.iter().map(|r| r.excursion[k]).fold(0.0, f64::max) * opts.margin)
+        .collect();
+    let at = |k: usize| mx.get(k).copied().unwrap_or(0.0);
+    Ok((
+        Polytope {
+            delta_deg: at(0).to_degrees(),
+            omega_pu: at(1),
+            eqp_pu: at(2),
+            vtr_pu: at(3),
+            delta_m_deg: at(4).to_degrees(),
+            slip_pu: at(5),
+            em_pu: at(6),
+        },
+        runs,
+    ))
+}
+
 /// B2 of paper eq 15 (diagonal), for 4 or 7 states.
 pub fn uncertainty_input(local: &LocalModel) -> DMatrix<f64> {
     let u = &local.unit;
@@ -356,6 +538,17 @@ pub fn voltage_design(
     }
     let plant = Plant::new(case, &PlantConfig::new(Configuration::None))?;
     let local = LocalModel::new(plant.local_unit(settings.vc_generator)?);
+    let (settings, fault_runs) = match settings.polytope_source {
+        PolytopeSource::Paper => (settings.clone(), Vec::new()),
+        PolytopeSource::Faults => {
+            let (poly, runs) =
+                fault_polytope(case, settings.vc_generator, &settings.fault_polytope)?;
+            let mut s = settings.clone();
+            s.polytope = poly;
+            (s, runs)
+        }
+    };
+    let settings = &settings;
     if !settings.r_diag.is_empty() && settings.r_diag.len() != local.n() {
         return Err(PipelineError::Settings(format!(
             "r_diag has {} entries, the design model {} states",
@@ -427,6 +620,8 @@ pub fn voltage_design(
     }
     let (scale, model, weights, bound, minimax) = best.expect("a feasible scale was found");
     Ok(VoltageDesign {
+        polytope: settings.polytope.clone(),
+        fault_runs,
         local,
         model,
         weights,
@@ -602,8 +797,10 @@ impl Design {
         put(
             "polytope",
             json!({
-                "half_widths": settings.polytope, "scale": vc.scale,
-                "half_widths_state_units": settings.polytope.half_widths(vc.local.n(), vc.scale),
+                "source": settings.polytope_source,
+                "half_widths": vc.polytope, "scale": vc.scale,
+                "half_widths_state_units": vc.polytope.half_widths(vc.local.n(), vc.scale),
+                "fault_runs": vc.fault_runs,
                 "iteration": vc.steps, "search": settings.bound,
             }),
         );
