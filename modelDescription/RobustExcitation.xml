@@ -232,7 +232,7 @@
       <Real unit="pu" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="Kstab" valueReference="69" description="PSS gain" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="4.431875104136536"/>
+      <Real unit="pu" start="4.432232691701873"/>
     </ScalarVariable>
     <ScalarVariable name="Tw" valueReference="70" description="washout time constant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="5.0"/>

@@ -96,3 +96,81 @@ fn the_designed_pair_rides_through_and_matches_the_library() {
         );
     }
 }
+
+#[test]
+fn the_pairs_pulse_response_carries_the_closed_loop_modes() {
+    // A 0.01 pu, 0.1 s pulse in G3's Vs (its AVR summing junction) at t = 1 s, the pair of
+    // exported FMUs in closed loop through our master (5 ms steps); G2's speed fitted by the matrix
+    // pencil from the end of the pulse; its strongest oscillatory modes against the modes of the
+    // full plant linearised with the same controllers inside (configuration `designed`).
+    use gridfmu::control::identification::{PencilOptions, matrix_pencil};
+    use gridfmu::fmi::master::InputSeries;
+    let case = load_case("ne39-paper").unwrap();
+    let settings = DesignSettings::default();
+    let d = design::design(&case, &settings, DesignOrder::A).expect("design");
+    let file = d.to_file("ne39-paper", &settings);
+    let ctrl = common::export_controller(&file, &common::temp_dir("pulse-pair-ctrl"));
+    let pcfg =
+        PlantFmuConfig::new(case.clone(), Configuration::Designed, Scenario::flat()).unwrap();
+    let plant = fmus::export(
+        &FmuConfig::NewEngland39 {
+            plant: Box::new(pcfg),
+        },
+        &common::library(),
+        &common::temp_dir("pulse-pair-plant"),
+        "test",
+    )
+    .unwrap();
+    let (step, stop, start, length) = (0.005, 16.0, 1.0, 0.1);
+    let mut m = Master::new();
+    m.add_fmu("plant", &plant, InstantiateOptions::default())
+        .unwrap();
+    m.add_fmu("ctrl", &ctrl, InstantiateOptions::default())
+        .unwrap();
+    m.connect("plant.G4.dVtr", "ctrl.G4.dVtr").unwrap();
+    m.connect("plant.G2.dOmega", "ctrl.G2.dOmega").unwrap();
+    m.connect("ctrl.G4.Vc", "plant.G4.Vc").unwrap();
+    m.connect("ctrl.G2.Vs", "plant.G2.Vs").unwrap();
+    m.drive(InputSeries {
+        target: "plant.G3.Vs".into(),
+        times: vec![0.0, start, start + length],
+        values: vec![0.0, 0.01, 0.0],
+    })
+    .unwrap();
+    m.record("plant.G4.dOmega").unwrap();
+    let (rec, end) = m
+        .run(&Experiment {
+            start: 0.0,
+            stop,
+            step,
+            ordering: Ordering::GaussSeidel,
+            record_every: 1,
+        })
+        .unwrap();
+    assert_eq!(end, RunEnd::Completed);
+    let time = rec.column("time").unwrap();
+    let y = rec.column("plant.G4.dOmega").unwrap();
+    let k0 = time
+        .iter()
+        .position(|&t| t >= start + length - 1e-9)
+        .unwrap();
+    let every = 10; // 0.05 s samples
+    let ys: Vec<f64> = y[k0..].iter().step_by(every).copied().collect();
+    let id = matrix_pencil(&ys, step * every as f64, &PencilOptions::default()).unwrap();
+    // The least-damped oscillatory mode of the linearised closed loop (G4's local mode, ζ ≈ 0.04:
+    // it outlives the others, so one signal separates it; the well-damped G2 and G3 modes lie
+    // 1 rad/s apart and die out within 3 s, which the pencil blends, as in fmu_pulse_modes.rs).
+    let lin = design::nonzero(&d.closed_loop);
+    let target = lin
+        .iter()
+        .filter(|l| l.im > 0.0)
+        .min_by(|a, b| a.damping.total_cmp(&b.damping))
+        .unwrap();
+    let m = id.nearest(target.re, target.im).expect("identified modes");
+    println!(
+        "identified {:+.4} ± j{:.4} (ζ {:.4}) — linearised {:+.4} ± j{:.4} (ζ {:.4})",
+        m.re, m.im, m.damping, target.re, target.im, target.damping
+    );
+    assert!((m.im - target.im).abs() < 0.01 * target.im, "frequency");
+    assert!((m.damping - target.damping).abs() < 0.005, "damping");
+}

@@ -557,9 +557,16 @@ pub fn voltage_design(
         )));
     }
     let mut steps = Vec::new();
+    // The iteration scans τ on half the grid (a narrower feasible piece missed there only makes
+    // the chosen Ω a little smaller, never a wrong controller); the chosen scale is then designed
+    // with the full search.
+    let coarse = MinimaxOptions {
+        points: (settings.tau.points / 2).max(20),
+        ..settings.tau.clone()
+    };
     let attempt = |scale: f64, steps: &mut Vec<PolytopeStep>| {
         let (model, weights, bound) = model_at(&local, settings, scale);
-        let r = minimax_lqg::optimise(&model, &weights, &settings.tau);
+        let r = minimax_lqg::optimise(&model, &weights, &coarse);
         steps.push(PolytopeStep {
             scale,
             alpha: bound.alpha,
@@ -618,7 +625,9 @@ pub fn voltage_design(
             }
         }
     }
-    let (scale, model, weights, bound, minimax) = best.expect("a feasible scale was found");
+    let (scale, model, weights, bound, _) = best.expect("a feasible scale was found");
+    let minimax = minimax_lqg::optimise(&model, &weights, &settings.tau)
+        .map_err(|source| PipelineError::Infeasible { scale, source })?;
     Ok(VoltageDesign {
         polytope: settings.polytope.clone(),
         fault_runs,

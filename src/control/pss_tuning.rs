@@ -238,6 +238,7 @@ pub fn tune_pss(
     let (kstab, mode_after, reached) = match crossing {
         Some(0) => (sweep[0].0, sweep[0].1, true),
         Some(i) => {
+            // Kstab to 0.1 %: ζ then within about 1e-4 of the target.
             let (mut lo, mut hi) = (sweep[i - 1].0, sweep[i].0);
             let mut best = sweep[i].1;
             for _ in 0..30 {
@@ -249,7 +250,7 @@ pub fn tune_pss(
                 } else {
                     lo = mid;
                 }
-                if hi / lo < 1.0 + 1e-4 {
+                if hi / lo < 1.0 + 1e-3 {
                     break;
                 }
             }
