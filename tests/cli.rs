@@ -250,3 +250,37 @@ fn design_and_modes_run_as_a_user_would() {
     ]);
     assert!(!ok && err.contains("G must be positive definite"), "{err}");
 }
+
+#[test]
+fn reproduce_runs_the_design_and_the_experiments_through_the_fmus() {
+    let dir = common::temp_dir("cli-reproduce");
+    let (ok, stdout, err) = run(&["reproduce", "--out", dir.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    assert!(stdout.contains("[8/8]"), "{stdout}");
+    let report = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    for section in [
+        "## 5. The design pipeline",
+        "## 6. The paper's experiments through the FMUs",
+        "## 7. The communication step is part of the loop",
+        "Figs. 11–12",
+    ] {
+        assert!(report.contains(section), "missing {section}");
+    }
+    // Every experiment's two runs were written, and the verdicts are stated.
+    for f in [
+        "line16-19-3ph_designed.csv",
+        "line16-19-3ph_vc.csv",
+        "line5-6-2lg_designed.csv",
+        "bus20-load-step_design-b.csv",
+        "bus20-3ph_baseline.csv",
+    ] {
+        assert!(dir.join("experiments").join(f).is_file(), "missing {f}");
+    }
+    assert!(dir.join("design-A.json").is_file() && dir.join("design-B.json").is_file());
+    let verdicts = report.matches("**Holds**").count()
+        + report.matches("**Does not hold**").count()
+        + report
+            .matches("**Cannot be judged as in the paper**")
+            .count();
+    assert_eq!(verdicts, 4, "one verdict per experiment");
+}

@@ -2,7 +2,9 @@
 
 pub mod cosim;
 pub mod design;
+pub mod experiments;
 pub mod export;
+pub mod figures;
 pub mod modes;
 pub mod powerflow;
 pub mod reproduce;

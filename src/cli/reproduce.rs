@@ -29,7 +29,7 @@ pub struct ReproduceArgs {
     pub library: Option<PathBuf>,
 }
 
-const STEPS: usize = 6;
+const STEPS: usize = 8;
 
 fn progress(k: usize, what: &str) {
     println!("[{k}/{STEPS}] {what}");
@@ -277,12 +277,13 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
         5,
         "the design pipeline: Design A and Design B on ne39-paper",
     );
-    {
+    let case = gridfmu::power::case::load_case("ne39-paper")?;
+    let (file_a, file_b) = {
         use gridfmu::control::design::{self, DesignOrder, DesignSettings};
-        let case = gridfmu::power::case::load_case("ne39-paper")?;
         let settings = DesignSettings::default();
         let vc = design::voltage_design(&case, &settings)?;
         writeln!(report, "## 5. The design pipeline (docs/design.md)\n")?;
+        let mut files = Vec::new();
         for order in [DesignOrder::A, DesignOrder::B] {
             let d = design::finish(&case, vc.clone(), order, &settings)?;
             let name = format!("design-{order:?}.json");
@@ -291,10 +292,103 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
             writeln!(report, "Design {order:?} (`{name}`):\n\n```text")?;
             write!(report, "{}", super::design::summary(&d, &settings))?;
             writeln!(report, "```\n")?;
+            files.push(file);
+        }
+        let b = files.pop().expect("B");
+        (files.pop().expect("A"), b)
+    };
+
+    progress(
+        6,
+        "the paper's experiments through the exported FMUs (gridfmu's master, 5 ms, Gauss–Seidel)",
+    );
+    let exp_dir = a.out.join("experiments");
+    std::fs::create_dir_all(&exp_dir)?;
+    let ctrls = super::experiments::Controllers::export(
+        &file_a,
+        &file_b,
+        &lib,
+        &exp_dir.join("fmus").join("RobustExcitation"),
+    )?;
+    writeln!(
+        report,
+        "## 6. The paper's experiments through the FMUs\n\nEach run: `NewEngland39.fmu` (ne39-paper; the \
+         designed configurations read Vc and G2's Vs from `RobustExcitation.fmu` of Design A or B; \
+         `baseline` has the ESAC1A and IEEEST inside the plant) in gridfmu's master at a 5 ms \
+         communication step, Gauss–Seidel. CSVs in `experiments/`. Settling: the time after the \
+         disturbance (1 s) from which the signal stays within ±2 % of its final value; damping ratio: \
+         the oscillation (0.1–3 Hz) of largest amplitude in the power (or angle) signal after 1.5 s, by \
+         the matrix pencil.\n"
+    )?;
+    for e in &super::experiments::EXPERIMENTS {
+        let (section, _) = super::experiments::experiment(e, &case, &ctrls, &lib, &exp_dir, 0.005)?;
+        report.push_str(&section);
+    }
+    // What the uncontrolled configurations do (the reader must see what the controllers buy).
+    writeln!(report, "### Without the designed controllers\n")?;
+    writeln!(
+        report,
+        "| scenario | configuration | run | G4.Vt min (pu) | G4.P damping ratio |"
+    )?;
+    writeln!(report, "|---|---|---|---|---|")?;
+    for sc in ["line5-6-2lg", "bus20-load-step"] {
+        let scenario = Scenario::named(sc)?;
+        for c in [Configuration::None, Configuration::Avr] {
+            let plant = super::experiments::export_plant(
+                &case,
+                c,
+                &scenario,
+                &lib,
+                &exp_dir.join("fmus").join(format!("{sc}-{c}")),
+            )?;
+            let r = super::experiments::run(
+                &plant,
+                c,
+                &ctrls,
+                scenario.default_stop,
+                0.005,
+                Ordering::GaussSeidel,
+            )?;
+            r.rec.write_csv(&exp_dir.join(format!("{sc}_{c}.csv")))?;
+            let t = r.rec.column("time").unwrap_or_default();
+            let m = gridfmu::control::metrics::response_metrics(
+                &t,
+                &r.signal("G4.P"),
+                1.0,
+                0.02,
+                5.0,
+                1.5,
+            );
+            let v = r.signal("G4.Vt");
+            writeln!(
+                report,
+                "| {sc} | {c} | {} | {:.4} | {} |",
+                super::experiments::ending(&r),
+                v.iter().copied().fold(f64::INFINITY, f64::min),
+                m.damping.map_or("—".into(), |z| format!("{z:.4}"))
+            )?;
         }
     }
+    writeln!(report)?;
 
-    progress(6, "writing report.md");
+    progress(
+        7,
+        "communication-step study (20, 10, 5, 2, 1 ms; Gauss–Seidel and Jacobi)",
+    );
+    writeln!(
+        report,
+        "## 7. The communication step is part of the loop\n\nThe designed run of each experiment at \
+         every step and ordering, against the same run at 1 ms Gauss–Seidel (10 s).\n"
+    )?;
+    for e in &super::experiments::EXPERIMENTS {
+        writeln!(report, "### `{}` ({})\n", e.scenario, e.configs[0])?;
+        report.push_str(&super::experiments::step_study(
+            e, &case, &ctrls, &lib, &exp_dir,
+        )?);
+        writeln!(report)?;
+    }
+
+    progress(8, "writing report.md");
     writeln!(report, "Total time: {:.2} s.", t0.elapsed().as_secs_f64())?;
     let path = a.out.join("report.md");
     std::fs::write(&path, report)?;

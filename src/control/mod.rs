@@ -5,6 +5,7 @@ pub mod design;
 pub mod design_file;
 pub mod identification;
 pub mod lti;
+pub mod metrics;
 pub mod minimax_lqg;
 pub mod pss;
 pub mod pss_tuning;

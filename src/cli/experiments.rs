@@ -1,0 +1,488 @@
+//! The paper's experiments (paper.md §7, Figs. 5–12) run through the exported FMUs by gridfmu's
+//! master: per experiment two configurations, their trajectories (CSV), their figures of merit,
+//! and the paper's claim beside them; plus the communication-step study (issue 5 item 5).
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use anyhow::Context;
+use gridfmu::control::design_file::DesignFile;
+use gridfmu::control::metrics::{ResponseMetrics, response_metrics};
+use gridfmu::fmi::import::InstantiateOptions;
+use gridfmu::fmi::master::{Experiment, Master, Ordering, Recording, RunEnd};
+use gridfmu::fmus::new_england39::PlantFmuConfig;
+use gridfmu::fmus::{self, FmuConfig};
+use gridfmu::power::case::Case;
+use gridfmu::power::disturbance::Scenario;
+use gridfmu::power::plant::Configuration;
+
+/// One of the paper's experiments.
+#[derive(Debug, Clone, Copy)]
+pub struct PaperExperiment {
+    /// The paper's figures.
+    pub figures: &'static str,
+    /// Scenario name (product.md).
+    pub scenario: &'static str,
+    /// The two configurations compared (the first is the project's designed one).
+    pub configs: [Configuration; 2],
+    /// The voltage shown (`G4.Vt` or `G2.Vt`).
+    pub voltage: &'static str,
+    /// The power shown (`G4.P` in MW, or `G2.Q` in Mvar).
+    pub power: &'static str,
+    /// The paper's finding.
+    pub claim: &'static str,
+    /// The paper's figure numbers of the voltage and the power (or angle) plot.
+    pub figure_numbers: [u32; 2],
+}
+
+/// The four experiments of paper.md §7.
+pub const EXPERIMENTS: [PaperExperiment; 4] = [
+    PaperExperiment {
+        figures: "Figs. 5–6",
+        scenario: "line16-19-3ph",
+        configs: [Configuration::Designed, Configuration::Vc],
+        voltage: "G4.Vt",
+        power: "G4.P",
+        claim: "the PSS improves the voltage response through better damping",
+        figure_numbers: [5, 6],
+    },
+    PaperExperiment {
+        figures: "Figs. 7–8",
+        scenario: "line5-6-2lg",
+        configs: [Configuration::Designed, Configuration::Vc],
+        voltage: "G2.Vt",
+        power: "G2.Q",
+        claim: "the PSS hardly affects the voltage controller; the unsymmetrical fault is stabilised",
+        figure_numbers: [7, 8],
+    },
+    PaperExperiment {
+        figures: "Figs. 9–10",
+        scenario: "bus20-load-step",
+        configs: [Configuration::Designed, Configuration::DesignB],
+        voltage: "G4.Vt",
+        power: "G4.P",
+        claim: "Design B: Vt dips to about 0.75 pu and P oscillates for over 20 s; Design A: well damped, narrow range",
+        figure_numbers: [9, 10],
+    },
+    PaperExperiment {
+        figures: "Figs. 11–12",
+        scenario: "bus20-3ph",
+        configs: [Configuration::Designed, Configuration::Baseline],
+        voltage: "G4.Vt",
+        power: "G2.delta",
+        claim: "the designed controllers beat ESAC1A + IEEEST: faster voltage recovery, better damping, settling and overshoot",
+        figure_numbers: [11, 12],
+    },
+];
+
+/// Signals recorded in every run (plant outputs).
+pub const SIGNALS: [&str; 7] = [
+    "G4.Vt", "G4.P", "G2.Vt", "G2.Q", "G2.delta", "G4.delta", "G5.delta",
+];
+
+/// The controller FMUs a run may need.
+pub struct Controllers {
+    /// RobustExcitation.fmu of Design A.
+    pub design_a: PathBuf,
+    /// RobustExcitation.fmu of Design B.
+    pub design_b: PathBuf,
+}
+
+impl Controllers {
+    /// Export both designs' controller FMUs into `dir/A`, `dir/B`.
+    pub fn export(a: &DesignFile, b: &DesignFile, lib: &Path, dir: &Path) -> anyhow::Result<Self> {
+        Ok(Self {
+            design_a: super::export::export_controller(a, lib, &dir.join("A"))?,
+            design_b: super::export::export_controller(b, lib, &dir.join("B"))?,
+        })
+    }
+}
+
+/// The outcome of one run.
+#[derive(Debug, Clone)]
+pub struct RunResult {
+    /// Configuration.
+    pub config: Configuration,
+    /// The recording.
+    pub rec: Recording,
+    /// How it ended.
+    pub end: RunEnd,
+}
+
+impl RunResult {
+    /// Whether it reached the stop time.
+    pub fn completed(&self) -> bool {
+        self.end == RunEnd::Completed
+    }
+
+    /// A column of the recording (`plant.` prefix implied).
+    pub fn signal(&self, s: &str) -> Vec<f64> {
+        self.rec.column(&format!("plant.{s}")).unwrap_or_default()
+    }
+}
+
+/// The plant-side configuration of the exported plant FMU for a run in `config`: the designed
+/// configurations read Vc and G2's Vs from RobustExcitation.fmu; `baseline` keeps its ESAC1A and
+/// IEEEST inside the plant.
+fn plant_side(config: Configuration) -> Configuration {
+    if config.is_designed() {
+        Configuration::Designed
+    } else {
+        config
+    }
+}
+
+/// Export the plant FMU of `scenario` in `config` into `dir`.
+pub fn export_plant(
+    case: &Case,
+    config: Configuration,
+    scenario: &Scenario,
+    lib: &Path,
+    dir: &Path,
+) -> anyhow::Result<PathBuf> {
+    let cfg = PlantFmuConfig::new(case.clone(), plant_side(config), scenario.clone())
+        .map_err(anyhow::Error::msg)?;
+    let readme = super::export::plant_readme(&cfg);
+    Ok(fmus::export(
+        &FmuConfig::NewEngland39 {
+            plant: Box::new(cfg),
+        },
+        lib,
+        dir,
+        &readme,
+    )?)
+}
+
+/// Run one configuration of a scenario through the master.
+pub fn run(
+    plant: &Path,
+    config: Configuration,
+    ctrls: &Controllers,
+    stop: f64,
+    step: f64,
+    ordering: Ordering,
+) -> anyhow::Result<RunResult> {
+    let mut m = Master::new();
+    m.add_fmu("plant", plant, InstantiateOptions::default())?;
+    let ctrl = match config {
+        Configuration::Designed | Configuration::Vc => Some(&ctrls.design_a),
+        Configuration::DesignB => Some(&ctrls.design_b),
+        _ => None,
+    };
+    if let Some(c) = ctrl {
+        m.add_fmu("ctrl", c, InstantiateOptions::default())?;
+        m.connect("plant.G4.dVtr", "ctrl.G4.dVtr")?;
+        m.connect("plant.G2.dOmega", "ctrl.G2.dOmega")?;
+        m.connect("ctrl.G4.Vc", "plant.G4.Vc")?;
+        m.connect("ctrl.G2.Vs", "plant.G2.Vs")?;
+        if config == Configuration::Vc {
+            // "Voltage controller only": the PSS output off.
+            m.set_parameter("ctrl.enablePss", 0.0)?;
+        }
+        m.record("ctrl.G4.Vc")?;
+        m.record("ctrl.G2.Vs")?;
+    }
+    for s in SIGNALS {
+        m.record(&format!("plant.{s}"))?;
+    }
+    let (rec, end) = m.run(&Experiment {
+        start: 0.0,
+        stop,
+        step,
+        ordering,
+        record_every: 1,
+    })?;
+    Ok(RunResult { config, rec, end })
+}
+
+/// Figures of one run of an experiment.
+#[derive(Debug, Clone)]
+pub struct RunFigures {
+    /// Voltage figures.
+    pub voltage: ResponseMetrics,
+    /// Power (or angle) figures.
+    pub power: ResponseMetrics,
+    /// First-swing angle of G2 from the centre of inertia (largest |Δδ2| in the 2 s after the
+    /// disturbance) (degrees).
+    pub first_swing_deg: f64,
+}
+
+/// The figures of a run (disturbance at 1 s; the oscillation fitted from 1.5 s).
+pub fn figures(e: &PaperExperiment, r: &RunResult) -> Option<RunFigures> {
+    let t = r.rec.column("time")?;
+    if t.len() < 10 {
+        return None;
+    }
+    let v = r.signal(e.voltage);
+    let p = r.signal(e.power);
+    let voltage = response_metrics(&t, &v, 1.0, 0.02, 0.0, 1.5);
+    let floor = if e.power.ends_with("delta") {
+        0.01
+    } else {
+        5.0
+    };
+    let power = response_metrics(&t, &p, 1.0, 0.02, floor, 1.5);
+    let d2 = r.signal("G2.delta");
+    let k0 = t.partition_point(|&x| x < 1.0).max(1) - 1;
+    let k1 = t.partition_point(|&x| x < 3.0);
+    let first_swing_deg = d2[k0..k1.min(d2.len())]
+        .iter()
+        .fold(0.0f64, |m, x| m.max((x - d2[k0]).abs()))
+        .to_degrees();
+    Some(RunFigures {
+        voltage,
+        power,
+        first_swing_deg,
+    })
+}
+
+fn fmt_opt(v: Option<f64>, digits: usize) -> String {
+    v.map_or("—".to_string(), |x| format!("{x:.digits$}"))
+}
+
+/// How a run ended, for the report.
+pub fn ending(r: &RunResult) -> String {
+    match &r.end {
+        RunEnd::Completed => "rode through".to_string(),
+        RunEnd::Terminated { time, reason, .. } => {
+            // The FMU's message after its "terminated at t = … s: " prefix.
+            let why = reason.rsplit_once(" s: ").map_or(reason.as_str(), |x| x.1);
+            let short: String = why.chars().take(100).collect();
+            format!("**unstable** at t = {time:.2} s ({short})")
+        }
+    }
+}
+
+/// One experiment: export, run both configurations, write the CSVs; the report section.
+pub fn experiment(
+    e: &PaperExperiment,
+    case: &Case,
+    ctrls: &Controllers,
+    lib: &Path,
+    out: &Path,
+    step: f64,
+) -> anyhow::Result<(String, Vec<RunResult>)> {
+    let scenario = Scenario::named(e.scenario)?;
+    let mut results = Vec::new();
+    for &c in &e.configs {
+        let dir = out.join("fmus").join(format!("{}-{c}", e.scenario));
+        let plant = export_plant(case, c, &scenario, lib, &dir)?;
+        let r = run(
+            &plant,
+            c,
+            ctrls,
+            scenario.default_stop,
+            step,
+            Ordering::GaussSeidel,
+        )
+        .with_context(|| format!("{} in configuration {c}", e.scenario))?;
+        r.rec
+            .write_csv(&out.join(format!("{}_{c}.csv", e.scenario)))?;
+        results.push(r);
+    }
+    // The two figures, like the paper's: both configurations on one plot.
+    let t: Vec<Vec<f64>> = results
+        .iter()
+        .map(|r| r.rec.column("time").unwrap_or_default())
+        .collect();
+    let mut figure_files = Vec::new();
+    for (k, sig) in [e.voltage, e.power].iter().enumerate() {
+        let ys: Vec<Vec<f64>> = results
+            .iter()
+            .map(|r| {
+                let y = r.signal(sig);
+                if sig.ends_with("delta") {
+                    y.iter().map(|v| v.to_degrees()).collect()
+                } else {
+                    y
+                }
+            })
+            .collect();
+        let labels: Vec<String> = results
+            .iter()
+            .map(|r| {
+                if r.completed() {
+                    r.config.to_string()
+                } else {
+                    format!("{} (unstable)", r.config)
+                }
+            })
+            .collect();
+        let curves: Vec<super::figures::Curve> = (0..results.len())
+            .map(|i| super::figures::Curve {
+                label: &labels[i],
+                x: &t[i],
+                y: &ys[i],
+            })
+            .collect();
+        let name = format!("fig{:02}_{}_{}.png", e.figure_numbers[k], e.scenario, sig);
+        let unit = match sig.rsplit('.').next() {
+            Some("Vt") => "pu",
+            Some("P") => "MW",
+            Some("Q") => "Mvar",
+            _ => "degrees from the centre of inertia",
+        };
+        super::figures::line_figure(
+            &out.join(&name),
+            &format!(
+                "Fig. {}: {sig}, {} ({})",
+                e.figure_numbers[k], e.scenario, e.figures
+            ),
+            "time (s)",
+            &format!("{sig} ({unit})"),
+            &curves,
+        )?;
+        figure_files.push(name);
+    }
+    let mut s = String::new();
+    writeln!(
+        s,
+        "### {} — `{}`: {} vs {}\n",
+        e.figures, e.scenario, e.configs[0], e.configs[1]
+    )?;
+    writeln!(
+        s,
+        "| configuration | run | {v} min (pu) | {v} final (pu) | {v} settling ±2 % (s) | {p} peak deviation | {p} settling (s) | damping ratio (f, Hz) | G2 first swing (°) |",
+        v = e.voltage,
+        p = e.power
+    )?;
+    writeln!(s, "|---|---|---|---|---|---|---|---|---|")?;
+    let mut figs = Vec::new();
+    for r in &results {
+        let f = figures(e, r);
+        match &f {
+            Some(f) => writeln!(
+                s,
+                "| {} | {} | {:.4} | {:.4} | {} | {:.3} | {} | {} ({}) | {:.1} |",
+                r.config,
+                ending(r),
+                f.voltage.min,
+                f.voltage.last,
+                fmt_opt(f.voltage.settling_time, 2),
+                f.power.peak_deviation,
+                fmt_opt(f.power.settling_time, 2),
+                fmt_opt(f.power.damping, 3),
+                fmt_opt(f.power.frequency_hz, 2),
+                f.first_swing_deg
+            )?,
+            None => writeln!(
+                s,
+                "| {} | {} | — | — | — | — | — | — | — |",
+                r.config,
+                ending(r)
+            )?,
+        }
+        figs.push(f);
+    }
+    writeln!(
+        s,
+        "\nFigures: {}.",
+        figure_files
+            .iter()
+            .map(|f| format!("[`{f}`](experiments/{f})"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    )?;
+    writeln!(s, "\nThe paper: {}.", e.claim)?;
+    writeln!(s, "{}\n", verdict(e, &results, &figs))?;
+    Ok((s, results))
+}
+
+/// Whether the paper's claim holds, by the numbers.
+fn verdict(e: &PaperExperiment, r: &[RunResult], f: &[Option<RunFigures>]) -> String {
+    let (a, b) = (&r[0], &r[1]);
+    if !a.completed() || !b.completed() {
+        return format!(
+            "**Cannot be judged as in the paper**: {} {}, {} {}. Both configurations must ride \
+             through for the comparison the paper makes.",
+            a.config,
+            ending(a),
+            b.config,
+            ending(b)
+        );
+    }
+    let (Some(fa), Some(fb)) = (&f[0], &f[1]) else {
+        return "No figures (record too short).".into();
+    };
+    let za = fa.power.damping.unwrap_or(f64::NAN);
+    let zb = fb.power.damping.unwrap_or(f64::NAN);
+    let sa = fa.voltage.settling_time.unwrap_or(f64::INFINITY);
+    let sb = fb.voltage.settling_time.unwrap_or(f64::INFINITY);
+    let holds = match e.scenario {
+        "line16-19-3ph" => za > zb && sa <= sb,
+        "line5-6-2lg" => (fa.voltage.min - fb.voltage.min).abs() < 0.02,
+        "bus20-load-step" => za > zb && fa.voltage.min >= fb.voltage.min,
+        _ => za > zb && sa < sb,
+    };
+    format!(
+        "**{}**: damping ratio {} {:.3} vs {} {:.3}; voltage settling {:.2} s vs {:.2} s; minimum voltage {:.4} vs {:.4} pu.",
+        if holds { "Holds" } else { "Does not hold" },
+        a.config,
+        za,
+        b.config,
+        zb,
+        sa,
+        sb,
+        fa.voltage.min,
+        fb.voltage.min
+    )
+}
+
+/// The communication-step study of one experiment's designed run: every (step, ordering) against
+/// the 1 ms Gauss–Seidel run, max |ΔVt| and the damping ratio.
+pub fn step_study(
+    e: &PaperExperiment,
+    case: &Case,
+    ctrls: &Controllers,
+    lib: &Path,
+    out: &Path,
+) -> anyhow::Result<String> {
+    let scenario = Scenario::named(e.scenario)?;
+    let c = e.configs[0];
+    let plant = export_plant(
+        case,
+        c,
+        &scenario,
+        lib,
+        &out.join("fmus").join(format!("{}-{c}-steps", e.scenario)),
+    )?;
+    let stop = scenario.default_stop.min(10.0);
+    let reference = run(&plant, c, ctrls, stop, 0.001, Ordering::GaussSeidel)?;
+    let rt = reference.rec.column("time").unwrap_or_default();
+    let rv = reference.signal(e.voltage);
+    let mut s = String::new();
+    writeln!(
+        s,
+        "| step (ms) | ordering | run | max |Δ{v}| vs 1 ms GS (pu) | damping ratio of {p} |",
+        v = e.voltage,
+        p = e.power
+    )?;
+    writeln!(s, "|---|---|---|---|---|")?;
+    for step in [0.02, 0.01, 0.005, 0.002, 0.001] {
+        for ordering in [Ordering::GaussSeidel, Ordering::Jacobi] {
+            let r = run(&plant, c, ctrls, stop, step, ordering)?;
+            let t = r.rec.column("time").unwrap_or_default();
+            let v = r.signal(e.voltage);
+            // Compare at this run's points (the reference holds every 1 ms point).
+            let mut worst = 0.0f64;
+            for (ti, vi) in t.iter().zip(&v) {
+                let k = rt.partition_point(|&x| x < ti - 1e-9).min(rt.len() - 1);
+                worst = worst.max((vi - rv[k]).abs());
+            }
+            let f = figures(e, &r);
+            writeln!(
+                s,
+                "| {:.0} | {} | {} | {:.2e} | {} |",
+                step * 1e3,
+                match ordering {
+                    Ordering::GaussSeidel => "Gauss–Seidel",
+                    Ordering::Jacobi => "Jacobi",
+                },
+                ending(&r),
+                worst,
+                fmt_opt(f.and_then(|f| f.power.damping), 4)
+            )?;
+        }
+    }
+    Ok(s)
+}
