@@ -31,6 +31,7 @@ fn export_computes_the_design_or_takes_a_valid_design_file() {
         "{stdout}"
     );
     assert!(dir.join("NewEngland39.fmu").is_file() && dir.join("RobustExcitation.fmu").is_file());
+    assert!(dir.join("Ieee421Baseline.fmu").is_file());
     let computed = gridfmu::control::design_file::DesignFile::load(&dir.join("design.json"))
         .expect("the written design file is valid");
     assert!(computed.extra.contains_key("alpha") && computed.extra.contains_key("tau"));

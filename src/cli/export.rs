@@ -4,6 +4,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 use gridfmu::control::design_file::DesignFile;
+use gridfmu::fmus::ieee421_baseline::BaselineConfig;
 use gridfmu::fmus::new_england39::PlantFmuConfig;
 use gridfmu::fmus::{self, FmuConfig};
 use gridfmu::power::case::load_case;
@@ -27,11 +28,11 @@ pub struct ExportArgs {
     /// Design settings (TOML) when the design is computed.
     #[arg(long)]
     pub settings: Option<PathBuf>,
-    /// Case of NewEngland39.fmu: a built-in name (ne39-paper, ne39-pai) or a case file.
+    /// Case of NewEngland39.fmu and of Ieee421Baseline.fmu's operating point: a built-in name (ne39-paper, ne39-pai) or a case file.
     #[arg(long, default_value = "ne39-paper")]
     pub case: String,
     /// Configuration whose excitation modes become the plant's start values (none, avr, manual,
-    /// baseline, case; vc, designed, design-b: the plant side, G4 `external_vc` and G2's PSS outside,
+    /// baseline, case; baseline-fmu: the plant side of Ieee421Baseline.fmu; vc, designed, design-b: the plant side, G4 `external_vc` and G2's PSS outside,
     /// so that RobustExcitation.fmu connects to it); every mode stays a parameter of the FMU.
     #[arg(long, default_value = "designed")]
     pub plant_config: Configuration,
@@ -144,6 +145,45 @@ pub fn plant_readme(cfg: &PlantFmuConfig) -> String {
     )
 }
 
+/// Export the baseline FMU (ESAC1A for G4, IEEEST for G2) at the operating point of `case`.
+pub fn export_baseline(case: &str, library: &Path, out: &Path) -> anyhow::Result<PathBuf> {
+    let case = load_case(case).with_context(|| format!("loading case `{case}`"))?;
+    let cfg = BaselineConfig::new(&case).map_err(anyhow::Error::msg)?;
+    let readme = baseline_readme(&cfg);
+    Ok(fmus::export(
+        &FmuConfig::Ieee421Baseline {
+            baseline: Box::new(cfg),
+        },
+        library,
+        out,
+        &readme,
+    )?)
+}
+
+/// README carried inside Ieee421Baseline.fmu.
+pub fn baseline_readme(cfg: &BaselineConfig) -> String {
+    format!(
+        "Ieee421Baseline.fmu (gridfmu {ver})\n\n\
+         The conventional comparison: an IEEE Std 421.5 ESAC1A exciter for G{g} (IEEE sample data)\n\
+         and an IEEEST stabiliser for G{p} (tuned for G{p}), at the operating point of case `{case}`:\n\
+         Vt0 = {vt0} pu, Ifd0 = {ifd0} pu, Efd0 = {efd0} pu (parameters).\n\n\
+         Inputs:  G{g}.dVt = Vt - Vt0, G{g}.dIfd = Ifd - Ifd0, G{p}.dOmega = omega - 1 (pu)\n\
+         Outputs: G{g}.dEfd = Efd - Efd0 (ESAC1A, Efd = VE*FEX(KC*IFD/VE)), G{p}.Vs (IEEEST, limited)\n\
+         Every signal is a deviation: 0 at the operating point. Connect to NewEngland39.fmu exported\n\
+         with --plant-config baseline-fmu (G{g} external_efd, G{p} PSS outside).\n\n\
+         States integrated inside fmi2DoStep by RK4 in substeps of integratorStep (default {h} s).\n\
+         Binary: built on Debian 12 (needs GLIBC >= 2.34); generic, reads resources/gridfmu.json.\n",
+        ver = env!("CARGO_PKG_VERSION"),
+        g = cfg.esac1a_generator,
+        p = cfg.pss_generator,
+        case = cfg.case,
+        vt0 = cfg.vt0,
+        ifd0 = cfg.ifd0,
+        efd0 = cfg.efd0,
+        h = cfg.integrator_step,
+    )
+}
+
 /// Run `gridfmu export`.
 pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
     let lib = super::library_path(args.library.as_ref())?;
@@ -154,6 +194,8 @@ pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
         &lib,
         &args.out,
     )?;
+    println!("wrote {}", path.display());
+    let path = export_baseline(&args.case, &lib, &args.out)?;
     println!("wrote {}", path.display());
     let design = match &args.design {
         Some(design_path) => DesignFile::load(design_path)?,

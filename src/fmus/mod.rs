@@ -5,6 +5,7 @@
 //!
 //! [`Model`]: crate::fmi::model::Model
 
+pub mod ieee421_baseline;
 pub mod new_england39;
 pub mod robust_excitation;
 
@@ -46,6 +47,11 @@ pub enum FmuConfig {
         /// The plant's configuration.
         plant: Box<new_england39::PlantFmuConfig>,
     },
+    /// The conventional baseline (ESAC1A for G4, IEEEST for G2), from a case's operating point.
+    Ieee421Baseline {
+        /// Its constants and operating point.
+        baseline: Box<ieee421_baseline::BaselineConfig>,
+    },
 }
 
 impl FmuConfig {
@@ -54,6 +60,7 @@ impl FmuConfig {
         match self {
             Self::RobustExcitation { design } => robust_excitation::bundle(design),
             Self::NewEngland39 { plant } => new_england39::bundle(plant),
+            Self::Ieee421Baseline { baseline } => ieee421_baseline::bundle(baseline),
         }
     }
 }
@@ -75,11 +82,13 @@ pub fn default_design() -> Result<DesignFile, String> {
 
 /// The configurations of the default export (one per FMU): the controller of [`default_design`]
 /// and the plant side of configuration `designed` (G4 `external_vc`, G2 `avr` with its PSS
-/// outside), so that the two connect as they are.
+/// outside), so that the two connect as they are; and the baseline of the default case
+/// (connects to the plant side `baseline-fmu`).
 pub fn default_configs() -> Result<Vec<FmuConfig>, String> {
     let design = default_design()?;
     let case = crate::power::case::load_case(crate::power::case::DEFAULT_CASE)
         .map_err(|e| format!("default case: {e}"))?;
+    let baseline = ieee421_baseline::BaselineConfig::new(&case)?;
     let plant = new_england39::PlantFmuConfig::new(
         case,
         crate::power::plant::config::Configuration::Designed,
@@ -91,6 +100,9 @@ pub fn default_configs() -> Result<Vec<FmuConfig>, String> {
         },
         FmuConfig::NewEngland39 {
             plant: Box::new(plant),
+        },
+        FmuConfig::Ieee421Baseline {
+            baseline: Box::new(baseline),
         },
     ])
 }

@@ -6,11 +6,18 @@
 //! | `avr` | `avr`, no PSS | `avr`, no PSS | `avr` + conventional PSS |
 //! | `manual` | `fixed` | `fixed` | `fixed` (no PSS anywhere) |
 //! | `baseline` | `esac1a` (IEEE 421.5 AC1A sample data, TR = 0.02 s), no PSS | `avr` + IEEEST ([`baseline_ieeest`]) | `avr` + conventional PSS |
+//! | `baseline-fmu` | `external_efd`, no PSS | `avr`, PSS `external` (the Vs input) | `avr` + conventional PSS |
 //!
 //! `baseline` is reconstruction.md §2's conventional comparison (G4 `external_efd` with an ESAC1A,
 //! G2 `avr` with an IEEEST) with the ESAC1A run inside the plant (mode `esac1a`), so that it is
 //! checked without a master. G4's ESAC1A data: the machine's own `esac1a` table if the case gives one, else the IEEE
 //! sample data ([`crate::power::devices::esac1a::Esac1aParams::default`]).
+//!
+//! `baseline-fmu` is the plant side of `baseline` for co-simulation with `Ieee421Baseline.fmu`
+//! ([`crate::fmus::ieee421_baseline`]): G4 reads its field voltage from the `G4.dEfd` input (the
+//! FMU's ESAC1A), G2 its stabiliser signal from `G2.Vs` (the FMU's IEEEST). With both inputs at 0
+//! it is the operating point of `baseline`, but open loop on G2's mode: it is not in
+//! [`Configuration::ALL`] (run it closed with the baseline FMU).
 //!
 //! "Conventional PSS" is the lead-lag PSS the case gives the machine; when the case gives it none
 //! (or another kind), [`conventional_pss`] (K = 20, Tw = 10 s, T1 = T3 = 0.15 s, T2 = T4 = 0.05 s,
@@ -62,6 +69,9 @@ pub enum Configuration {
     Manual,
     /// The conventional comparison: G4 ESAC1A, G2 AVR + IEEEST.
     Baseline,
+    /// The plant side of `baseline` for `Ieee421Baseline.fmu`: G4 `external_efd`, G2 `avr` with
+    /// its PSS outside.
+    BaselineFmu,
     /// The paper's "voltage controller only": G4 on the designed voltage controller, G2 AVR.
     Vc,
     /// Design A: the voltage controller on G4 and the PSS tuned with it in the loop on G2.
@@ -79,6 +89,7 @@ impl Configuration {
             Self::Avr => "avr",
             Self::Manual => "manual",
             Self::Baseline => "baseline",
+            Self::BaselineFmu => "baseline-fmu",
             Self::Vc => "vc",
             Self::Designed => "designed",
             Self::DesignB => "design-b",
@@ -112,11 +123,12 @@ impl FromStr for Configuration {
             "avr" => Ok(Self::Avr),
             "manual" => Ok(Self::Manual),
             "baseline" => Ok(Self::Baseline),
+            "baseline-fmu" => Ok(Self::BaselineFmu),
             "vc" => Ok(Self::Vc),
             "designed" => Ok(Self::Designed),
             "design-b" => Ok(Self::DesignB),
             other => Err(format!(
-                "unknown configuration '{other}' (available: case, none, avr, manual, baseline, vc, designed, design-b)"
+                "unknown configuration '{other}' (available: case, none, avr, manual, baseline, baseline-fmu, vc, designed, design-b)"
             )),
         }
     }
@@ -196,6 +208,8 @@ pub fn apply_configuration(case: &mut Case, config: Configuration) {
             }
             (Configuration::Baseline, 4) => (ExcitationMode::Esac1a, Pss::None),
             (Configuration::Baseline, 2) => (ExcitationMode::Avr, Pss::Ieeest(baseline_ieeest())),
+            (Configuration::BaselineFmu, 4) => (ExcitationMode::ExternalEfd, Pss::None),
+            (Configuration::BaselineFmu, 2) => (ExcitationMode::Avr, Pss::External),
             (Configuration::Vc | Configuration::Designed | Configuration::DesignB, 4) => {
                 (ExcitationMode::ExternalVc, Pss::None)
             }
@@ -300,6 +314,25 @@ mod tests {
             Ok(Configuration::Baseline)
         );
         assert_eq!(Configuration::Baseline.to_string(), "baseline");
+        let mut case = load_case("ne39-paper").expect("case");
+        apply_configuration(&mut case, Configuration::BaselineFmu);
+        for m in &case.machines {
+            match m.generator {
+                4 => assert_eq!(
+                    (m.excitation, &m.pss),
+                    (ExcitationMode::ExternalEfd, &Pss::None)
+                ),
+                2 => assert_eq!(
+                    (m.excitation, &m.pss),
+                    (ExcitationMode::Avr, &Pss::External)
+                ),
+                _ => assert!(matches!(m.pss, Pss::LeadLag(_))),
+            }
+        }
+        assert_eq!(
+            "baseline-fmu".parse::<Configuration>(),
+            Ok(Configuration::BaselineFmu)
+        );
         // The G2 set is a valid IEEEST.
         baseline_ieeest().validate().expect("valid IEEEST");
     }

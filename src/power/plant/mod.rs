@@ -61,6 +61,7 @@ pub use config::{
     Configuration, Supplementary, apply_configuration, apply_supplementary, conventional_pss,
 };
 pub use integrator::IntegratorOptions;
+pub(crate) use model::esac1a_derivatives;
 
 use super::case::{Case, CaseError, FaultDefaults, SequenceAssumptions};
 use super::disturbance::{Action, ActionKind, DisturbanceError, FaultKind, Scenario, expand};
@@ -293,6 +294,19 @@ pub enum StepReport {
     Terminated(Termination),
 }
 
+/// A generator's operating point ([`Plant::generator_operating_point`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct GeneratorOperatingPoint {
+    /// Generator number.
+    pub generator: u32,
+    /// Terminal voltage Vt0 = Vtr0 (pu).
+    pub vt0: f64,
+    /// Field current Ifd0 (pu; = Efd0 for the one-axis machine in steady state).
+    pub ifd0: f64,
+    /// Field voltage Efd0 (pu).
+    pub efd0: f64,
+}
+
 /// Outputs of one generator.
 #[derive(Debug, Clone, PartialEq, Default, Serialize)]
 pub struct GeneratorOutputs {
@@ -462,6 +476,21 @@ impl Plant {
     /// Generator numbers in input/output order.
     pub fn generator_numbers(&self) -> Vec<u32> {
         self.model.gens.iter().map(|g| g.number).collect()
+    }
+
+    /// The operating point of generator `number` (t = 0), the reference of its deviation outputs
+    /// `dVt = Vt − Vt0` and `dIfd = Ifd − Ifd0`; `None` if there is no such generator.
+    pub fn generator_operating_point(&self, number: u32) -> Option<GeneratorOperatingPoint> {
+        self.initial
+            .gens
+            .iter()
+            .find(|g| g.number == number)
+            .map(|g| GeneratorOperatingPoint {
+                generator: g.number,
+                vt0: g.op.vtr0,
+                ifd0: g.ifd0,
+                efd0: g.op.efd0,
+            })
     }
 
     /// Buses of the motors in output order.

@@ -715,7 +715,7 @@ pub(crate) const ESAC1A_VE_FLOOR_RATE: f64 = 200.0;
 ///   operating value to VRMAX on a deep fault. TA = 0: as the device (VA algebraic).
 /// - VE ≥ 0: `dVE/dt = max((VR − VFE)/TE, −K·VE)`, K = [`ESAC1A_VE_FLOOR_RATE`]: equal to the free
 ///   derivative except within ~0.1 pu of 0, and 0 at VE = 0.
-fn esac1a_derivatives(
+pub(crate) fn esac1a_derivatives(
     p: &Esac1aParams,
     x: &Esac1aState,
     inputs: &Esac1aInputs,
