@@ -30,6 +30,8 @@ enum Command {
     /// Modal analysis of the linearised plant: eigenvalues, damping, participation factors, and
     /// the paper's critical modes beside the project's.
     Modes(cli::modes::ModesArgs),
+    /// Critical clearing times of a 3-phase fault at the middle of every line, by bisection.
+    Cct(cli::cct::CctArgs),
     /// Regenerate the checked-in modelDescription/ files of the default export.
     ModelDescriptions(cli::export::ModelDescriptionsArgs),
 }
@@ -44,6 +46,7 @@ fn main() {
         Command::Simulate(a) => cli::simulate::run(a),
         Command::Design(a) => cli::design::run(a),
         Command::Modes(a) => cli::modes::run(a),
+        Command::Cct(a) => cli::cct::run(a),
         Command::ModelDescriptions(a) => cli::export::run_model_descriptions(a),
     };
     if let Err(e) = r {

@@ -1,5 +1,6 @@
 //! The subcommands. Errors carry context here (anyhow); the library uses typed errors.
 
+pub mod cct;
 pub mod cosim;
 pub mod design;
 pub mod export;

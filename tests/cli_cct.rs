@@ -1,0 +1,200 @@
+//! `gridfmu cct` as a user runs it: a short table, its CSV, the bisection's bounds re-run through
+//! the library, and bad input.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+use gridfmu::power::case::load_case;
+use gridfmu::power::disturbance::{Clearing, Disturbance, FaultKind, Scenario};
+use gridfmu::power::plant::config::Configuration;
+use gridfmu::power::plant::{PlantConfig, simulate};
+
+fn run(args: &[&str]) -> (bool, String, String) {
+    let o = Command::new(env!("CARGO_BIN_EXE_gridfmu"))
+        .args(args)
+        .output()
+        .expect("runs");
+    (
+        o.status.success(),
+        String::from_utf8_lossy(&o.stdout).into_owned(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+fn temp_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("gridfmu-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Stable iff `simulate` does not terminate before `1 + clearing + window`.
+fn stable(
+    case: &str,
+    config: Configuration,
+    from: u32,
+    to: u32,
+    clearing: Clearing,
+    tc: f64,
+) -> bool {
+    let case = load_case(case).unwrap();
+    let window = 2.0;
+    let sc = Scenario {
+        name: "cct-check".into(),
+        disturbances: vec![Disturbance::LineFault {
+            from,
+            to,
+            fraction: 0.5,
+            fault: FaultKind::ThreePhase,
+            at: 1.0,
+            clear_at: 1.0 + tc,
+            clearing,
+        }],
+        default_stop: 1.0 + tc + window,
+    };
+    let ts = simulate(
+        &case,
+        &PlantConfig::new(config),
+        &sc,
+        1.0 + tc + window,
+        0.05,
+    )
+    .unwrap();
+    ts.termination.is_none()
+}
+
+#[test]
+fn short_table_has_consistent_bounds_and_the_bridge_is_cleared_by_removal() {
+    let dir = temp_dir("cct");
+    let out = dir.to_str().unwrap();
+    let (ok, stdout, err) = run(&[
+        "cct",
+        "--out",
+        out,
+        "--lines",
+        "16-19,5-6",
+        "--configs",
+        "baseline",
+        "--window",
+        "2",
+    ]);
+    assert!(ok, "{err}");
+    assert!(
+        stdout.contains("wall time") && stdout.contains("median"),
+        "{stdout}"
+    );
+    assert!(dir.join("cct.png").is_file());
+    let png = std::fs::read(dir.join("cct.png")).unwrap();
+    assert_eq!(&png[1..4], b"PNG");
+    let text = std::fs::read_to_string(dir.join("cct.csv")).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let want = [
+        "case",
+        "configuration",
+        "from",
+        "to",
+        "clearing",
+        "cct_s",
+        "lower_s",
+        "upper_s",
+        "runs",
+    ];
+    assert_eq!(&header[..want.len()], &want, "{text}");
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    // baseline on ne39-paper, and the reference ne39-pai in none, for both lines.
+    assert_eq!(rows.len(), 4, "{text}");
+    let tol = 0.005;
+    let mut checked = 0;
+    for r in &rows {
+        let (case, config, from, to, clearing) = (r[0], r[1], r[2], r[3], r[4]);
+        match (from, to) {
+            ("16", "19") => assert_eq!(clearing, "remove", "{text}"),
+            ("5", "6") => assert_eq!(clearing, "trip", "{text}"),
+            other => panic!("unexpected line {other:?}"),
+        }
+        assert!(
+            (case, config) == ("ne39-paper", "baseline") || (case, config) == ("ne39-pai", "none"),
+            "{text}"
+        );
+        let cct: f64 = r[5].parse().unwrap();
+        let lower: f64 = r[6].parse().unwrap();
+        assert!((0.0..=1.0).contains(&cct), "{text}");
+        assert!(r[8].parse::<usize>().unwrap() >= 1);
+        if r[7].is_empty() {
+            // Stable at the bracket's upper end.
+            assert_eq!(cct, 1.0);
+            continue;
+        }
+        let upper: f64 = r[7].parse().unwrap();
+        assert!(lower <= cct && cct <= upper, "{text}");
+        if lower == 0.0 {
+            continue; // unstable already at the tolerance
+        }
+        assert!(upper - lower <= tol + 1e-9, "{text}");
+        // Monotonicity of the bisection, through the library: stable at lower, unstable at upper.
+        let config: Configuration = config.parse().unwrap();
+        let cl = if clearing == "trip" {
+            Clearing::TripLine
+        } else {
+            Clearing::RemoveFault
+        };
+        let (f, t) = (from.parse().unwrap(), to.parse().unwrap());
+        assert!(
+            stable(case, config, f, t, cl, lower),
+            "{case} {config} {from}-{to} at {lower}"
+        );
+        assert!(
+            !stable(case, config, f, t, cl, upper),
+            "{case} {config} {from}-{to} at {upper}"
+        );
+        checked += 1;
+    }
+    assert!(checked >= 2, "{text}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn bad_lines_and_configurations_are_named() {
+    let dir = temp_dir("cct-bad");
+    let out = dir.to_str().unwrap();
+    let (ok, _, err) = run(&[
+        "cct",
+        "--out",
+        out,
+        "--lines",
+        "1-99",
+        "--configs",
+        "baseline",
+    ]);
+    assert!(
+        !ok && err.contains("1-99") && err.contains("unknown line"),
+        "{err}"
+    );
+    let (ok, _, err) = run(&[
+        "cct",
+        "--out",
+        out,
+        "--lines",
+        "5-6",
+        "--configs",
+        "baseline,nope",
+    ]);
+    assert!(
+        !ok && err.contains("nope") && err.contains("configuration"),
+        "{err}"
+    );
+    let (ok, _, err) = run(&["cct", "--out", out, "--lines", "2-30"]);
+    assert!(!ok && err.contains("transformer"), "{err}");
+    let (ok, _, err) = run(&[
+        "cct",
+        "--out",
+        out,
+        "--case",
+        "no-such-case",
+        "--lines",
+        "5-6",
+    ]);
+    assert!(!ok && err.contains("no-such-case"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
