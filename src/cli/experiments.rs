@@ -86,14 +86,24 @@ pub struct Controllers {
     pub design_a: PathBuf,
     /// RobustExcitation.fmu of Design B.
     pub design_b: PathBuf,
+    /// Ieee421Baseline.fmu (ESAC1A on G4, IEEEST on G2) at the case's operating point.
+    pub baseline: PathBuf,
 }
 
 impl Controllers {
-    /// Export both designs' controller FMUs into `dir/A`, `dir/B`.
-    pub fn export(a: &DesignFile, b: &DesignFile, lib: &Path, dir: &Path) -> anyhow::Result<Self> {
+    /// Export both designs' controller FMUs into `dir/A`, `dir/B` and the baseline FMU of case
+    /// `case` into `dir/baseline`.
+    pub fn export(
+        a: &DesignFile,
+        b: &DesignFile,
+        case: &str,
+        lib: &Path,
+        dir: &Path,
+    ) -> anyhow::Result<Self> {
         Ok(Self {
             design_a: super::export::export_controller(a, lib, &dir.join("A"))?,
             design_b: super::export::export_controller(b, lib, &dir.join("B"))?,
+            baseline: super::export::export_baseline(case, lib, &dir.join("baseline"))?,
         })
     }
 }
@@ -122,13 +132,13 @@ impl RunResult {
 }
 
 /// The plant-side configuration of the exported plant FMU for a run in `config`: the designed
-/// configurations read Vc and G2's Vs from RobustExcitation.fmu; `baseline` keeps its ESAC1A and
-/// IEEEST inside the plant.
+/// configurations read Vc and G2's Vs from RobustExcitation.fmu; `baseline` reads dEfd and G2's Vs
+/// from Ieee421Baseline.fmu.
 fn plant_side(config: Configuration) -> Configuration {
-    if config.is_designed() {
-        Configuration::Designed
-    } else {
-        config
+    match config {
+        c if c.is_designed() => Configuration::Designed,
+        Configuration::Baseline => Configuration::BaselineFmu,
+        c => c,
     }
 }
 
@@ -181,6 +191,16 @@ pub fn run(
         }
         m.record("ctrl.G4.Vc")?;
         m.record("ctrl.G2.Vs")?;
+    }
+    if config == Configuration::Baseline {
+        m.add_fmu("base", &ctrls.baseline, InstantiateOptions::default())?;
+        m.connect("plant.G4.dVt", "base.G4.dVt")?;
+        m.connect("plant.G4.dIfd", "base.G4.dIfd")?;
+        m.connect("plant.G2.dOmega", "base.G2.dOmega")?;
+        m.connect("base.G4.dEfd", "plant.G4.dEfd")?;
+        m.connect("base.G2.Vs", "plant.G2.Vs")?;
+        m.record("base.G4.dEfd")?;
+        m.record("base.G2.Vs")?;
     }
     for s in SIGNALS {
         m.record(&format!("plant.{s}"))?;

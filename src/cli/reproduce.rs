@@ -45,9 +45,10 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
         report,
         "What exists so far: the FMI 2.0 machinery, `RobustExcitation.fmu`, gridfmu's own master, \
          the power flow of the shipped cases, the plant FMU `NewEngland39.fmu` and the design \
-         pipeline (section 5: Design A and B computed from the plant, beside the paper's numbers). \
-         Not yet built: the paper's experiments and figures (issue 5). Sections 1–2 exercise the \
-         controller FMU with the closed-form test design.\n"
+         pipeline (section 5: Design A and B computed from the plant, beside the paper's numbers), \
+         and the paper's four experiments through the exported FMUs with their figures (sections \
+         6–7). Sections 1–2 exercise the controller FMU with the closed-form test design. Critical \
+         clearing times: `gridfmu cct`. Not yet built: the same experiments through fmpy and SSP.\n"
     )?;
 
     progress(
@@ -307,6 +308,7 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
     let ctrls = super::experiments::Controllers::export(
         &file_a,
         &file_b,
+        "ne39-paper",
         &lib,
         &exp_dir.join("fmus").join("RobustExcitation"),
     )?;
@@ -314,7 +316,7 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
         report,
         "## 6. The paper's experiments through the FMUs\n\nEach run: `NewEngland39.fmu` (ne39-paper; the \
          designed configurations read Vc and G2's Vs from `RobustExcitation.fmu` of Design A or B; \
-         `baseline` has the ESAC1A and IEEEST inside the plant) in gridfmu's master at a 5 ms \
+         `baseline` reads G4's dEfd and G2's Vs from `Ieee421Baseline.fmu`) in gridfmu's master at a 5 ms \
          communication step, Gauss–Seidel. CSVs in `experiments/`. Settling: the time after the \
          disturbance (1 s) from which the signal stays within ±2 % of its final value; damping ratio: \
          the oscillation (0.1–3 Hz) of largest amplitude in the power (or angle) signal after 1.5 s, by \
