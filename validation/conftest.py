@@ -237,6 +237,104 @@ def write_input_csv(path: Path, times, columns: dict):
             w.writerow([repr(float(t))] + [repr(float(v[i])) for v in columns.values()])
 
 
+def fmu2slave_master(unzipped, fmus: dict, wires, record, stop, h_step, ordering, params=None):
+    """A hand-written fmpy FMU2Slave master written to gridfmu's documented ordering: instances
+    step in the order of `fmus`; Gauss-Seidel sets each FMU's inputs from the latest outputs just
+    before it steps and reads its outputs right after; Jacobi sets every input from the previous
+    point's outputs, steps all, reads all; after each communication point every input is set again
+    before recording; one output exchange after initialisation; points t_k = k*H and a constant
+    step H (the last step stop - t). `params` {"inst.var": value} are set before initialisation.
+    Returns {signal: np.array} incl. time."""
+    insts = []  # (name, slave, vr map, int-var names)
+    for name, path in fmus.items():
+        s, md = new_slave(unzipped, path, name)
+        ints = {v.name for v in md.modelVariables if v.type == "Integer"}
+        insts.append((name, s, vrefs(md), ints))
+    idx = {name: i for i, (name, *_r) in enumerate(insts)}
+
+    def ref(sig):
+        inst, var = sig.split(".", 1)
+        i = idx[inst]
+        return i, insts[i][2][var]
+
+    wired = [(ref(a), ref(b)) for a, b in wires]
+    n = len(insts)
+    # per instance: outputs it feeds (vr list) and inputs it takes [(vr, (src inst, src vr))]
+    out_vrs = [[] for _ in range(n)]
+    for (si, svr), _ in wired:
+        if svr not in out_vrs[si]:
+            out_vrs[si].append(svr)
+    in_of = [[(dvr, (si, svr)) for (si, svr), (di, dvr) in wired if di == i] for i in range(n)]
+    out = [dict() for _ in range(n)]
+
+    def read_outputs(i):
+        if out_vrs[i]:
+            out[i].update(zip(out_vrs[i], insts[i][1].getReal(out_vrs[i])))
+
+    def set_inputs(i):
+        if in_of[i]:
+            insts[i][1].setReal([d for d, _ in in_of[i]], [out[si][svr] for _, (si, svr) in in_of[i]])
+
+    rec_refs = []
+    for sig in record:
+        i, vr = ref(sig)
+        rec_refs.append((i, vr, sig.split(".", 1)[1] in insts[i][3]))
+    rows = []
+
+    def sample(t):
+        row = [t]
+        for i, vr, is_int in rec_refs:
+            s = insts[i][1]
+            row.append(float(s.getInteger([vr])[0]) if is_int else s.getReal([vr])[0])
+        rows.append(row)
+
+    try:
+        for _, s, _, _ in insts:
+            s.setupExperiment(startTime=0.0, stopTime=stop)
+        for sig, value in (params or {}).items():
+            i, vr = ref(sig)
+            insts[i][1].setReal([vr], [value])
+        for _, s, _, _ in insts:
+            s.enterInitializationMode()
+        for _, s, _, _ in insts:
+            s.exitInitializationMode()
+        for i in range(n):
+            read_outputs(i)
+        for i in range(n):
+            set_inputs(i)
+        sample(0.0)
+        n_steps = max(1, math.ceil(stop / h_step - 1e-9))
+        t = 0.0
+        for k in range(n_steps):
+            t_next = stop if k + 1 == n_steps else (k + 1) * h_step
+            # gridfmu's master: a constant step (the last one lands on the stop time); the
+            # points are start + k*step, not a running sum
+            h = stop - t if k + 1 == n_steps else h_step
+            if ordering == "jacobi":
+                for i in range(n):
+                    set_inputs(i)
+            for i in range(n):
+                if ordering == "gauss-seidel":
+                    set_inputs(i)
+                insts[i][1].doStep(t, h)
+                if ordering == "gauss-seidel":
+                    read_outputs(i)
+            if ordering == "jacobi":
+                for i in range(n):
+                    read_outputs(i)
+            t = t_next
+            for i in range(n):
+                set_inputs(i)
+            sample(t)
+        for _, s, _, _ in insts:
+            s.terminate()
+    finally:
+        for _, s, _, _ in insts:
+            s.freeInstance()
+    a = np.array(rows)
+    return {c: a[:, j] for j, c in enumerate(["time"] + list(record))}
+
+
 def read_csv(path: Path):
     """-> (header, float64 array of rows). Uses float(), which round-trips shortest decimals."""
     with open(path, newline="") as f:

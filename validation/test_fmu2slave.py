@@ -18,7 +18,7 @@ import math
 import numpy as np
 import pytest
 
-from conftest import new_slave, run_cosim, vrefs
+from conftest import fmu2slave_master, run_cosim
 
 STOP, H = 5.0, 1e-3
 LAG_K, LAG_Y0, LAG_T = -0.5, 0.05, 0.5
@@ -27,94 +27,9 @@ WIRES = [("ctrl.G4.Vc", "lag.u"), ("lag.y", "ctrl.G4.dVtr")]
 
 
 def python_master(unzipped, ctrl_fmu, lag_fmu, ordering):
-    """The hand-written FMU2Slave master. Returns {signal: np.array} incl. time."""
-    insts = []  # (name, slave, vr map, int-var names)
-    for name, path in (("ctrl", ctrl_fmu), ("lag", lag_fmu)):
-        s, md = new_slave(unzipped, path, name)
-        ints = {v.name for v in md.modelVariables if v.type == "Integer"}
-        insts.append((name, s, vrefs(md), ints))
-    idx = {name: i for i, (name, *_r) in enumerate(insts)}
-
-    def ref(sig):
-        inst, var = sig.split(".", 1)
-        i = idx[inst]
-        return i, insts[i][2][var]
-
-    wires = [(ref(a), ref(b)) for a, b in WIRES]
-    n = len(insts)
-    # per instance: outputs it feeds (vr list) and inputs it takes [(vr, (src inst, src vr))]
-    out_vrs = [[] for _ in range(n)]
-    for (si, svr), _ in wires:
-        if svr not in out_vrs[si]:
-            out_vrs[si].append(svr)
-    in_of = [[(dvr, (si, svr)) for (si, svr), (di, dvr) in wires if di == i] for i in range(n)]
-    out = [dict() for _ in range(n)]
-
-    def read_outputs(i):
-        if out_vrs[i]:
-            out[i].update(zip(out_vrs[i], insts[i][1].getReal(out_vrs[i])))
-
-    def set_inputs(i):
-        if in_of[i]:
-            insts[i][1].setReal([d for d, _ in in_of[i]], [out[si][svr] for _, (si, svr) in in_of[i]])
-
-    rec_refs = []
-    for sig in RECORD:
-        i, vr = ref(sig)
-        rec_refs.append((i, vr, sig.split(".", 1)[1] in insts[i][3]))
-    rows = []
-
-    def sample(t):
-        row = [t]
-        for i, vr, is_int in rec_refs:
-            s = insts[i][1]
-            row.append(float(s.getInteger([vr])[0]) if is_int else s.getReal([vr])[0])
-        rows.append(row)
-
-    try:
-        for _, s, _, _ in insts:
-            s.setupExperiment(startTime=0.0, stopTime=STOP)
-        lag = insts[idx["lag"]]
-        lag[1].setReal([lag[2]["K"], lag[2]["y0"]], [LAG_K, LAG_Y0])
-        for _, s, _, _ in insts:
-            s.enterInitializationMode()
-        for _, s, _, _ in insts:
-            s.exitInitializationMode()
-        for i in range(n):
-            read_outputs(i)
-        for i in range(n):
-            set_inputs(i)
-        sample(0.0)
-        n_steps = max(1, math.ceil(STOP / H - 1e-9))
-        t = 0.0
-        for k in range(n_steps):
-            t_next = STOP if k + 1 == n_steps else (k + 1) * H
-            # gridfmu's master: a constant step (the last one lands on the stop time); the
-            # points are start + k*step, not a running sum
-            h = STOP - t if k + 1 == n_steps else H
-            if ordering == "jacobi":
-                for i in range(n):
-                    set_inputs(i)
-            for i in range(n):
-                if ordering == "gauss-seidel":
-                    set_inputs(i)
-                insts[i][1].doStep(t, h)
-                if ordering == "gauss-seidel":
-                    read_outputs(i)
-            if ordering == "jacobi":
-                for i in range(n):
-                    read_outputs(i)
-            t = t_next
-            for i in range(n):
-                set_inputs(i)
-            sample(t)
-        for _, s, _, _ in insts:
-            s.terminate()
-    finally:
-        for _, s, _, _ in insts:
-            s.freeInstance()
-    a = np.array(rows)
-    return {c: a[:, j] for j, c in enumerate(["time"] + RECORD)}
+    """The hand-written FMU2Slave master (conftest.fmu2slave_master). Returns {signal: np.array}."""
+    return fmu2slave_master(unzipped, {"ctrl": ctrl_fmu, "lag": lag_fmu}, WIRES, RECORD, STOP, H,
+                            ordering, params={"lag.K": LAG_K, "lag.y0": LAG_Y0})
 
 
 def numpy_reference(ordering):

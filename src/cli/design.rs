@@ -168,7 +168,7 @@ pub fn summary(d: &Design, settings: &DesignSettings) -> String {
         fmt(right),
         fmt(osc)
     );
-    let (vr, vo) = dominant(&d.vc_only);
+    let (vr, vo) = dominant(&d.vc.vc_only);
     let _ = writeln!(
         s,
         "full plant, voltage controller only (vc): rightmost {}, rightmost oscillatory {}",

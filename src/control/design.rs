@@ -304,6 +304,9 @@ pub struct VoltageDesign {
     pub fault_runs: Vec<FaultRun>,
     /// The minimax design.
     pub minimax: MinimaxDesign,
+    /// Closed-loop modes of the full plant with the voltage controller only (configuration `vc`,
+    /// the same for both orders).
+    pub vc_only: Vec<Mode>,
 }
 
 /// A finished design of one order.
@@ -320,8 +323,6 @@ pub struct Design {
     /// Closed-loop modes of the full plant with both controllers (configuration `designed` or
     /// `design-b`).
     pub closed_loop: Vec<Mode>,
-    /// Closed-loop modes with the voltage controller only (`vc`).
-    pub vc_only: Vec<Mode>,
 }
 
 /// Magnitude below which an eigenvalue counts as one of the structural zeros (the angle reference
@@ -337,7 +338,8 @@ pub fn model_at(
 ) -> (DesignModel, Weights, Bound) {
     let n = local.n();
     let x0 = local.x0();
-    let a = DMatrix::from_fn(n, n, |r, c| local.jacobian(&x0)[r][c]);
+    let j0 = local.jacobian(&x0);
+    let a = DMatrix::from_fn(n, n, |r, c| j0[r][c]);
     let b1 = DMatrix::from_column_slice(n, 1, &local.input_column());
     let b2 = uncertainty_input(local);
     let b2_pinv = DMatrix::from_fn(n, n, |r, c| {
@@ -628,7 +630,7 @@ pub fn voltage_design(
     let (scale, model, weights, bound, _) = best.expect("a feasible scale was found");
     let minimax = minimax_lqg::optimise(&model, &weights, &settings.tau)
         .map_err(|source| PipelineError::Infeasible { scale, source })?;
-    Ok(VoltageDesign {
+    let mut vd = VoltageDesign {
         polytope: settings.polytope.clone(),
         fault_runs,
         local,
@@ -638,7 +640,14 @@ pub fn voltage_design(
         scale,
         steps,
         minimax,
-    })
+        vc_only: Vec::new(),
+    };
+    vd.vc_only = plant_modes(
+        case,
+        Configuration::Vc,
+        &supplementary(&vd, &PssParams::default(), settings),
+    )?;
+    Ok(vd)
 }
 
 impl VoltageDesign {
@@ -711,14 +720,12 @@ pub fn finish(
         DesignOrder::B => Configuration::DesignB,
     };
     let closed_loop = plant_modes(case, config, &sup)?;
-    let vc_only = plant_modes(case, Configuration::Vc, &sup)?;
     Ok(Design {
         order,
         vc,
         pss,
         tuning,
         closed_loop,
-        vc_only,
     })
 }
 
@@ -844,7 +851,7 @@ impl Design {
                 "configuration": match self.order { DesignOrder::A => "designed", DesignOrder::B => "design-b" },
                 "modes": modes_json(&self.closed_loop),
                 "dominant": {"rightmost": right, "rightmost_oscillatory": osc, "paper": paper},
-                "vc_only": modes_json(&self.vc_only),
+                "vc_only": modes_json(&vc.vc_only),
             }),
         );
         put(
