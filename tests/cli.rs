@@ -32,6 +32,8 @@ fn export_computes_the_design_or_takes_a_valid_design_file() {
     );
     assert!(dir.join("NewEngland39.fmu").is_file() && dir.join("RobustExcitation.fmu").is_file());
     assert!(dir.join("Ieee421Baseline.fmu").is_file());
+    // The SSP of the pair the plant side was exported for.
+    assert!(dir.join("NewEngland39_RobustExcitation.ssp").is_file());
     let computed = gridfmu::control::design_file::DesignFile::load(&dir.join("design.json"))
         .expect("the written design file is valid");
     assert!(computed.extra.contains_key("alpha") && computed.extra.contains_key("tau"));
@@ -278,6 +280,26 @@ fn reproduce_runs_the_design_and_the_experiments_through_the_fmus() {
         assert!(dir.join("experiments").join(f).is_file(), "missing {f}");
     }
     assert!(dir.join("design-A.json").is_file() && dir.join("design-B.json").is_file());
+    // Every run also as an SSP package, and the cross-check files of the three FMUs.
+    for e in [
+        "line16-19-3ph-vc",
+        "bus20-3ph-baseline",
+        "bus20-load-step-design-b",
+    ] {
+        let p = dir.join("experiments").join("ssp").join(format!("{e}.ssp"));
+        assert!(p.is_file(), "missing {}", p.display());
+    }
+    let xc = dir
+        .join("cross-check/fmus/2.0/cs/linux64/gridfmu")
+        .join(env!("CARGO_PKG_VERSION"));
+    for m in ["RobustExcitation", "Ieee421Baseline", "NewEngland39"] {
+        for f in [".fmu", "_in.csv", "_ref.csv", "_ref.opt"] {
+            assert!(
+                xc.join(m).join(format!("{m}{f}")).is_file(),
+                "missing {m}{f}"
+            );
+        }
+    }
     let verdicts = report.matches("**Holds**").count()
         + report.matches("**Does not hold**").count()
         + report

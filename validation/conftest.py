@@ -244,12 +244,18 @@ def fmu2slave_master(unzipped, fmus: dict, wires, record, stop, h_step, ordering
     point's outputs, steps all, reads all; after each communication point every input is set again
     before recording; one output exchange after initialisation; points t_k = k*H and a constant
     step H (the last step stop - t). `params` {"inst.var": value} are set before initialisation.
-    Returns {signal: np.array} incl. time."""
+    An fmi2Discard from fmi2DoStep ends the run as in gridfmu's master (a last sample at the
+    instance's fmi2LastSuccessfulTime). Returns {signal: np.array} incl. time, and "ended"."""
+    from fmpy.fmi1 import FMICallException
+    from fmpy.fmi2 import fmi2LastSuccessfulTime
+
     insts = []  # (name, slave, vr map, int-var names)
+    types = []  # per instance: variable name -> type
     for name, path in fmus.items():
         s, md = new_slave(unzipped, path, name)
         ints = {v.name for v in md.modelVariables if v.type == "Integer"}
         insts.append((name, s, vrefs(md), ints))
+        types.append({v.name: v.type for v in md.modelVariables})
     idx = {name: i for i, (name, *_r) in enumerate(insts)}
 
     def ref(sig):
@@ -293,7 +299,14 @@ def fmu2slave_master(unzipped, fmus: dict, wires, record, stop, h_step, ordering
             s.setupExperiment(startTime=0.0, stopTime=stop)
         for sig, value in (params or {}).items():
             i, vr = ref(sig)
-            insts[i][1].setReal([vr], [value])
+            # Value references are per type: set through the variable's own type.
+            kind = types[i][sig.split(".", 1)[1]]
+            if kind == "Boolean":
+                insts[i][1].setBoolean([vr], [bool(value)])
+            elif kind in ("Integer", "Enumeration"):
+                insts[i][1].setInteger([vr], [int(value)])
+            else:
+                insts[i][1].setReal([vr], [float(value)])
         for _, s, _, _ in insts:
             s.enterInitializationMode()
         for _, s, _, _ in insts:
@@ -305,6 +318,7 @@ def fmu2slave_master(unzipped, fmus: dict, wires, record, stop, h_step, ordering
         sample(0.0)
         n_steps = max(1, math.ceil(stop / h_step - 1e-9))
         t = 0.0
+        ended = None
         for k in range(n_steps):
             t_next = stop if k + 1 == n_steps else (k + 1) * h_step
             # gridfmu's master: a constant step (the last one lands on the stop time); the
@@ -316,9 +330,20 @@ def fmu2slave_master(unzipped, fmus: dict, wires, record, stop, h_step, ordering
             for i in range(n):
                 if ordering == "gauss-seidel":
                     set_inputs(i)
-                insts[i][1].doStep(t, h)
+                try:
+                    insts[i][1].doStep(t, h)
+                except FMICallException as e:
+                    # gridfmu's master on fmi2Discard: one last sample at the instance's last
+                    # successful time, then a clean stop.
+                    if e.status != 2:
+                        raise
+                    ended = (insts[i][0], insts[i][1].getRealStatus(fmi2LastSuccessfulTime))
+                    sample(ended[1])
+                    break
                 if ordering == "gauss-seidel":
                     read_outputs(i)
+            if ended is not None:
+                break
             if ordering == "jacobi":
                 for i in range(n):
                     read_outputs(i)
@@ -332,7 +357,20 @@ def fmu2slave_master(unzipped, fmus: dict, wires, record, stop, h_step, ordering
         for _, s, _, _ in insts:
             s.freeInstance()
     a = np.array(rows)
-    return {c: a[:, j] for j, c in enumerate(["time"] + list(record))}
+    res = {c: a[:, j] for j, c in enumerate(["time"] + list(record))}
+    res["ended"] = ended  # None, or (instance, time) of an fmi2Discard
+    return res
+
+
+def ssp_stop_time(ssp):
+    """The DefaultExperiment stopTime of an SSP package (the scenario's stop time)."""
+    import xml.etree.ElementTree as ET
+    import zipfile
+
+    with zipfile.ZipFile(ssp) as z:
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+    ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription"}
+    return float(root.find("ssd:DefaultExperiment", ns).get("stopTime"))
 
 
 def read_csv(path: Path):

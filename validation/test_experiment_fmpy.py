@@ -1,8 +1,14 @@
-"""One of the paper's experiments (Figs. 7-8: 2LG fault at the middle of line 5-6, configuration
-`designed`) on the FMUs `gridfmu export` writes (the computed Design A and the plant side of
-`designed`, the fault in the plant's event slots), run by a hand-written fmpy FMU2Slave master and by
-`gridfmu cosim` with the same wiring, step and ordering (gridfmu's documented stepping rules, see
-test_fmu2slave.py): every recorded signal agrees to |a - b| <= 1e-9 * max(1, |b|).
+"""The paper's four experiments (Figs. 5-12) on the FMUs `gridfmu export` writes, run by a
+hand-written fmpy FMU2Slave master and by `gridfmu cosim` with the same wiring, step and ordering
+(gridfmu's documented stepping rules, see test_fmu2slave.py): every recorded signal agrees to
+|a - b| <= 1e-9 * max(1, |b|), and a run that loses synchronism (fmi2Discard) ends at the same
+time in both.
+
+The runs are those of `gridfmu reproduce` (section 6), at their full length: the stop time is the
+scenario's, read from the DefaultExperiment of the SSP package the export writes beside the FMUs. Each configuration's FMUs: the plant side of
+`designed` (G4 `external_vc`, G2's PSS outside) with RobustExcitation.fmu of Design A (`designed`,
+`vc` with enablePss = false) or of Design B (`design-b`); the plant side `baseline-fmu` with
+Ieee421Baseline.fmu (`baseline`).
 """
 
 import subprocess
@@ -10,38 +16,79 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import fmu2slave_master, run_cosim
+from conftest import fmu2slave_master, run_cosim, ssp_stop_time
 
-STOP, H = 3.0, 0.005
-WIRES = [("plant.G4.dVtr", "ctrl.G4.dVtr"), ("plant.G2.dOmega", "ctrl.G2.dOmega"),
-         ("ctrl.G4.Vc", "plant.G4.Vc"), ("ctrl.G2.Vs", "plant.G2.Vs")]
-RECORD = ["plant.G4.Vt", "plant.G2.Vt", "plant.G2.Q", "plant.G2.delta", "ctrl.G4.Vc", "ctrl.G2.Vs"]
+H = 0.005
+CTRL_WIRES = [("plant.G4.dVtr", "ctrl.G4.dVtr"), ("plant.G2.dOmega", "ctrl.G2.dOmega"),
+              ("ctrl.G4.Vc", "plant.G4.Vc"), ("ctrl.G2.Vs", "plant.G2.Vs")]
+BASE_WIRES = [("plant.G4.dVt", "base.G4.dVt"), ("plant.G4.dIfd", "base.G4.dIfd"),
+              ("plant.G2.dOmega", "base.G2.dOmega"), ("base.G4.dEfd", "plant.G4.dEfd"),
+              ("base.G2.Vs", "plant.G2.Vs")]
+PLANT = ["plant.G4.Vt", "plant.G4.P", "plant.G2.Vt", "plant.G2.Q", "plant.G2.delta",
+         "plant.G4.delta", "plant.G5.delta"]
+# (scenario, configuration) of the paper's figures, as in src/cli/experiments.rs
+RUNS = [("line16-19-3ph", "designed"), ("line16-19-3ph", "vc"),
+        ("line5-6-2lg", "designed"), ("line5-6-2lg", "vc"),
+        ("bus20-load-step", "designed"), ("bus20-load-step", "design-b"),
+        ("bus20-3ph", "designed"), ("bus20-3ph", "baseline")]
 
 
 @pytest.fixture(scope="module")
-def pair(gridfmu_bin, tmp_path_factory):
-    out = tmp_path_factory.mktemp("pair")
-    p = subprocess.run([str(gridfmu_bin), "export", "--out", str(out), "--scenario", "line5-6-2lg"],
-                       capture_output=True, text=True, timeout=300)
-    assert p.returncode == 0, p.stderr
-    return {"plant": out / "NewEngland39.fmu", "ctrl": out / "RobustExcitation.fmu"}
+def exports(gridfmu_bin, tmp_path_factory):
+    """(scenario, plant-config, order) -> export folder, each exported once."""
+    cache = {}
+
+    def get(scenario, plant_config="designed", order="A"):
+        key = (scenario, plant_config, order)
+        if key not in cache:
+            out = tmp_path_factory.mktemp(f"{scenario}-{plant_config}-{order}")
+            p = subprocess.run([str(gridfmu_bin), "export", "--out", str(out), "--scenario",
+                                scenario, "--plant-config", plant_config, "--order", order],
+                               capture_output=True, text=True, timeout=300)
+            assert p.returncode == 0, p.stderr
+            cache[key] = out
+        return cache[key]
+
+    return get
+
+
+def setup(exports, scenario, config):
+    if config == "baseline":
+        d = exports(scenario, "baseline-fmu")
+        return ({"plant": d / "NewEngland39.fmu", "base": d / "Ieee421Baseline.fmu"}, BASE_WIRES,
+                PLANT + ["base.G4.dEfd", "base.G2.Vs"], {},
+                ssp_stop_time(d / "NewEngland39_Ieee421Baseline.ssp"))
+    d = exports(scenario, "designed", "B" if config == "design-b" else "A")
+    params = {"ctrl.enablePss": 0.0} if config == "vc" else {}
+    return ({"plant": d / "NewEngland39.fmu", "ctrl": d / "RobustExcitation.fmu"}, CTRL_WIRES,
+            PLANT + ["ctrl.G4.Vc", "ctrl.G2.Vs"], params,
+            ssp_stop_time(d / "NewEngland39_RobustExcitation.ssp"))
 
 
 @pytest.mark.parametrize("ordering", ["gauss-seidel", "jacobi"])
-def test_the_2lg_experiment_in_fmpy_agrees_with_gridfmu(gridfmu_bin, pair, unzipped, tmp_path,
-                                                        ordering, figures):
-    # The order of the --fmu options of run_cosim (dict order): plant, then ctrl.
-    py = fmu2slave_master(unzipped, pair, WIRES, RECORD, STOP, H, ordering)
-    gr = run_cosim(gridfmu_bin, pair, STOP, H, tmp_path, connect=WIRES, record=RECORD,
-                   ordering=ordering, timeout=300)
-    assert len(py["time"]) == len(gr["time"])
+@pytest.mark.parametrize("scenario,config", RUNS)
+def test_the_experiment_in_fmpy_agrees_with_gridfmu(gridfmu_bin, exports, unzipped, tmp_path,
+                                                    scenario, config, ordering, figures):
+    fmus, wires, record, params, stop = setup(exports, scenario, config)
+    # The order of the --fmu options of run_cosim (dict order): plant, then the controller.
+    py = fmu2slave_master(unzipped, fmus, wires, record, stop, H, ordering, params=params)
+    cosim_params = {k: int(v) for k, v in params.items()}  # enablePss is a Boolean
+    gr = run_cosim(gridfmu_bin, fmus, stop, H, tmp_path, connect=wires, record=record,
+                   ordering=ordering, params=cosim_params, timeout=300)
+    assert len(py["time"]) == len(gr["time"]), (py["ended"], gr["time"][-1])
+    assert py["time"][-1] == gr["time"][-1]
     worst = 0.0
-    for sig in RECORD:
+    for sig in record:
         a, b = py[sig], gr[sig]
         worst = max(worst, float(np.max(np.abs(a - b) / np.maximum(1.0, np.abs(b)))))
-    figures(f"2LG experiment, fmpy FMU2Slave vs gridfmu ({ordering})", f"{worst:.2e} relative")
+    end = f"rode through {stop:g} s" if py["ended"] is None \
+        else f"lost synchronism at {py['ended'][1]:.3f} s"
+    figures(f"{scenario} {config}, fmpy FMU2Slave vs gridfmu ({ordering}, {end})",
+            f"{worst:.2e} relative")
     assert worst <= 1e-9, worst
-    # The fault is really there: G2's voltage dips during it, and the controller acts.
-    vt = py["plant.G2.Vt"]
-    assert vt.min() < 0.9 * vt[0]
-    assert np.abs(py["ctrl.G4.Vc"]).max() > 1e-4
+    # The disturbance is really there, and the controller acts on it.
+    vt = py["plant.G4.Vt"] if scenario != "line5-6-2lg" else py["plant.G2.Vt"]
+    k1 = np.searchsorted(py["time"], 1.0)
+    assert np.max(np.abs(vt[k1:] - vt[0])) > 5e-3
+    ctrl_out = record[-2]
+    assert np.abs(py[ctrl_out]).max() > 1e-5

@@ -10,6 +10,7 @@ use gridfmu::control::design_file::DesignFile;
 use gridfmu::control::metrics::{ResponseMetrics, response_metrics};
 use gridfmu::fmi::import::InstantiateOptions;
 use gridfmu::fmi::master::{Experiment, Master, Ordering, Recording, RunEnd};
+use gridfmu::fmi::ssp::{ConnectorKind, SspComponent, SspSystem};
 use gridfmu::fmus::new_england39::PlantFmuConfig;
 use gridfmu::fmus::{self, FmuConfig};
 use gridfmu::power::case::Case;
@@ -163,6 +164,63 @@ pub fn export_plant(
     )?)
 }
 
+/// How a configuration is wired: the controller FMU beside the plant (if any), the connections,
+/// the controller's parameters and the controller signals to record.
+#[derive(Debug, Clone)]
+pub struct Pairing {
+    /// Instance name and FMU of the controller.
+    pub partner: Option<(&'static str, PathBuf)>,
+    /// Connections `(from, to)`, signal names `instance.variable`.
+    pub connections: Vec<(&'static str, &'static str)>,
+    /// Parameters `(instance.variable, value)` set before initialisation.
+    pub parameters: Vec<(&'static str, f64)>,
+    /// The controller outputs recorded.
+    pub recorded: Vec<&'static str>,
+}
+
+/// The wiring of `config` (the plant is instance `plant`).
+pub fn pairing(config: Configuration, ctrls: &Controllers) -> Pairing {
+    let designed = |fmu: &PathBuf, pss_off: bool| Pairing {
+        partner: Some(("ctrl", fmu.clone())),
+        connections: vec![
+            ("plant.G4.dVtr", "ctrl.G4.dVtr"),
+            ("plant.G2.dOmega", "ctrl.G2.dOmega"),
+            ("ctrl.G4.Vc", "plant.G4.Vc"),
+            ("ctrl.G2.Vs", "plant.G2.Vs"),
+        ],
+        // "Voltage controller only": the PSS output off.
+        parameters: if pss_off {
+            vec![("ctrl.enablePss", 0.0)]
+        } else {
+            vec![]
+        },
+        recorded: vec!["ctrl.G4.Vc", "ctrl.G2.Vs"],
+    };
+    match config {
+        Configuration::Designed => designed(&ctrls.design_a, false),
+        Configuration::Vc => designed(&ctrls.design_a, true),
+        Configuration::DesignB => designed(&ctrls.design_b, false),
+        Configuration::Baseline => Pairing {
+            partner: Some(("base", ctrls.baseline.clone())),
+            connections: vec![
+                ("plant.G4.dVt", "base.G4.dVt"),
+                ("plant.G4.dIfd", "base.G4.dIfd"),
+                ("plant.G2.dOmega", "base.G2.dOmega"),
+                ("base.G4.dEfd", "plant.G4.dEfd"),
+                ("base.G2.Vs", "plant.G2.Vs"),
+            ],
+            parameters: vec![],
+            recorded: vec!["base.G4.dEfd", "base.G2.Vs"],
+        },
+        _ => Pairing {
+            partner: None,
+            connections: vec![],
+            parameters: vec![],
+            recorded: vec![],
+        },
+    }
+}
+
 /// Run one configuration of a scenario through the master.
 pub fn run(
     plant: &Path,
@@ -174,33 +232,18 @@ pub fn run(
 ) -> anyhow::Result<RunResult> {
     let mut m = Master::new();
     m.add_fmu("plant", plant, InstantiateOptions::default())?;
-    let ctrl = match config {
-        Configuration::Designed | Configuration::Vc => Some(&ctrls.design_a),
-        Configuration::DesignB => Some(&ctrls.design_b),
-        _ => None,
-    };
-    if let Some(c) = ctrl {
-        m.add_fmu("ctrl", c, InstantiateOptions::default())?;
-        m.connect("plant.G4.dVtr", "ctrl.G4.dVtr")?;
-        m.connect("plant.G2.dOmega", "ctrl.G2.dOmega")?;
-        m.connect("ctrl.G4.Vc", "plant.G4.Vc")?;
-        m.connect("ctrl.G2.Vs", "plant.G2.Vs")?;
-        if config == Configuration::Vc {
-            // "Voltage controller only": the PSS output off.
-            m.set_parameter("ctrl.enablePss", 0.0)?;
-        }
-        m.record("ctrl.G4.Vc")?;
-        m.record("ctrl.G2.Vs")?;
+    let p = pairing(config, ctrls);
+    if let Some((name, fmu)) = &p.partner {
+        m.add_fmu(name, fmu, InstantiateOptions::default())?;
     }
-    if config == Configuration::Baseline {
-        m.add_fmu("base", &ctrls.baseline, InstantiateOptions::default())?;
-        m.connect("plant.G4.dVt", "base.G4.dVt")?;
-        m.connect("plant.G4.dIfd", "base.G4.dIfd")?;
-        m.connect("plant.G2.dOmega", "base.G2.dOmega")?;
-        m.connect("base.G4.dEfd", "plant.G4.dEfd")?;
-        m.connect("base.G2.Vs", "plant.G2.Vs")?;
-        m.record("base.G4.dEfd")?;
-        m.record("base.G2.Vs")?;
+    for (a, b) in &p.connections {
+        m.connect(a, b)?;
+    }
+    for (sig, v) in &p.parameters {
+        m.set_parameter(sig, *v)?;
+    }
+    for sig in &p.recorded {
+        m.record(sig)?;
     }
     for s in SIGNALS {
         m.record(&format!("plant.{s}"))?;
@@ -213,6 +256,80 @@ pub fn run(
         record_every: 1,
     })?;
     Ok(RunResult { config, rec, end })
+}
+
+/// The SSP 1.0 system of one run: the plant FMU and its controller, wired as [`pairing`] says,
+/// with the plant's [`SIGNALS`] as extra output connectors (so that SSP tools record them).
+pub fn ssp_system(
+    name: &str,
+    plant: &Path,
+    config: Configuration,
+    ctrls: &Controllers,
+    stop: f64,
+) -> SspSystem {
+    let p = pairing(config, ctrls);
+    let split = |sig: &str| {
+        let (i, v) = sig.split_once('.').unwrap_or(("", sig));
+        (i.to_string(), v.to_string())
+    };
+    let mut comps: Vec<SspComponent> = vec![SspComponent {
+        name: "plant".into(),
+        fmu: plant.to_path_buf(),
+        connectors: vec![],
+    }];
+    if let Some((n, fmu)) = &p.partner {
+        comps.push(SspComponent {
+            name: (*n).into(),
+            fmu: fmu.clone(),
+            connectors: vec![],
+        });
+    }
+    let mut add = |sig: &str, kind: ConnectorKind| {
+        let (i, v) = split(sig);
+        if let Some(c) = comps.iter_mut().find(|c| c.name == i)
+            && !c.connectors.iter().any(|(n, _)| n == &v)
+        {
+            c.connectors.push((v, kind));
+        }
+    };
+    for (a, b) in &p.connections {
+        add(a, ConnectorKind::Output);
+        add(b, ConnectorKind::Input);
+    }
+    for (sig, _) in &p.parameters {
+        add(sig, ConnectorKind::Parameter);
+    }
+    for s in SIGNALS {
+        add(&format!("plant.{s}"), ConnectorKind::Output);
+    }
+    for s in &p.recorded {
+        add(s, ConnectorKind::Output);
+    }
+    SspSystem {
+        name: name.to_string(),
+        components: comps,
+        connections: p
+            .connections
+            .iter()
+            .map(|(a, b)| {
+                let (fc, fv) = split(a);
+                let (tc, tv) = split(b);
+                (fc, fv, tc, tv)
+            })
+            .collect(),
+        parameters: p
+            .parameters
+            .iter()
+            .map(|(sig, v)| {
+                let (c, n) = split(sig);
+                (c, n, *v)
+            })
+            .collect(),
+        default_experiment: Some((0.0, stop)),
+        description: format!(
+            "gridfmu: NewEngland39.fmu in configuration `{config}` with its controller"
+        ),
+    }
 }
 
 /// Figures of one run of an experiment.
@@ -287,6 +404,9 @@ pub fn experiment(
     for &c in &e.configs {
         let dir = out.join("fmus").join(format!("{}-{c}", e.scenario));
         let plant = export_plant(case, c, &scenario, lib, &dir)?;
+        let name = format!("{}-{c}", e.scenario);
+        let sys = ssp_system(&name, &plant, c, ctrls, scenario.default_stop);
+        gridfmu::fmi::ssp::write_ssp(&sys, &out.join("ssp").join(format!("{name}.ssp")))?;
         let r = run(
             &plant,
             c,

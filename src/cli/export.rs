@@ -42,6 +42,10 @@ pub struct ExportArgs {
     /// The built libgridfmu.so to package (default: next to this executable).
     #[arg(long, value_name = "FILE")]
     pub library: Option<PathBuf>,
+    /// Also write the FMI cross-check files of the three FMUs (`_in.csv`, `_ref.csv`, `_ref.opt`,
+    /// ReadMe.md) under OUT/cross-check/fmus/2.0/cs/linux64/gridfmu/<version>/<Model>/.
+    #[arg(long)]
+    pub cross_check: bool,
 }
 
 /// README carried inside RobustExcitation.fmu.
@@ -187,16 +191,16 @@ pub fn baseline_readme(cfg: &BaselineConfig) -> String {
 /// Run `gridfmu export`.
 pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
     let lib = super::library_path(args.library.as_ref())?;
-    let path = export_plant(
+    let plant = export_plant(
         &args.case,
         args.plant_config,
         &args.scenario,
         &lib,
         &args.out,
     )?;
-    println!("wrote {}", path.display());
-    let path = export_baseline(&args.case, &lib, &args.out)?;
-    println!("wrote {}", path.display());
+    println!("wrote {}", plant.display());
+    let baseline = export_baseline(&args.case, &lib, &args.out)?;
+    println!("wrote {}", baseline.display());
     let design = match &args.design {
         Some(design_path) => DesignFile::load(design_path)?,
         None => {
@@ -212,8 +216,41 @@ pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
             file
         }
     };
-    let path = export_controller(&design, &lib, &args.out)?;
-    println!("wrote {}", path.display());
+    let ctrl = export_controller(&design, &lib, &args.out)?;
+    println!("wrote {}", ctrl.display());
+    // The SSP of the pair the plant was exported for (its plant side decides the controller).
+    let config = match args.plant_config {
+        Configuration::BaselineFmu => Some(Configuration::Baseline),
+        c if c.is_designed() => Some(c),
+        _ => None,
+    };
+    if let Some(config) = config {
+        let ctrls = super::experiments::Controllers {
+            design_a: ctrl.clone(),
+            design_b: ctrl.clone(),
+            baseline: baseline.clone(),
+        };
+        let partner = if config == Configuration::Baseline {
+            "Ieee421Baseline"
+        } else {
+            "RobustExcitation"
+        };
+        let name = format!("NewEngland39_{partner}");
+        let stop = Scenario::named(&args.scenario)?.default_stop;
+        let sys = super::experiments::ssp_system(&name, &plant, config, &ctrls, stop);
+        let path = gridfmu::fmi::ssp::write_ssp(&sys, &args.out.join(format!("{name}.ssp")))?;
+        println!("wrote {} (configuration {config})", path.display());
+    }
+    if args.cross_check {
+        let fmus = [
+            ("RobustExcitation".to_string(), ctrl),
+            ("Ieee421Baseline".to_string(), baseline),
+            ("NewEngland39".to_string(), plant),
+        ];
+        for dir in super::cross_check::write_all(&fmus, &args.out.join("cross-check"))? {
+            println!("wrote {}", dir.display());
+        }
+    }
     Ok(())
 }
 

@@ -2,6 +2,7 @@
 
 pub mod cct;
 pub mod cosim;
+pub mod cross_check;
 pub mod design;
 pub mod experiments;
 pub mod export;

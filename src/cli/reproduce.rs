@@ -326,6 +326,34 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
         let (section, _) = super::experiments::experiment(e, &case, &ctrls, &lib, &exp_dir, 0.005)?;
         report.push_str(&section);
     }
+    // The same runs for other tools: SSP packages (written by `experiment`) and the FMI
+    // cross-check files of the three FMUs.
+    let flat_plant = super::experiments::export_plant(
+        &case,
+        Configuration::Designed,
+        &Scenario::named("flat")?,
+        &lib,
+        &exp_dir.join("fmus").join("flat-designed"),
+    )?;
+    let xc_root = a.out.join("cross-check");
+    super::cross_check::write_all(
+        &[
+            ("RobustExcitation".into(), ctrls.design_a.clone()),
+            ("Ieee421Baseline".into(), ctrls.baseline.clone()),
+            ("NewEngland39".into(), flat_plant),
+        ],
+        &xc_root,
+    )?;
+    writeln!(
+        report,
+        "### The same runs in other tools
+
+         - `experiments/ssp/<scenario>-<configuration>.ssp`: each run above as an SSP 1.0 package          (the plant FMU, its controller FMU, the connections, `enablePss = false` for `vc` as a          parameter binding, the scenario's stop time as the default experiment).          `validation/test_ssp.py` runs such packages in `fmpy.ssp.simulation.simulate_ssp` and          compares them with gridfmu's master (Jacobi, same step): every plant signal within          1e-9 relative.
+         - `validation/test_experiment_fmpy.py` runs all eight runs of this section, full length,          in an fmpy FMU2Slave master and in gridfmu's (both orderings): every recorded signal          within 1e-9 relative, and the same loss-of-synchronism time.
+         - `cross-check/fmus/2.0/cs/linux64/gridfmu/{ver}/<Model>/`: the FMI cross-check files          of RobustExcitation.fmu (Design A), Ieee421Baseline.fmu and NewEngland39.fmu (plant side          of `designed`, flat scenario): `_in.csv`, `_ref.csv` (gridfmu's master), `_ref.opt`,          ReadMe.md; `validation/test_cross_check.py` validates them with fmpy's cross-check          tools and re-runs each FMU in `fmpy.simulate_fmu`.
+",
+        ver = env!("CARGO_PKG_VERSION")
+    )?;
     // What the uncontrolled configurations do (the reader must see what the controllers buy).
     writeln!(report, "### Without the designed controllers\n")?;
     writeln!(

@@ -10,6 +10,7 @@ pub mod master;
 pub mod model;
 pub mod model_description;
 pub mod package;
+pub mod ssp;
 pub mod state;
 pub mod types;
 pub mod uri;
