@@ -400,6 +400,65 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
         }
     }
     writeln!(report)?;
+    // The same two configurations linearised: the paper's claims about them (Table 1: `none` has
+    // a real mode at +0.45 1/s; the AVR adds negative damping to the electromechanical mode).
+    writeln!(
+        report,
+        "Linearised (ne39-paper, `gridfmu modes`): the paper's critical modes beside the \
+         project's (the rightmost real mode; the least-damped oscillatory mode led by G2).\n\n\
+         | configuration | rightmost mode | rightmost real mode (paper +0.45) | G2's mode (paper \
+         −0.0091 ± j3.1, ζ 0.0029) |\n|---|---|---|---|"
+    )?;
+    let mut g2_damping = Vec::new();
+    let mut rightmost_real = Vec::new();
+    for c in [Configuration::None, Configuration::Avr] {
+        let cfg = super::design::plant_config(&case, c, None)?;
+        let mut plant = gridfmu::power::plant::Plant::new(&case, &cfg)?;
+        let m = gridfmu::power::modal::analyse_plant(
+            &mut plant,
+            &gridfmu::power::modal::ModalOptions::default(),
+        )
+        .with_context(|| format!("modal analysis of {c}"))?;
+        let pc = &m.paper_comparison;
+        let fmt = |x: Option<&gridfmu::power::modal::Mode>| {
+            x.map_or("—".to_string(), |m| {
+                if m.im == 0.0 {
+                    format!("{:+.4}", m.re)
+                } else {
+                    format!("{:+.4} ± j{:.3} (ζ {:.4})", m.re, m.im.abs(), m.damping)
+                }
+            })
+        };
+        writeln!(
+            report,
+            "| {c} | {} | {} | {} |",
+            fmt(pc.rightmost.as_ref()),
+            fmt(pc.real.project.as_ref()),
+            fmt(pc.electromechanical.project.as_ref())
+        )?;
+        g2_damping.push(pc.electromechanical.project.as_ref().map(|m| m.damping));
+        rightmost_real.push(pc.real.project.as_ref().map(|m| m.re));
+    }
+    let unstable_none = rightmost_real[0].is_some_and(|re| re > 0.0);
+    let avr_verdict = match (g2_damping[0], g2_damping[1]) {
+        (Some(n), Some(a)) if a < n => format!(
+            "**holds, weakly**: the AVR lowers the damping of G2's mode from ζ {n:.4} to {a:.4}"
+        ),
+        (Some(n), Some(a)) => format!(
+            "**does not hold**: the AVR does not lower the damping of G2's mode (ζ {n:.4} → {a:.4})"
+        ),
+        _ => "cannot be judged: G2's mode was not found".to_string(),
+    };
+    writeln!(
+        report,
+        "\nThe paper's `none` is unstable (+0.45): {}. The AVR's negative damping: {avr_verdict}.\n",
+        if unstable_none {
+            "**holds**"
+        } else {
+            "**does not hold** here: no real mode in the right half plane (no motor size gives \
+             +0.45, docs/design.md, motor calibration)"
+        }
+    )?;
 
     progress(
         7,
