@@ -300,10 +300,23 @@ fn reproduce_runs_the_design_and_the_experiments_through_the_fmus() {
             );
         }
     }
-    let verdicts = report.matches("**Holds**").count()
-        + report.matches("**Does not hold**").count()
-        + report
-            .matches("**Cannot be judged as in the paper**")
-            .count();
+    // One verdict per experiment in section 6 proper (the supplementary runs come after).
+    let start = report.find("## 6.").unwrap();
+    let end = report[start..]
+        .find("### Supplementary")
+        .or_else(|| report[start..].find("### The same runs"))
+        .map_or(report.len(), |k| start + k);
+    let main = &report[start..end];
+    let verdicts = main.matches("**Holds**").count()
+        + main.matches("**Does not hold**").count()
+        + main.matches("**Cannot be judged as in the paper**").count();
     assert_eq!(verdicts, 4, "one verdict per experiment");
+    // Every experiment that lost synchronism gets a supplementary run or a sentence saying why not.
+    let lost = main.matches("**Cannot be judged as in the paper**").count();
+    if lost > 0 {
+        let sup = &report[end..];
+        let judged =
+            sup.matches("Fault duration ").count() + sup.matches("no fault duration").count();
+        assert_eq!(judged, lost, "{sup}");
+    }
 }

@@ -14,7 +14,7 @@ use gridfmu::fmi::ssp::{ConnectorKind, SspComponent, SspSystem};
 use gridfmu::fmus::new_england39::PlantFmuConfig;
 use gridfmu::fmus::{self, FmuConfig};
 use gridfmu::power::case::Case;
-use gridfmu::power::disturbance::Scenario;
+use gridfmu::power::disturbance::{Disturbance, Scenario};
 use gridfmu::power::plant::Configuration;
 
 /// One of the paper's experiments.
@@ -400,11 +400,95 @@ pub fn experiment(
     step: f64,
 ) -> anyhow::Result<(String, Vec<RunResult>)> {
     let scenario = Scenario::named(e.scenario)?;
+    experiment_with(e, &scenario, e.scenario, case, ctrls, lib, out, step)
+}
+
+/// The scenario with every fault cleared `duration` seconds after it starts.
+pub fn with_clearing(scenario: &Scenario, duration: f64) -> Scenario {
+    let mut s = scenario.clone();
+    for d in &mut s.disturbances {
+        match d {
+            Disturbance::BusFault { at, clear_at, .. }
+            | Disturbance::LineFault { at, clear_at, .. } => *clear_at = *at + duration,
+            _ => {}
+        }
+    }
+    s.name = format!("{}-cleared-{:.0}ms", scenario.name, duration * 1e3);
+    s
+}
+
+/// The fault duration of a scenario (its first fault's), if it has a fault.
+pub fn fault_duration(scenario: &Scenario) -> Option<f64> {
+    scenario.disturbances.iter().find_map(|d| match d {
+        Disturbance::BusFault { at, clear_at, .. }
+        | Disturbance::LineFault { at, clear_at, .. } => Some(clear_at - at),
+        _ => None,
+    })
+}
+
+/// For an experiment whose paper clearing time loses synchronism: the longest fault duration on
+/// a `grid` (s) below the paper's at which both configurations ride through (runs through the
+/// FMUs at `step`, Gauss–Seidel), down to `grid`; `None` if there is none.
+pub fn survivable_clearing(
+    e: &PaperExperiment,
+    case: &Case,
+    ctrls: &Controllers,
+    lib: &Path,
+    out: &Path,
+    step: f64,
+    grid: f64,
+) -> anyhow::Result<Option<f64>> {
+    let base = Scenario::named(e.scenario)?;
+    let Some(paper) = fault_duration(&base) else {
+        return Ok(None);
+    };
+    let mut k = ((paper - 1e-9) / grid).floor() as usize;
+    while k >= 1 {
+        let d = k as f64 * grid;
+        let sc = with_clearing(&base, d);
+        let mut all = true;
+        for &c in &e.configs {
+            let dir = out.join("fmus").join(format!("{}-{c}", sc.name));
+            let plant = export_plant(case, c, &sc, lib, &dir)?;
+            let r = run(
+                &plant,
+                c,
+                ctrls,
+                sc.default_stop,
+                step,
+                Ordering::GaussSeidel,
+            )?;
+            let _ = std::fs::remove_dir_all(&dir);
+            if !r.completed() {
+                all = false;
+                break;
+            }
+        }
+        if all {
+            return Ok(Some(d));
+        }
+        k -= 1;
+    }
+    Ok(None)
+}
+
+/// One experiment on a given scenario; `tag` names its files and its section.
+#[allow(clippy::too_many_arguments)]
+pub fn experiment_with(
+    e: &PaperExperiment,
+    scenario: &Scenario,
+    tag: &str,
+    case: &Case,
+    ctrls: &Controllers,
+    lib: &Path,
+    out: &Path,
+    step: f64,
+) -> anyhow::Result<(String, Vec<RunResult>)> {
     let mut results = Vec::new();
     for &c in &e.configs {
-        let dir = out.join("fmus").join(format!("{}-{c}", e.scenario));
-        let plant = export_plant(case, c, &scenario, lib, &dir)?;
-        let name = format!("{}-{c}", e.scenario);
+        let dir = out.join("fmus").join(format!("{tag}-{c}"));
+        let plant = export_plant(case, c, scenario, lib, &dir)?;
+        let name = format!("{tag}-{c}");
         let sys = ssp_system(&name, &plant, c, ctrls, scenario.default_stop);
         gridfmu::fmi::ssp::write_ssp(&sys, &out.join("ssp").join(format!("{name}.ssp")))?;
         let r = run(
@@ -415,9 +499,8 @@ pub fn experiment(
             step,
             Ordering::GaussSeidel,
         )
-        .with_context(|| format!("{} in configuration {c}", e.scenario))?;
-        r.rec
-            .write_csv(&out.join(format!("{}_{c}.csv", e.scenario)))?;
+        .with_context(|| format!("{tag} in configuration {c}"))?;
+        r.rec.write_csv(&out.join(format!("{tag}_{c}.csv")))?;
         results.push(r);
     }
     // The two figures, like the paper's: both configurations on one plot.
@@ -455,7 +538,7 @@ pub fn experiment(
                 y: &ys[i],
             })
             .collect();
-        let name = format!("fig{:02}_{}_{}.png", e.figure_numbers[k], e.scenario, sig);
+        let name = format!("fig{:02}_{tag}_{sig}.png", e.figure_numbers[k]);
         let unit = match sig.rsplit('.').next() {
             Some("Vt") => "pu",
             Some("P") => "MW",
@@ -464,10 +547,7 @@ pub fn experiment(
         };
         super::figures::line_figure(
             &out.join(&name),
-            &format!(
-                "Fig. {}: {sig}, {} ({})",
-                e.figure_numbers[k], e.scenario, e.figures
-            ),
+            &format!("Fig. {}: {sig}, {tag} ({})", e.figure_numbers[k], e.figures),
             "time (s)",
             &format!("{sig} ({unit})"),
             &curves,
@@ -477,8 +557,8 @@ pub fn experiment(
     let mut s = String::new();
     writeln!(
         s,
-        "### {} — `{}`: {} vs {}\n",
-        e.figures, e.scenario, e.configs[0], e.configs[1]
+        "### {} — `{tag}`: {} vs {}\n",
+        e.figures, e.configs[0], e.configs[1]
     )?;
     writeln!(
         s,
@@ -548,15 +628,29 @@ fn verdict(e: &PaperExperiment, r: &[RunResult], f: &[Option<RunFigures>]) -> St
     let zb = fb.power.damping.unwrap_or(f64::NAN);
     let sa = fa.voltage.settling_time.unwrap_or(f64::INFINITY);
     let sb = fb.voltage.settling_time.unwrap_or(f64::INFINITY);
-    let holds = match e.scenario {
-        "line16-19-3ph" => za > zb && sa <= sb,
-        "line5-6-2lg" => (fa.voltage.min - fb.voltage.min).abs() < 0.02,
-        "bus20-load-step" => za > zb && fa.voltage.min >= fb.voltage.min,
-        _ => za > zb && sa < sb,
+    // The paper's claim as criteria, each of which must hold.
+    let damping = ("better damping", za > zb);
+    let criteria: Vec<(&str, bool)> = match e.scenario {
+        "line16-19-3ph" => vec![damping, ("voltage settles no later", sa <= sb)],
+        "line5-6-2lg" => vec![(
+            "minimum voltage within 0.02 pu (the PSS hardly affects the voltage controller)",
+            (fa.voltage.min - fb.voltage.min).abs() < 0.02,
+        )],
+        "bus20-load-step" => vec![
+            damping,
+            ("minimum voltage no lower", fa.voltage.min >= fb.voltage.min),
+        ],
+        _ => vec![damping, ("faster voltage settling", sa < sb)],
     };
+    let holds = criteria.iter().all(|c| c.1);
+    let list: Vec<String> = criteria
+        .iter()
+        .map(|(what, ok)| format!("{what}: {}", if *ok { "yes" } else { "no" }))
+        .collect();
     format!(
-        "**{}**: damping ratio {} {:.3} vs {} {:.3}; voltage settling {:.2} s vs {:.2} s; minimum voltage {:.4} vs {:.4} pu.",
+        "**{}** ({}): damping ratio {} {:.4} vs {} {:.4}; voltage settling {:.2} s vs {:.2} s; minimum voltage {:.4} vs {:.4} pu.",
         if holds { "Holds" } else { "Does not hold" },
+        list.join("; "),
         a.config,
         za,
         b.config,

@@ -322,9 +322,51 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
          the oscillation (0.1–3 Hz) of largest amplitude in the power (or angle) signal after 1.5 s, by \
          the matrix pencil.\n"
     )?;
+    let mut lost = Vec::new();
     for e in &super::experiments::EXPERIMENTS {
-        let (section, _) = super::experiments::experiment(e, &case, &ctrls, &lib, &exp_dir, 0.005)?;
+        let (section, runs) =
+            super::experiments::experiment(e, &case, &ctrls, &lib, &exp_dir, 0.005)?;
         report.push_str(&section);
+        if runs.iter().any(|r| !r.completed()) {
+            lost.push(e);
+        }
+    }
+    // Where the paper's 150 ms loses synchronism, the claim judged at the longest fault duration
+    // (10 ms grid) both configurations survive: supplementary, labelled as such.
+    if !lost.is_empty() {
+        writeln!(
+            report,
+            "### Supplementary: the lost experiments at a fault duration they survive\n\n\
+             The paper clears these faults after 150 ms; here that loses synchronism (above). \
+             Below, each such experiment at the longest fault duration on a 10 ms grid at which \
+             both configurations ride through (searched through the FMUs, 5 ms, Gauss–Seidel). \
+             This is not the paper's experiment; it shows whether the paper's comparison holds \
+             where a comparison can be made.\n"
+        )?;
+    }
+    for e in lost {
+        match super::experiments::survivable_clearing(
+            e, &case, &ctrls, &lib, &exp_dir, 0.005, 0.01,
+        )? {
+            Some(d) => {
+                let sc = super::experiments::with_clearing(&Scenario::named(e.scenario)?, d);
+                let (section, _) = super::experiments::experiment_with(
+                    e, &sc, &sc.name, &case, &ctrls, &lib, &exp_dir, 0.005,
+                )?;
+                writeln!(
+                    report,
+                    "Fault duration {:.0} ms (paper: 150 ms).\n",
+                    d * 1e3
+                )?;
+                report.push_str(&section.replacen("### ", "#### ", 1));
+            }
+            None => writeln!(
+                report,
+                "`{}`: no fault duration on the 10 ms grid below 150 ms lets both \
+                 configurations ride through.\n",
+                e.scenario
+            )?,
+        }
     }
     // The same runs for other tools: SSP packages (written by `experiment`) and the FMI
     // cross-check files of the three FMUs.
@@ -346,12 +388,21 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
     )?;
     writeln!(
         report,
-        "### The same runs in other tools
-
-         - `experiments/ssp/<scenario>-<configuration>.ssp`: each run above as an SSP 1.0 package          (the plant FMU, its controller FMU, the connections, `enablePss = false` for `vc` as a          parameter binding, the scenario's stop time as the default experiment).          `validation/test_ssp.py` runs such packages in `fmpy.ssp.simulation.simulate_ssp` and          compares them with gridfmu's master (Jacobi, same step): every plant signal within          1e-9 relative.
-         - `validation/test_experiment_fmpy.py` runs all eight runs of this section, full length,          in an fmpy FMU2Slave master and in gridfmu's (both orderings): every recorded signal          within 1e-9 relative, and the same loss-of-synchronism time.
-         - `cross-check/fmus/2.0/cs/linux64/gridfmu/{ver}/<Model>/`: the FMI cross-check files          of RobustExcitation.fmu (Design A), Ieee421Baseline.fmu and NewEngland39.fmu (plant side          of `designed`, flat scenario): `_in.csv`, `_ref.csv` (gridfmu's master), `_ref.opt`,          ReadMe.md; `validation/test_cross_check.py` validates them with fmpy's cross-check          tools and re-runs each FMU in `fmpy.simulate_fmu`.
-",
+        "### The same runs in other tools\n\n\
+         - `experiments/ssp/<scenario>-<configuration>.ssp`: each run above as an SSP 1.0 package \
+         (the plant FMU, its controller FMU, the connections, `enablePss = false` for `vc` as a \
+         parameter binding, the scenario's stop time as the default experiment). \
+         `validation/test_ssp.py` runs such packages in `fmpy.ssp.simulation.simulate_ssp` and \
+         compares them with gridfmu's master (Jacobi, same step): every plant signal within \
+         1e-9 relative.\n\
+         - `validation/test_experiment_fmpy.py` runs the eight runs of the paper's experiments, \
+         full length, in an fmpy FMU2Slave master and in gridfmu's (both orderings): every \
+         recorded signal within 1e-9 relative, and the same loss-of-synchronism time.\n\
+         - `cross-check/fmus/2.0/cs/linux64/gridfmu/{ver}/<Model>/`: the FMI cross-check files \
+         of RobustExcitation.fmu (Design A), Ieee421Baseline.fmu and NewEngland39.fmu (plant side \
+         of `designed`, flat scenario): `_in.csv`, `_ref.csv` (gridfmu's master), `_ref.opt`, \
+         ReadMe.md; `validation/test_cross_check.py` validates them with fmpy's cross-check \
+         tools and re-runs each FMU in `fmpy.simulate_fmu`.\n",
         ver = env!("CARGO_PKG_VERSION")
     )?;
     // What the uncontrolled configurations do (the reader must see what the controllers buy).
