@@ -10,16 +10,20 @@
 //! bracket to the tolerance; the table always has `ne39-pai` in configuration `none` as an extra
 //! reference (the published system without controllers).
 
-use std::collections::{BTreeSet, VecDeque};
+use std::collections::{BTreeMap, BTreeSet, VecDeque};
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use anyhow::{Context, bail};
 use gridfmu::power::case::{Case, load_case};
 use gridfmu::power::disturbance::{Clearing, Disturbance, FaultKind, Scenario};
 use gridfmu::power::plant::config::Configuration;
-use gridfmu::power::plant::{Plant, PlantConfig, PlantInputs, StepReport};
+use gridfmu::power::plant::{
+    Plant, PlantConfig, PlantInputs, StepReport, Termination, TerminationReason,
+};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
@@ -59,6 +63,10 @@ pub struct CctArgs {
     /// `all`, or comma-separated lines `FROM-TO` (either order), e.g. `16-19,5-6`.
     #[arg(long, default_value = "all")]
     pub lines: String,
+    /// Bisect every configuration from the whole bracket (default: the second and later
+    /// configurations of a case start around the results of the earlier ones on the same line).
+    #[arg(long)]
+    pub cold: bool,
 }
 
 /// One line of a case with its clearing kind.
@@ -106,6 +114,10 @@ pub struct CctResult {
     pub runs: usize,
     /// Where it ended.
     pub bound: Bound,
+    /// Index of `lower` on the clearing grid ([`clearing_grid`]), if it was run.
+    pub lower_index: Option<usize>,
+    /// Index of `upper` on the clearing grid.
+    pub upper_index: Option<usize>,
 }
 
 fn clearing_name(c: Clearing) -> &'static str {
@@ -224,9 +236,20 @@ pub fn fault_scenario(line: &Line, clearing: f64, window: f64) -> Scenario {
     }
 }
 
-/// The plant of `case` under `config`, run flat from its equilibrium to [`T_FAULT`] on the
-/// [`SAMPLE_STEP`] grid: every run of a table starts from a clone of it (the same numbers as
-/// `simulate` from t = 0, without rebuilding and re-running the pre-fault second).
+/// Index of the last output sample strictly before [`T_FAULT`]: the pre-fault plant is there, and
+/// every run continues from it on the [`SAMPLE_STEP`] grid (its step `k` ends at
+/// `(k + 1)·SAMPLE_STEP`).
+fn prefault_samples() -> usize {
+    (T_FAULT / SAMPLE_STEP - 1e-9).ceil() as usize - 1
+}
+
+/// The plant of `case` under `config`, run flat from its equilibrium on the [`SAMPLE_STEP`] grid
+/// to the last output sample before [`T_FAULT`] (0.95 s): every run of a table starts from a
+/// clone of it with its fault scheduled, bit for bit the run of `simulate` from t = 0, without
+/// rebuilding and re-running the pre-fault second. (Not at `T_FAULT` itself: `simulate` applies
+/// an action due at the end of an output step before the outputs are computed, which a plant
+/// stopped there and scheduled afterwards would do at the start of the next step instead: the same
+/// within the network tolerance, but not bit for bit.)
 pub fn prefault_plant(case: &Case, config: &PlantConfig) -> anyhow::Result<Plant> {
     let mut plant = Plant::new(case, config).with_context(|| {
         format!(
@@ -235,8 +258,7 @@ pub fn prefault_plant(case: &Case, config: &PlantConfig) -> anyhow::Result<Plant
         )
     })?;
     let inputs = PlantInputs::zeros(plant.generator_count());
-    let steps = (T_FAULT / SAMPLE_STEP - 1e-9).ceil() as usize;
-    for k in 0..steps {
+    for k in 0..prefault_samples() {
         let t = plant.time();
         let t_next = ((k + 1) as f64 * SAMPLE_STEP).min(T_FAULT);
         if let StepReport::Terminated(term) = plant.step(t, t_next - t, &inputs)? {
@@ -252,89 +274,326 @@ pub fn prefault_plant(case: &Case, config: &PlantConfig) -> anyhow::Result<Plant
     Ok(plant)
 }
 
-/// Whether the run with the fault cleared after `clearing` s rides through `window` s after
-/// clearing, starting from a clone of [`prefault_plant`]; the same verdict as
-/// `simulate(case, config, &fault_scenario(..), T_FAULT + clearing + window, SAMPLE_STEP)`
-/// having no termination.
-pub fn is_stable(base: &Plant, line: &Line, clearing: f64, window: f64) -> anyhow::Result<bool> {
-    let sc = fault_scenario(line, clearing, window);
-    let what = || {
-        format!(
-            "simulating a fault on {}-{} cleared after {clearing} s ({}, {})",
-            line.from,
-            line.to,
-            base.case().name,
-            base.config().configuration
-        )
-    };
-    let mut plant = base.clone();
-    plant.schedule(&sc).with_context(what)?;
-    let inputs = PlantInputs::zeros(plant.generator_count());
-    let stop = sc.default_stop;
-    let steps = (stop / SAMPLE_STEP - 1e-9).ceil() as usize;
-    let first = (T_FAULT / SAMPLE_STEP - 1e-9).ceil() as usize;
-    for k in first..steps {
-        let t = plant.time();
-        let t_next = ((k + 1) as f64 * SAMPLE_STEP).min(stop);
-        if let StepReport::Terminated(_) = plant.step(t, t_next - t, &inputs).with_context(what)? {
-            return Ok(false);
-        }
-    }
-    Ok(true)
+/// The clearing times a bisection may run: `low + k·tol` for k = 1, 2, … below the upper end,
+/// then the upper end itself (the bisection works on the indices of this grid, so that every
+/// search path, cold or warm-started, lands on the same points).
+pub fn clearing_grid((lo, hi): (f64, f64), tol: f64) -> Vec<f64> {
+    let n = ((hi - lo) / tol + 1e-9).floor() as usize;
+    let mut grid: Vec<f64> = (1..=n)
+        .map(|k| lo + k as f64 * tol)
+        .filter(|&c| c < hi - 1e-9 * tol)
+        .collect();
+    grid.push(hi);
+    grid
 }
 
-/// Bisect the critical clearing time in `[lo, hi]` to `tol`. The upper end is tried first (stable
-/// there: [`Bound::AboveBracket`]); `lo + tol` is tried only if no midpoint was stable (unstable
-/// there: [`Bound::BelowTolerance`]). Otherwise `lower` was run stable and `upper` unstable.
+/// Counters of the simulations behind one result.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct RunStats {
+    /// Clearing times whose verdict was established (each one a full run of the plant).
+    pub runs: usize,
+    /// Of those, the runs whose plant lost synchronism while the fault was still on, before their
+    /// clearing time: they are the shared fault-on run itself up to its termination (bit for bit
+    /// the same steps), so nothing beyond it was simulated.
+    pub shared: usize,
+    /// Plant time actually integrated (s): the shared fault-on run once, plus every run from the
+    /// snapshot it starts at.
+    pub simulated_s: f64,
+    /// Wall time spent (s), on one thread.
+    pub wall_s: f64,
+}
+
+impl RunStats {
+    fn add(&mut self, o: &RunStats) {
+        self.runs += o.runs;
+        self.shared += o.shared;
+        self.simulated_s += o.simulated_s;
+        self.wall_s += o.wall_s;
+    }
+}
+
+/// The runs of one (configuration, line): the fault held on (its clearing scheduled beyond the
+/// bracket) is integrated once, lazily, and its full state is saved at every output sample; a run
+/// with clearing time `c` is a plant with the fault cleared at `T_FAULT + c` scheduled, restored
+/// from the last saved sample at or before `T_FAULT + c` ([`Plant::set_full_state`]: it continues
+/// bit for bit as a run from t = 0 with that schedule, since nothing of the clearing has acted
+/// before its instant), then run to `T_FAULT + c + window`. A fault-on run that loses synchronism
+/// at `t` before `T_FAULT + c` *is* the run with clearing time `c` (the same steps, the clearing
+/// never reached): unstable.
+pub struct FaultRuns<'a> {
+    base: &'a Plant,
+    line: Line,
+    window: f64,
+    inputs: PlantInputs,
+    held: Plant,
+    /// Index of the next output sample of `held` (its step ends at `(k + 1)·SAMPLE_STEP`).
+    next_k: usize,
+    /// `(next sample index, full state)` at every output sample of `held` from [`T_FAULT`] on.
+    saved: Vec<(usize, Vec<f64>)>,
+    /// Where `held` terminated.
+    ended: Option<Termination>,
+    /// Counters.
+    pub stats: RunStats,
+}
+
+impl<'a> FaultRuns<'a> {
+    /// Start from the pre-fault plant `base` ([`prefault_plant`]); `latest` is the largest clearing
+    /// time that will be asked for.
+    pub fn new(base: &'a Plant, line: &Line, latest: f64, window: f64) -> anyhow::Result<Self> {
+        let mut held = base.clone();
+        held.schedule(&fault_scenario(line, latest + 1.0, window))
+            .with_context(|| format!("scheduling a fault on {}-{}", line.from, line.to))?;
+        Ok(Self {
+            base,
+            line: *line,
+            window,
+            inputs: PlantInputs::zeros(base.generator_count()),
+            held,
+            next_k: prefault_samples(),
+            saved: Vec::new(),
+            ended: None,
+            stats: RunStats::default(),
+        })
+    }
+
+    fn what(&self, clearing: f64) -> String {
+        format!(
+            "simulating a fault on {}-{} cleared after {clearing} s ({}, {})",
+            self.line.from,
+            self.line.to,
+            self.base.case().name,
+            self.base.config().configuration
+        )
+    }
+
+    /// Advance the fault-on run over every output sample that ends before `t`.
+    fn hold_until(&mut self, t: f64) -> anyhow::Result<()> {
+        while self.ended.is_none() {
+            let t_next = (self.next_k + 1) as f64 * SAMPLE_STEP;
+            if t_next >= t - 1e-9 {
+                break;
+            }
+            let t0 = self.held.time();
+            let report = self
+                .held
+                .step(t0, t_next - t0, &self.inputs)
+                .with_context(|| self.what(t - T_FAULT))?;
+            match report {
+                StepReport::Completed { .. } => {
+                    self.stats.simulated_s += t_next - t0;
+                    self.next_k += 1;
+                    self.saved.push((self.next_k, self.held.full_state()));
+                }
+                StepReport::Terminated(term) => {
+                    self.stats.simulated_s += term.time - t0;
+                    self.ended = Some(term);
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Whether the run with the fault cleared after `clearing` s rides through `window` s after
+    /// clearing: the same verdict as `simulate(case, config, &fault_scenario(..), T_FAULT +
+    /// clearing + window, SAMPLE_STEP)` having no termination.
+    pub fn is_stable(&mut self, clearing: f64) -> anyhow::Result<bool> {
+        let started = Instant::now();
+        let verdict = self.run(clearing).map(|(stable, _)| stable);
+        self.stats.runs += 1;
+        self.stats.wall_s += started.elapsed().as_secs_f64();
+        verdict
+    }
+
+    /// The run with clearing time `clearing`: its verdict and, unless it was the shared fault-on
+    /// run, the plant where it ended.
+    fn run(&mut self, clearing: f64) -> anyhow::Result<(bool, Option<Plant>)> {
+        let t_clear = T_FAULT + clearing;
+        self.hold_until(t_clear)?;
+        if let Some(term) = &self.ended {
+            // The fault-on run stopped before the clearing instant: for a loss of synchronism at
+            // `term.time` (the state after the last step) the run with this clearing took exactly
+            // the same steps; a failed step started at `term.time` and spanned at most one
+            // internal step, so the clearing must lie beyond that too.
+            let margin = match term.reason {
+                TerminationReason::LossOfSynchronism { .. } => 0.0,
+                _ => self.base.config().integrator.step,
+            };
+            if t_clear > term.time + margin + 1e-9 {
+                self.stats.shared += 1;
+                return Ok((false, None));
+            }
+        }
+        let what = || self.what(clearing);
+        let sc = fault_scenario(&self.line, clearing, self.window);
+        let mut plant = self.base.clone();
+        plant.schedule(&sc).with_context(what)?;
+        // The last sample strictly before the clearing: the step that reaches the clearing
+        // instant applies it (before its outputs), as in the run from t = 0.
+        let start = match self
+            .saved
+            .iter()
+            .rev()
+            .find(|(k, _)| (*k as f64 * SAMPLE_STEP) < t_clear - 1e-9)
+        {
+            Some((k, state)) => {
+                plant.set_full_state(state).with_context(what)?;
+                *k
+            }
+            None => prefault_samples(),
+        };
+        let stop = sc.default_stop;
+        let steps = (stop / SAMPLE_STEP - 1e-9).ceil() as usize;
+        let t_start = plant.time();
+        for k in start..steps {
+            let t = plant.time();
+            let t_next = ((k + 1) as f64 * SAMPLE_STEP).min(stop);
+            if let StepReport::Terminated(term) =
+                plant.step(t, t_next - t, &self.inputs).with_context(what)?
+            {
+                self.stats.simulated_s += term.time - t_start;
+                return Ok((false, Some(plant)));
+            }
+        }
+        self.stats.simulated_s += plant.time() - t_start;
+        Ok((true, Some(plant)))
+    }
+}
+
+/// Where to look first: a clearing-grid index expected stable and one expected unstable (from the
+/// results of other configurations of the same case on the same line).
+pub type Hint = (usize, usize);
+
+/// The grid search behind [`bisect`]: `test(j)` runs grid point `j`. The upper end (the last
+/// point) is run first. With a hint `(a, b)`, `b` is run, then `a` (if still inside), each
+/// followed by a doubling search away from the hint if its verdict was not the expected one;
+/// then bisection between the largest index run stable and the smallest run unstable. Returns
+/// `(largest stable, smallest unstable)`: `(_, None)` stable at the upper end, `(None, Some(0))`
+/// unstable already at the first point.
+pub fn grid_search(
+    points: usize,
+    hint: Option<Hint>,
+    mut test: impl FnMut(usize) -> anyhow::Result<bool>,
+) -> anyhow::Result<(Option<usize>, Option<usize>)> {
+    let top = points - 1;
+    if test(top)? {
+        return Ok((Some(top), None));
+    }
+    // Invariant: `s` run stable (None: the bracket's lower end, not run), `u` run unstable.
+    let (mut s, mut u): (Option<usize>, usize) = (None, top);
+    if let Some((a, b)) = hint {
+        if b < u {
+            if test(b)? {
+                s = Some(b);
+                let mut step = 1;
+                while b + step < u {
+                    if test(b + step)? {
+                        s = Some(b + step);
+                        step *= 2;
+                    } else {
+                        u = b + step;
+                        break;
+                    }
+                }
+            } else {
+                u = b;
+            }
+        }
+        if s.is_none() && a < u {
+            if test(a)? {
+                s = Some(a);
+            } else {
+                u = a;
+                let mut step = 1;
+                while u > 0 {
+                    let j = u.saturating_sub(step);
+                    if test(j)? {
+                        s = Some(j);
+                        break;
+                    }
+                    u = j;
+                    step *= 2;
+                }
+            }
+        }
+    }
+    loop {
+        let low = s.map_or(-1, |j| j as i64);
+        if u as i64 - low <= 1 {
+            return Ok((s, Some(u)));
+        }
+        let mid = ((low + u as i64) as f64 / 2.0).floor() as usize;
+        let mid = mid.max((low + 1) as usize);
+        if test(mid)? {
+            s = Some(mid);
+        } else {
+            u = mid;
+        }
+    }
+}
+
+/// The critical clearing time of `line` on the plant `base` in `[lo, hi]` to `tol`, on the grid
+/// [`clearing_grid`]: the upper end first (stable there: [`Bound::AboveBracket`]), then (with a
+/// hint) around the hint, then bisection; unstable at `lo + tol`: [`Bound::BelowTolerance`].
+/// Otherwise `lower` was run stable and `upper = lower + tol` unstable.
 pub fn bisect(
     base: &Plant,
     line: &Line,
     (lo, hi): (f64, f64),
     tol: f64,
     window: f64,
-) -> anyhow::Result<CctResult> {
-    let mut runs = 1;
-    if is_stable(base, line, hi, window)? {
-        return Ok(CctResult {
+    hint: Option<Hint>,
+) -> anyhow::Result<(CctResult, RunStats)> {
+    let grid = clearing_grid((lo, hi), tol);
+    let mut runs = FaultRuns::new(base, line, hi, window)?;
+    let mut seen: BTreeMap<usize, bool> = BTreeMap::new();
+    let (s, u) = grid_search(grid.len(), hint, |j| {
+        if let Some(&v) = seen.get(&j) {
+            return Ok(v);
+        }
+        let v = runs.is_stable(grid[j])?;
+        seen.insert(j, v);
+        Ok(v)
+    })?;
+    let n = runs.stats.runs;
+    let result = match (s, u) {
+        (_, None) => CctResult {
             cct: hi,
             lower: hi,
             upper: None,
-            runs,
+            runs: n,
             bound: Bound::AboveBracket,
-        });
-    }
-    let first = (lo + tol).min(hi);
-    let (mut s, mut u) = (first, hi);
-    let mut s_tested = false;
-    while u - s > tol {
-        let mid = 0.5 * (s + u);
-        runs += 1;
-        if is_stable(base, line, mid, window)? {
-            s = mid;
-            s_tested = true;
-        } else {
-            u = mid;
-        }
-    }
-    if !s_tested {
-        runs += 1;
-        if !is_stable(base, line, first, window)? {
-            return Ok(CctResult {
-                cct: lo,
-                lower: lo,
-                upper: Some(first),
-                runs,
-                bound: Bound::BelowTolerance,
-            });
-        }
-    }
-    Ok(CctResult {
-        cct: 0.5 * (s + u),
-        lower: s,
-        upper: Some(u),
-        runs,
-        bound: Bound::Bracketed,
-    })
+            lower_index: s,
+            upper_index: None,
+        },
+        (None, Some(u)) => CctResult {
+            cct: lo,
+            lower: lo,
+            upper: Some(grid[u]),
+            runs: n,
+            bound: Bound::BelowTolerance,
+            lower_index: None,
+            upper_index: Some(u),
+        },
+        (Some(s), Some(u)) => CctResult {
+            cct: 0.5 * (grid[s] + grid[u]),
+            lower: grid[s],
+            upper: Some(grid[u]),
+            runs: n,
+            bound: Bound::Bracketed,
+            lower_index: Some(s),
+            upper_index: Some(u),
+        },
+    };
+    Ok((result, runs.stats))
+}
+
+/// The hint for a line from the results of the configurations already computed on it: from the
+/// smallest stable index to the largest unstable one of the bracketed results.
+fn hint_from(done: &[CctResult]) -> Option<Hint> {
+    let bracketed = done.iter().filter(|r| r.bound == Bound::Bracketed);
+    let a = bracketed.clone().filter_map(|r| r.lower_index).min()?;
+    let b = bracketed.filter_map(|r| r.upper_index).max()?;
+    Some((a, b))
 }
 
 struct Table {
@@ -406,6 +665,26 @@ pub fn run(a: &CctArgs) -> anyhow::Result<()> {
         .collect::<anyhow::Result<_>>()?;
     std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
 
+    // One task per (case, line): the configurations of that case on that line in the listed
+    // order, the first bisected cold, each later one around the earlier ones' results (unless
+    // `--cold`). Deterministic: a task's results depend on nothing another task does.
+    let mut groups: Vec<Vec<usize>> = Vec::new();
+    for (t, tab) in tables.iter().enumerate() {
+        match groups
+            .iter_mut()
+            .find(|g| tables[g[0]].case.name == tab.case.name && tables[g[0]].lines == tab.lines)
+        {
+            Some(g) => g.push(t),
+            None => groups.push(vec![t]),
+        }
+    }
+    let mut chains: Vec<(usize, usize)> = groups
+        .iter()
+        .enumerate()
+        .flat_map(|(g, group)| (0..tables[group[0]].lines.len()).map(move |l| (g, l)))
+        .collect();
+    // Longest first (more configurations in the chain), for the balance of the threads.
+    chains.sort_by_key(|&(g, _)| std::cmp::Reverse(groups[g].len()));
     let tasks: Vec<(usize, usize)> = tables
         .iter()
         .enumerate()
@@ -416,26 +695,71 @@ pub fn run(a: &CctArgs) -> anyhow::Result<()> {
         ProgressStyle::with_template("{bar:40} {pos}/{len} lines, {elapsed} elapsed, eta {eta}")
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
-    let work = || {
-        tasks
-            .par_iter()
-            .map(|&(t, l)| {
+    let jobs = a
+        .jobs
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+        .max(1)
+        .min(chains.len().max(1));
+    let next = AtomicUsize::new(0);
+    let done: Mutex<BTreeMap<(usize, usize), (CctResult, RunStats)>> = Mutex::new(BTreeMap::new());
+    let failure: Mutex<Option<anyhow::Error>> = Mutex::new(None);
+    let worker = || {
+        loop {
+            let i = next.fetch_add(1, Ordering::Relaxed);
+            let Some(&(g, l)) = chains.get(i) else { break };
+            if failure.lock().map_or(true, |f| f.is_some()) {
+                break;
+            }
+            let mut earlier: Vec<CctResult> = Vec::new();
+            for &t in &groups[g] {
                 let tab = &tables[t];
-                let r = bisect(&tab.base, &tab.lines[l], bracket, a.tolerance, a.window);
-                bar.inc(1);
-                r
-            })
-            .collect::<anyhow::Result<Vec<_>>>()
+                let hint = if a.cold { None } else { hint_from(&earlier) };
+                match bisect(
+                    &tab.base,
+                    &tab.lines[l],
+                    bracket,
+                    a.tolerance,
+                    a.window,
+                    hint,
+                ) {
+                    Ok((r, st)) => {
+                        earlier.push(r);
+                        if let Ok(mut d) = done.lock() {
+                            d.insert((t, l), (r, st));
+                        }
+                        bar.inc(1);
+                    }
+                    Err(e) => {
+                        if let Ok(mut f) = failure.lock() {
+                            f.get_or_insert(e);
+                        }
+                        return;
+                    }
+                }
+            }
+        }
     };
-    let results = match a.jobs {
-        Some(n) => rayon::ThreadPoolBuilder::new()
-            .num_threads(n.max(1))
-            .build()
-            .context("starting the worker threads")?
-            .install(work)?,
-        None => work()?,
-    };
+    std::thread::scope(|scope| {
+        for _ in 0..jobs {
+            scope.spawn(worker);
+        }
+    });
     bar.finish_and_clear();
+    if let Some(e) = failure.into_inner().ok().flatten() {
+        return Err(e);
+    }
+    let done = done
+        .into_inner()
+        .map_err(|_| anyhow::anyhow!("a worker thread panicked"))?;
+    let mut results = Vec::with_capacity(tasks.len());
+    let mut stats = RunStats::default();
+    for key in &tasks {
+        let (r, st) = done
+            .get(key)
+            .with_context(|| format!("no result for task {key:?}"))?;
+        results.push(*r);
+        stats.add(st);
+    }
 
     let csv = a.out.join("cct.csv");
     write_csv(&csv, &tables, &tasks, &results)?;
@@ -443,11 +767,14 @@ pub fn run(a: &CctArgs) -> anyhow::Result<()> {
     plot(&png, &tables, &tasks, &results, bracket)
         .with_context(|| format!("drawing {}", png.display()))?;
     print_summary(&tables, &tasks, &results, bracket, a.tolerance);
-    let runs: usize = results.iter().map(|r| r.runs).sum();
+    let wall = started.elapsed().as_secs_f64();
     println!(
-        "{} lines × configurations, {runs} simulations, wall time {:.1} s -> {}, {}",
+        "{} lines × configurations, {} simulations ({} of them lost synchronism during the shared fault-on run), {:.0} s of plant time integrated, {:.1} ms per simulation on one thread, {jobs} threads, wall time {wall:.1} s -> {}, {}",
         tasks.len(),
-        started.elapsed().as_secs_f64(),
+        stats.runs,
+        stats.shared,
+        stats.simulated_s,
+        1e3 * stats.wall_s / stats.runs.max(1) as f64,
         csv.display(),
         png.display()
     );
@@ -653,4 +980,102 @@ fn plot(
         .draw()?;
     root.present()?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use gridfmu::power::plant::simulate;
+
+    /// A run restored from the shared fault-on run ends in the same state, bit for bit, as the
+    /// run from t = 0 (`Plant::new`, the scenario scheduled, stepped on the output grid), and the
+    /// same termination as `simulate`.
+    #[test]
+    fn restored_runs_are_the_runs_from_t0_bit_for_bit() {
+        let case = load_case("ne39-paper").unwrap();
+        let config = PlantConfig::new(Configuration::Baseline);
+        let base = prefault_plant(&case, &config).unwrap();
+        let line = select_lines(&case, "5-6").unwrap()[0];
+        let window = 0.6;
+        let mut runs = FaultRuns::new(&base, &line, 1.0, window).unwrap();
+        // Far above the CCT first (the fault-on run goes to its loss of synchronism), then from
+        // snapshots at and between output samples, stable and unstable.
+        let clearings = [1.0, 0.3, 0.1, 0.115, 0.11, 0.0935, 0.05, 0.005];
+        for clearing in clearings {
+            let (stable, plant) = runs.run(clearing).unwrap();
+            let sc = fault_scenario(&line, clearing, window);
+            let stop = sc.default_stop;
+            let ts = simulate(&case, &config, &sc, stop, SAMPLE_STEP).unwrap();
+            assert_eq!(stable, ts.termination.is_none(), "clearing {clearing}");
+            let Some(plant) = plant else {
+                assert!(!stable);
+                assert!(ts.termination.unwrap().time < T_FAULT + clearing);
+                continue;
+            };
+            let mut fresh = Plant::new(&case, &config).unwrap();
+            fresh.schedule(&sc).unwrap();
+            let inputs = PlantInputs::zeros(fresh.generator_count());
+            let steps = (stop / SAMPLE_STEP - 1e-9).ceil() as usize;
+            for k in 0..steps {
+                let t = fresh.time();
+                let t_next = ((k + 1) as f64 * SAMPLE_STEP).min(stop);
+                if let StepReport::Terminated(_) = fresh.step(t, t_next - t, &inputs).unwrap() {
+                    break;
+                }
+            }
+            assert_eq!(
+                fresh.time().to_bits(),
+                plant.time().to_bits(),
+                "clearing {clearing}"
+            );
+            let same = fresh
+                .state()
+                .iter()
+                .zip(plant.state())
+                .all(|(a, b)| a.to_bits() == b.to_bits());
+            assert!(same, "clearing {clearing}: states differ");
+            assert_eq!(
+                fresh.termination(),
+                plant.termination(),
+                "clearing {clearing}"
+            );
+        }
+        assert!(runs.stats.shared >= 1, "{:?}", runs.stats);
+    }
+
+    #[test]
+    fn grid_and_search() {
+        let g = clearing_grid((0.0, 1.0), 0.005);
+        assert_eq!(g.len(), 200);
+        assert_eq!(g[0], 0.005);
+        assert_eq!(*g.last().unwrap(), 1.0);
+        let g = clearing_grid((0.0, 0.0123), 0.005);
+        assert_eq!(g, vec![0.005, 0.01, 0.0123]);
+        // A monotone verdict: every search path lands on the same pair.
+        for cct in [0usize, 1, 7, 57, 123, 198, 199] {
+            for hint in [
+                None,
+                Some((56, 57)),
+                Some((0, 3)),
+                Some((150, 199)),
+                Some((100, 101)),
+            ] {
+                let mut n = 0;
+                let r = grid_search(200, hint, |j| {
+                    n += 1;
+                    Ok(j < cct)
+                })
+                .unwrap();
+                let want = if cct == 0 {
+                    (None, Some(0))
+                } else if cct >= 200 {
+                    (Some(199), None)
+                } else {
+                    (Some(cct - 1), Some(cct))
+                };
+                assert_eq!(r, want, "cct {cct} hint {hint:?}");
+                assert!(n <= 20, "{n} runs");
+            }
+        }
+    }
 }

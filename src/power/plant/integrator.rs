@@ -119,14 +119,23 @@ impl Trapezoid {
         self.lu = None;
     }
 
+    /// Numbers [`Trapezoid::save`] writes for `n` states.
+    pub fn saved_len(n: usize) -> usize {
+        4 + 2 * n + n * n
+    }
+
     /// Append what the next steps depend on (f at the state, the predictor history, the
-    /// Jacobian) to `out`, so that a restored integrator continues bit for bit.
+    /// Jacobian and the step its factorisation was made for) to `out`, so that a restored
+    /// integrator continues bit for bit.
     pub fn save(&self, out: &mut Vec<f64>) {
         out.push(f64::from(u8::from(self.f_valid)));
         out.extend(&self.f_n);
         out.push(self.prev.unwrap_or(-1.0));
         out.extend(&self.f_prev);
         out.push(f64::from(u8::from(self.jac_valid)));
+        // The factorisation of I − (h/2)·J is reused for steps within 1e-12·h of the step it was
+        // made for: a restored integrator must refactor for that same step, not for the next one.
+        out.push(self.lu.as_ref().map_or(-1.0, |(_, h)| *h));
         // Always n² numbers, so that the saved state has the same length at every instant.
         out.extend(self.jac.iter());
     }
@@ -135,8 +144,8 @@ impl Trapezoid {
     /// `None` when `s` is too short (the integrator is then unchanged).
     pub fn restore(&mut self, s: &[f64]) -> Option<usize> {
         let n = self.n;
-        let fixed = 3 + 2 * n;
-        if s.len() < fixed + n * n {
+        let fixed = 4 + 2 * n;
+        if s.len() < Self::saved_len(n) {
             return None;
         }
         self.f_valid = s[0] != 0.0;
@@ -145,10 +154,14 @@ impl Trapezoid {
         self.prev = (hp > 0.0).then_some(hp);
         self.f_prev.copy_from_slice(&s[2 + n..2 + 2 * n]);
         self.jac_valid = s[2 + 2 * n] != 0.0;
+        let lu_h = s[3 + 2 * n];
         self.lu = None;
         let jac = s.get(fixed..fixed + n * n)?;
         self.jac.as_mut_slice().copy_from_slice(jac);
-        Some(fixed + n * n)
+        if lu_h > 0.0 {
+            self.factor(lu_h);
+        }
+        Some(Self::saved_len(n))
     }
 
     /// Finite-difference Jacobian of `f` at `x` (with `f_n = f(x)` known).

@@ -529,7 +529,8 @@ impl Plant {
 
     /// Everything that defines the plant's future, as plain numbers (for FMU state save/restore):
     /// `[time, terminated (0/1), number of actions applied, number of scheduled disturbances,
-    /// stalled flag per motor…, states…, integrator (f, predictor history, Jacobian)…, network
+    /// stalled flag per motor…, states…, integrator (f, predictor history, Jacobian and the step of
+    /// its factorisation)…, network
     /// (warm flag, node count, node voltages re/im…), last inputs (Vc…, Vs…, dEfd…)]`. A plant with
     /// the same case, options and schedule restored from it continues bit for bit. The disturbances
     /// themselves are not in it: restore into a plant with the same schedule.
@@ -584,7 +585,7 @@ impl Plant {
         };
         let g = self.inputs.vc.len();
         let capacity = self.node_capacity();
-        let total = 4 + m + n + (3 + 2 * n + n * n) + 2 + 2 * capacity + 3 * g;
+        let total = 4 + m + n + Trapezoid::saved_len(n) + 2 + 2 * capacity + 3 * g;
         if s.len() != total {
             return Err(PlantError::Length {
                 what: "full state",
@@ -616,7 +617,7 @@ impl Plant {
             replay = self.apply(a);
         }
         let mut model = std::mem::replace(&mut self.model, saved_model);
-        let nodes_ok = s[4 + m + n + 3 + 2 * n + n * n + 1] as usize
+        let nodes_ok = s[4 + m + n + Trapezoid::saved_len(n) + 1] as usize
             == model.topology.node_count(model.network.n_bus());
         if let Err(e) = replay.and_then(|()| model.rebuild()) {
             self.next_action = saved_next;
