@@ -151,7 +151,57 @@ fn short_table_has_consistent_bounds_and_the_bridge_is_cleared_by_removal() {
         checked += 1;
     }
     assert!(checked >= 2, "{text}");
+    // The bounds lie on the tolerance grid of the bracket.
+    for r in rows.iter().filter(|r| r[9] == "ok") {
+        for v in [r[6], r[7]] {
+            let k = v.parse::<f64>().unwrap() / tol;
+            assert!((k - k.round()).abs() < 1e-6, "{v} not on the grid: {text}");
+        }
+    }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `designed` is warm-started from `baseline`'s result on the same line; `--cold` bisects it from
+/// the whole bracket: on 5-6 both searches end at the same bounds, the warm one with fewer runs.
+#[test]
+fn warm_start_gives_the_bounds_of_the_cold_bisection() {
+    let table = |name: &str, extra: &[&str]| -> (String, String) {
+        let dir = temp_dir(name);
+        let mut args = vec![
+            "cct",
+            "--out",
+            dir.to_str().unwrap(),
+            "--lines",
+            "5-6",
+            "--configs",
+            "baseline,designed",
+            "--window",
+            "2",
+        ];
+        args.extend(extra);
+        let (ok, stdout, err) = run(&args);
+        assert!(ok, "{err}");
+        let csv = std::fs::read_to_string(dir.join("cct.csv")).unwrap();
+        let _ = std::fs::remove_dir_all(&dir);
+        (csv, stdout)
+    };
+    let (warm, out_warm) = table("cct-warm", &[]);
+    let (cold, out_cold) = table("cct-cold", &["--cold"]);
+    let bounds = |t: &str| -> Vec<String> {
+        t.lines()
+            .map(|l| l.split(',').take(8).collect::<Vec<_>>().join(","))
+            .collect()
+    };
+    assert_eq!(bounds(&warm).len(), 4, "{warm}");
+    assert_eq!(bounds(&warm), bounds(&cold), "{warm}\n{cold}");
+    let runs = |t: &str| -> usize {
+        t.lines()
+            .skip(1)
+            .filter(|l| l.contains(",designed,"))
+            .map(|l| l.split(',').nth(8).unwrap().parse::<usize>().unwrap())
+            .sum()
+    };
+    assert!(runs(&warm) < runs(&cold), "{out_warm}\n{out_cold}");
 }
 
 #[test]
