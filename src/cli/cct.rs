@@ -769,7 +769,7 @@ pub fn run(a: &CctArgs) -> anyhow::Result<()> {
     print_summary(&tables, &tasks, &results, bracket, a.tolerance);
     let wall = started.elapsed().as_secs_f64();
     println!(
-        "{} lines × configurations, {} simulations ({} of them lost synchronism during the shared fault-on run), {:.0} s of plant time integrated, {:.1} ms per simulation on one thread, {jobs} threads, wall time {wall:.1} s -> {}, {}",
+        "{} lines × configurations, {} simulations ({} of them lost synchronism during the shared fault-on run), {:.0} s of plant time integrated, {:.1} ms wall per simulation and thread, {jobs} threads, wall time {wall:.1} s -> {}, {}",
         tasks.len(),
         stats.runs,
         stats.shared,
