@@ -319,8 +319,9 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
          `baseline` reads G4's dEfd and G2's Vs from `Ieee421Baseline.fmu`) in gridfmu's master at a 5 ms \
          communication step, Gauss–Seidel. CSVs in `experiments/`. Settling: the time after the \
          disturbance (1 s) from which the signal stays within ±2 % of its final value; damping ratio: \
-         the oscillation (0.1–3 Hz) of largest amplitude in the power (or angle) signal after 1.5 s, by \
-         the matrix pencil.\n"
+         of the dominant oscillation (0.1–3 Hz) in the power (or angle) signal after 1.5 s, by the \
+         logarithmic decrement of its swings (turning points with reversals under 5 % of the \
+         range ignored; a least-squares line through ln(swing); `src/control/metrics.rs`).\n"
     )?;
     let mut lost = Vec::new();
     for e in &super::experiments::EXPERIMENTS {

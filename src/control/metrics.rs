@@ -1,9 +1,7 @@
 //! Figures of merit of a disturbance response (issue 5's report): extremes, settling time to a
-//! band, overshoot, and the damping ratio of the dominant oscillation (matrix pencil).
+//! band, overshoot, and the damping ratio of the dominant oscillation (logarithmic decrement).
 
 use serde::Serialize;
-
-use super::identification::{ModelOrder, PencilOptions, matrix_pencil};
 
 /// The figures of one signal after a disturbance at `t0`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -21,8 +19,8 @@ pub struct ResponseMetrics {
     /// Time after t0 after which y stays within `band` (relative to |last|, at least `abs_floor`)
     /// of its last value (s); `None` if it never settles within the record.
     pub settling_time: Option<f64>,
-    /// Damping ratio of the oscillation (0.1–3 Hz) with the largest amplitude after `t_fit`, from
-    /// the matrix pencil; `None` if no oscillation is found.
+    /// Damping ratio of the dominant oscillation (0.1–3 Hz) after `t_fit`, by the logarithmic
+    /// decrement ([`dominant_oscillation`]); `None` if no oscillation is found.
     pub damping: Option<f64>,
     /// Its frequency (Hz).
     pub frequency_hz: Option<f64>,
@@ -67,39 +65,164 @@ pub fn response_metrics(
     }
 }
 
-/// (ζ, f in Hz) of the oscillation (0.1–3 Hz) with the largest amplitude in `y` after `t_fit`,
-/// fitted on samples at ≥ 20 ms (decimated) with the mean removed.
+/// (ζ, f in Hz) of the dominant oscillation (0.1–3 Hz) in `y` after `t_fit`, by the logarithmic
+/// decrement: the turning points of the signal (a zig-zag filter ignores reversals smaller than
+/// [`SWING_THRESHOLD`] of the signal's range after `t_fit`; each refined by a parabola through its
+/// three samples), the swings between successive turning points, and a least-squares line through
+/// ln(swing) against time: its slope is −σ, the mean spacing of the turning points half a damped
+/// period (ω_d = π / spacing), ζ = σ / √(σ² + ω_d²). At least three swings are needed.
+///
+/// This is the damping of the oscillation one sees in the plot. A modal fit (matrix pencil) of a
+/// large-swing, nonlinear response returns pairs of strongly damped, nearly cancelling modes of
+/// large amplitude beside it, and which of them "dominates" is then a matter of definition.
 pub fn dominant_oscillation(t: &[f64], y: &[f64], t_fit: f64) -> Option<(f64, f64)> {
     let k0 = t.partition_point(|&x| x < t_fit);
-    if t.len() < k0 + 20 {
+    let (ts, ys) = (&t[k0.min(t.len())..], &y[k0.min(y.len())..]);
+    if ys.len() < 5 {
         return None;
     }
-    let dt = (t[t.len() - 1] - t[k0]) / (t.len() - 1 - k0) as f64;
-    let every = ((0.02 / dt).round() as usize).max(1);
-    let ys: Vec<f64> = y[k0..].iter().step_by(every).copied().collect();
-    if ys.len() < 20 {
+    let lo = ys.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = ys.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let threshold = SWING_THRESHOLD * (hi - lo);
+    if !(threshold > 0.0 && threshold.is_finite()) {
         return None;
     }
-    let mean = ys.iter().sum::<f64>() / ys.len() as f64;
-    let centred: Vec<f64> = ys.iter().map(|v| v - mean).collect();
-    let id = matrix_pencil(
-        &centred,
-        dt * every as f64,
-        &PencilOptions {
-            order: ModelOrder::Threshold(1e-3),
-            pencil: None,
-        },
-    )
-    .ok()?;
-    id.oscillatory()
-        .filter(|m| (0.1..=3.0).contains(&m.freq_hz))
-        .max_by(|a, b| a.amplitude.total_cmp(&b.amplitude))
-        .map(|m| (m.damping, m.freq_hz))
+    let turns = turning_points(ts, ys, threshold);
+    if turns.len() < 4 {
+        return None;
+    }
+    let swings: Vec<(f64, f64)> = turns
+        .windows(2)
+        .map(|w| (0.5 * (w[0].0 + w[1].0), (w[1].1 - w[0].1).abs()))
+        .collect();
+    let n = swings.len() as f64;
+    let (mt, ml) = swings.iter().fold((0.0, 0.0), |(a, b), &(tm, sw)| {
+        (a + tm / n, b + sw.ln() / n)
+    });
+    let (sxy, sxx) = swings.iter().fold((0.0, 0.0), |(a, b), &(tm, sw)| {
+        (a + (tm - mt) * (sw.ln() - ml), b + (tm - mt) * (tm - mt))
+    });
+    let sigma = -sxy / sxx;
+    let spacing = (turns[turns.len() - 1].0 - turns[0].0) / (turns.len() - 1) as f64;
+    let wd = std::f64::consts::PI / spacing;
+    let f = wd / (2.0 * std::f64::consts::PI);
+    if !(0.1..=3.0).contains(&f) || !sigma.is_finite() {
+        return None;
+    }
+    Some((sigma / (sigma * sigma + wd * wd).sqrt(), f))
+}
+
+/// Reversals smaller than this fraction of the signal's range are not turning points.
+pub const SWING_THRESHOLD: f64 = 0.05;
+
+/// Turning points (time, value) of `y`: a maximum is confirmed once the signal has fallen
+/// `threshold` below it, a minimum once it has risen `threshold` above it; the first and last
+/// samples are not turning points.
+fn turning_points(t: &[f64], y: &[f64], threshold: f64) -> Vec<(f64, f64)> {
+    let mut out = Vec::new();
+    // +1: looking for a maximum, −1: for a minimum, 0: direction not known yet.
+    let mut dir = 0i8;
+    let (mut ext, mut lo, mut hi) = (0usize, 0usize, 0usize);
+    for k in 1..y.len() {
+        match dir {
+            0 => {
+                if y[k] > y[hi] {
+                    hi = k;
+                }
+                if y[k] < y[lo] {
+                    lo = k;
+                }
+                if y[k] - y[lo] > threshold {
+                    dir = 1;
+                    ext = k;
+                    push_turn(&mut out, t, y, lo);
+                } else if y[hi] - y[k] > threshold {
+                    dir = -1;
+                    ext = k;
+                    push_turn(&mut out, t, y, hi);
+                }
+            }
+            1 => {
+                if y[k] >= y[ext] {
+                    ext = k;
+                } else if y[ext] - y[k] > threshold {
+                    push_turn(&mut out, t, y, ext);
+                    dir = -1;
+                    ext = k;
+                }
+            }
+            _ => {
+                if y[k] <= y[ext] {
+                    ext = k;
+                } else if y[k] - y[ext] > threshold {
+                    push_turn(&mut out, t, y, ext);
+                    dir = 1;
+                    ext = k;
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Add the turning point at sample `k`, refined by the parabola through k − 1, k, k + 1 (samples
+/// at the ends of the record are not turning points: the record starts or ends mid-swing).
+fn push_turn(out: &mut Vec<(f64, f64)>, t: &[f64], y: &[f64], k: usize) {
+    if k == 0 || k + 1 >= y.len() {
+        return;
+    }
+    let (a, b, c) = (y[k - 1], y[k], y[k + 1]);
+    let den = a - 2.0 * b + c;
+    let h = 0.5 * (t[k + 1] - t[k - 1]);
+    let (dt, v) = if den != 0.0 {
+        let d = 0.5 * (a - c) / den;
+        (d * h, b - 0.25 * (a - c) * d)
+    } else {
+        (0.0, b)
+    };
+    out.push((t[k] + dt, v));
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_damping_one_sees_beside_a_fast_mode_and_a_drift() {
+        // 0.3·e^{−0.2t}cos(2π·0.9 t) (ζ 0.035) + 0.05·e^{−3t}cos(2π·2.4 t) (fast, small)
+        // + 0.05·(1 − e^{−0.3t}) (a slow drift), 10 s at 10 ms.
+        let dt = 0.01;
+        let t: Vec<f64> = (0..1001).map(|k| k as f64 * dt).collect();
+        let w = 2.0 * std::f64::consts::PI * 0.9;
+        let y: Vec<f64> = t
+            .iter()
+            .map(|&x| {
+                let fast = 2.0 * std::f64::consts::PI * 2.4;
+                0.3 * (-0.2 * x).exp() * (w * x).cos()
+                    + 0.05 * (-3.0 * x).exp() * (fast * x).cos()
+                    + 0.05 * (1.0 - (-0.3 * x).exp())
+            })
+            .collect();
+        let (zeta, f) = dominant_oscillation(&t, &y, 0.0).unwrap();
+        assert!((f - 0.9).abs() < 0.01, "{f}");
+        let expected = 0.2 / (0.04 + w * w).sqrt();
+        assert!((zeta - expected).abs() < 0.005, "{zeta} vs {expected}");
+    }
+
+    #[test]
+    fn a_growing_oscillation_has_negative_damping_and_a_decay_has_none() {
+        let dt = 0.02;
+        let t: Vec<f64> = (0..501).map(|k| k as f64 * dt).collect();
+        let w = 2.0 * std::f64::consts::PI * 1.1;
+        let grow: Vec<f64> = t.iter().map(|&x| (0.1 * x).exp() * (w * x).sin()).collect();
+        let (zeta, f) = dominant_oscillation(&t, &grow, 0.0).unwrap();
+        assert!((f - 1.1).abs() < 0.01, "{f}");
+        assert!((zeta + 0.1 / (0.01 + w * w).sqrt()).abs() < 1e-3, "{zeta}");
+        let decay: Vec<f64> = t.iter().map(|&x| (-0.5 * x).exp()).collect();
+        assert_eq!(dominant_oscillation(&t, &decay, 0.0), None);
+        let flat = vec![1.0; t.len()];
+        assert_eq!(dominant_oscillation(&t, &flat, 0.0), None);
+    }
 
     #[test]
     fn a_damped_sine_after_a_step() {
