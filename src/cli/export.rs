@@ -14,7 +14,9 @@ use gridfmu::power::plant::config::Configuration;
 /// Arguments of `gridfmu export`.
 #[derive(Debug, Clone, clap::Args)]
 pub struct ExportArgs {
-    /// Folder to write the .fmu files to.
+    /// Folder to write the .fmu files to, and the SSP package of the pair the plant side was
+    /// exported for (`NewEngland39_RobustExcitation.ssp` for vc/designed/design-b,
+    /// `NewEngland39_Ieee421Baseline.ssp` for baseline-fmu).
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
     /// Design file (JSON, spec/product.md "The design file") for RobustExcitation.fmu; without
