@@ -390,17 +390,29 @@ pub fn ending(r: &RunResult) -> String {
     }
 }
 
+/// What every experiment run needs: the case, the controller FMUs, the library to package, the
+/// output folder and the communication step (s).
+#[derive(Clone, Copy)]
+pub struct RunContext<'a> {
+    /// The case of the plant FMUs.
+    pub case: &'a Case,
+    /// The controller FMUs.
+    pub ctrls: &'a Controllers,
+    /// libgridfmu.so.
+    pub lib: &'a Path,
+    /// Output folder (CSVs, figures, `fmus/`, `ssp/`).
+    pub out: &'a Path,
+    /// Communication step (s).
+    pub step: f64,
+}
+
 /// One experiment: export, run both configurations, write the CSVs; the report section.
 pub fn experiment(
     e: &PaperExperiment,
-    case: &Case,
-    ctrls: &Controllers,
-    lib: &Path,
-    out: &Path,
-    step: f64,
+    cx: &RunContext,
 ) -> anyhow::Result<(String, Vec<RunResult>)> {
     let scenario = Scenario::named(e.scenario)?;
-    experiment_with(e, &scenario, e.scenario, case, ctrls, lib, out, step)
+    experiment_with(e, &scenario, e.scenario, cx)
 }
 
 /// The scenario with every fault cleared `duration` seconds after it starts.
@@ -431,13 +443,16 @@ pub fn fault_duration(scenario: &Scenario) -> Option<f64> {
 /// FMUs at `step`, Gauss–Seidel), down to `grid`; `None` if there is none.
 pub fn survivable_clearing(
     e: &PaperExperiment,
-    case: &Case,
-    ctrls: &Controllers,
-    lib: &Path,
-    out: &Path,
-    step: f64,
+    cx: &RunContext,
     grid: f64,
 ) -> anyhow::Result<Option<f64>> {
+    let RunContext {
+        case,
+        ctrls,
+        lib,
+        out,
+        step,
+    } = *cx;
     let base = Scenario::named(e.scenario)?;
     let Some(paper) = fault_duration(&base) else {
         return Ok(None);
@@ -473,17 +488,19 @@ pub fn survivable_clearing(
 }
 
 /// One experiment on a given scenario; `tag` names its files and its section.
-#[allow(clippy::too_many_arguments)]
 pub fn experiment_with(
     e: &PaperExperiment,
     scenario: &Scenario,
     tag: &str,
-    case: &Case,
-    ctrls: &Controllers,
-    lib: &Path,
-    out: &Path,
-    step: f64,
+    cx: &RunContext,
 ) -> anyhow::Result<(String, Vec<RunResult>)> {
+    let RunContext {
+        case,
+        ctrls,
+        lib,
+        out,
+        step,
+    } = *cx;
     let mut results = Vec::new();
     for &c in &e.configs {
         let dir = out.join("fmus").join(format!("{tag}-{c}"));

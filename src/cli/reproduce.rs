@@ -323,10 +323,16 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
          logarithmic decrement of its swings (turning points with reversals under 5 % of the \
          range ignored; a least-squares line through ln(swing); `src/control/metrics.rs`).\n"
     )?;
+    let cx = super::experiments::RunContext {
+        case: &case,
+        ctrls: &ctrls,
+        lib: &lib,
+        out: &exp_dir,
+        step: 0.005,
+    };
     let mut lost = Vec::new();
     for e in &super::experiments::EXPERIMENTS {
-        let (section, runs) =
-            super::experiments::experiment(e, &case, &ctrls, &lib, &exp_dir, 0.005)?;
+        let (section, runs) = super::experiments::experiment(e, &cx)?;
         report.push_str(&section);
         if runs.iter().any(|r| !r.completed()) {
             lost.push(e);
@@ -346,14 +352,10 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
         )?;
     }
     for e in lost {
-        match super::experiments::survivable_clearing(
-            e, &case, &ctrls, &lib, &exp_dir, 0.005, 0.01,
-        )? {
+        match super::experiments::survivable_clearing(e, &cx, 0.01)? {
             Some(d) => {
                 let sc = super::experiments::with_clearing(&Scenario::named(e.scenario)?, d);
-                let (section, _) = super::experiments::experiment_with(
-                    e, &sc, &sc.name, &case, &ctrls, &lib, &exp_dir, 0.005,
-                )?;
+                let (section, _) = super::experiments::experiment_with(e, &sc, &sc.name, &cx)?;
                 writeln!(
                     report,
                     "Fault duration {:.0} ms (paper: 150 ms).\n",
