@@ -9,6 +9,7 @@
 //! - [`modal`]: eigenvalues, eigenvectors and participation factors of the linearised plant.
 
 pub mod case;
+mod dense;
 pub mod devices;
 pub mod disturbance;
 pub mod modal;

@@ -37,13 +37,15 @@
 //! 39 (+ one node per split line) complex nodes, reduced to those with machines, motors or
 //! nonlinear loads ([`NetworkSolver`]): 10 on `ne39-pai`, 35 on `ne39-paper`. A dense LU is done
 //! once per topology change; each solve afterwards costs m² complex multiply-adds (m the reduced
-//! size), no allocation. A much larger case would want a sparse factorisation.
+//! size), no allocation, with the factors in contiguous split real/imaginary arrays
+//! ([`super::dense::ComplexLu`]: nalgebra's solve bit for bit, 3–5 times faster). A much larger
+//! case would want a sparse factorisation.
 
-use nalgebra::linalg::LU;
-use nalgebra::{Complex, DMatrix, DVector, Dyn};
+use nalgebra::{Complex, DMatrix, DVector};
 use thiserror::Error;
 
 use super::case::Case;
+use super::dense::ComplexLu;
 use super::powerflow::branch_admittances;
 
 /// Complex number (pu).
@@ -318,9 +320,9 @@ pub struct NetworkSolver {
     n: usize,
     kept: Vec<usize>,
     eliminated: Vec<usize>,
-    lu: LU<Complex64, Dyn, Dyn>,
-    /// `−Y_ee⁻¹·Y_ek` (eliminated × kept).
-    recover: DMatrix<Complex64>,
+    lu: ComplexLu,
+    /// `−Y_ee⁻¹·Y_ek` (eliminated × kept), row-major (one eliminated node's row contiguous).
+    recover: Vec<Complex64>,
     next: DVector<Complex64>,
     out: Vec<Complex64>,
     options: NetworkOptions,
@@ -328,7 +330,9 @@ pub struct NetworkSolver {
     warm: bool,
 }
 
-fn factor(y: DMatrix<Complex64>) -> Result<LU<Complex64, Dyn, Dyn>, NetworkError> {
+fn factor(
+    y: DMatrix<Complex64>,
+) -> Result<nalgebra::linalg::LU<Complex64, nalgebra::Dyn, nalgebra::Dyn>, NetworkError> {
     let lu = y.lu();
     if !lu.is_invertible() || !lu.u().diagonal().iter().all(|d| d.norm() > 1e-14) {
         return Err(NetworkError::Singular);
@@ -376,6 +380,11 @@ impl NetworkSolver {
             let y_red = y_kk + y_ke * &recover;
             (factor(y_red)?, recover)
         };
+        let lu = ComplexLu::from_lu(&lu);
+        let recover = (0..recover.nrows())
+            .flat_map(|r| (0..m).map(move |c| (r, c)))
+            .map(|(r, c)| recover[(r, c)])
+            .collect();
         Ok(Self {
             n,
             kept,
@@ -411,10 +420,11 @@ impl NetworkSolver {
 
     /// Fill the eliminated entries of `v` from the kept ones.
     pub fn expand(&self, v: &mut [Complex64]) {
-        for (r, &e) in self.eliminated.iter().enumerate() {
+        let m = self.kept.len();
+        for (row, &e) in self.recover.chunks_exact(m).zip(&self.eliminated) {
             let mut acc = ZERO;
-            for (c, &k) in self.kept.iter().enumerate() {
-                acc += self.recover[(r, c)] * v[k];
+            for (y, &k) in row.iter().zip(&self.kept) {
+                acc += y * v[k];
             }
             v[e] = acc;
         }
@@ -422,7 +432,7 @@ impl NetworkSolver {
 
     /// One linear solve of `Y_red·V_k = rhs_k` (in `self.next`).
     fn linear(&mut self) -> Result<(), NetworkError> {
-        if !self.lu.solve_mut(&mut self.next) {
+        if !self.lu.solve_mut(self.next.as_mut_slice()) {
             return Err(NetworkError::Singular);
         }
         if self
@@ -468,6 +478,10 @@ impl NetworkSolver {
         if !warm {
             self.solve_linear(source, v)?;
         }
+        // `max |ΔV| < tolerance` decided without a `hypot` per node where |ΔV|² is clearly on one
+        // side of tolerance² (margin 1e-9, far above the rounding of either): the same decision.
+        let tol = self.options.tolerance_pu;
+        let (below, above) = (tol * tol * (1.0 - 1e-9), tol * tol * (1.0 + 1e-9));
         let mut change = f64::INFINITY;
         for iteration in 1..=self.options.max_iterations {
             self.out.fill(ZERO);
@@ -476,15 +490,28 @@ impl NetworkSolver {
                 self.next[i] = source[k] - self.out[k];
             }
             self.linear()?;
-            change = 0.0;
+            let mut converged = true;
+            let mut finite = true;
             for (i, &k) in self.kept.iter().enumerate() {
-                change = change.max((self.next[i] - v[k]).norm());
+                let d = self.next[i] - v[k];
+                let q = d.norm_sqr();
+                finite &= d.re.is_finite() && d.im.is_finite();
+                if q >= below && (q > above || d.norm() >= tol) {
+                    converged = false;
+                }
+                if iteration == self.options.max_iterations {
+                    change = if i == 0 {
+                        d.norm()
+                    } else {
+                        change.max(d.norm())
+                    };
+                }
                 v[k] = self.next[i];
             }
-            if !change.is_finite() {
+            if !finite {
                 return Err(NetworkError::Diverged);
             }
-            if change < self.options.tolerance_pu {
+            if converged {
                 self.warm = true;
                 return Ok(iteration + usize::from(!warm));
             }

@@ -63,15 +63,15 @@ impl StaticLoad {
         };
         let ratio = v / self.v0;
         let e = Complex64::new(
-            self.s_e.re * ratio.powf(self.np),
-            self.s_e.im * ratio.powf(self.nq),
+            self.s_e.re * power_law(ratio, self.np),
+            self.s_e.im * power_law(ratio, self.nq),
         );
         z + p + e
     }
 
     /// Current drawn at the voltage phasor `v`: I = conj(S(|V|)/V); zero at V = 0.
     pub fn current(&self, v: Complex64) -> Complex64 {
-        if v.norm() == 0.0 {
+        if v.re == 0.0 && v.im == 0.0 {
             return Complex64::new(0.0, 0.0);
         }
         (self.power(v.norm()) / v).conj()
@@ -82,6 +82,16 @@ impl StaticLoad {
     pub fn impedance_admittance(&self) -> Complex64 {
         self.s_z.conj() / (self.v0 * self.v0)
     }
+}
+
+/// `x^n` for the exciting-current exponents: `x·x` for n = 2 (the default P exponent), `powf`
+/// otherwise (`powf` was a sixth of the plant's time). glibc's `pow(x, 2)` is not always the
+/// correctly rounded `x·x` (it differs in the last bit for about 1 x in 1200), so this is a
+/// round-off change. Not `powi` for the Q exponent 8: repeated squaring differs from `powf` in the
+/// last bit for three x in four, which shifts the design computed on the plant, and with it the
+/// checked-in model description of RobustExcitation, in the 14th digit.
+fn power_law(x: f64, n: f64) -> f64 {
+    if n == 2.0 { x * x } else { x.powf(n) }
 }
 
 /// Susceptance B (pu) of the shunt that makes the bus consume `q_share` (pu) in total, given that
@@ -162,6 +172,17 @@ mod tests {
         let y = load.impedance_admittance();
         let sz = v * (y * v).conj();
         assert!((sz - load.s_z * (0.95_f64 / 1.02).powi(2)).norm() < 1e-12);
+    }
+
+    #[test]
+    fn power_law_is_powf_to_round_off() {
+        for &n in &[2.0, 8.0, 1.5] {
+            for k in 0..2000 {
+                let x = 0.001 + 0.000_653 * f64::from(k);
+                let (a, b) = (power_law(x, n), x.powf(n));
+                assert!((a - b).abs() <= f64::EPSILON * b, "{x}^{n}: {a} vs {b}");
+            }
+        }
     }
 
     #[test]

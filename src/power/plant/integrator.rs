@@ -29,10 +29,14 @@
 //! - cost: ≈ 2.3 evaluations of f per step over the 20 s (3–4 during the swings, 1 when settled),
 //!   3 Jacobians (t = 0, fault, clearing); the 20 s run takes ≈ 25–35 ms on `ne39-pai` (f ≈ 0.8 µs
 //!   with the Kron-reduced network; the dense n × n Newton solve is now the larger part), ≈ 4–5 times
-//!   that on `ne39-paper` (145 states, 35 network nodes, nonlinear loads).
+//!   that on `ne39-paper` (145 states, 35 network nodes, nonlinear loads). The Newton solve uses
+//!   nalgebra's factorisation with the triangular solves of [`crate::power::dense::RealLu`]
+//!   (the same operations, contiguous and vectorised): docs/plant.md, "Speed", has the current
+//!   figures.
 
-use nalgebra::linalg::LU;
-use nalgebra::{DMatrix, DVector, Dyn};
+use nalgebra::DMatrix;
+
+use crate::power::dense::RealLu;
 
 /// Options of the integrator.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -74,7 +78,7 @@ pub(crate) struct Trapezoid {
     n: usize,
     jac: DMatrix<f64>,
     jac_valid: bool,
-    lu: Option<(LU<f64, Dyn, Dyn>, f64)>,
+    lu: Option<(RealLu, f64)>,
     /// f at the current state, when known.
     pub f_n: Vec<f64>,
     pub f_valid: bool,
@@ -83,7 +87,7 @@ pub(crate) struct Trapezoid {
     prev: Option<f64>,
     x_new: Vec<f64>,
     f_new: Vec<f64>,
-    r: DVector<f64>,
+    r: Vec<f64>,
     work: Vec<f64>,
     /// Counters (evaluations of f, Jacobians).
     pub evaluations: usize,
@@ -104,7 +108,7 @@ impl Trapezoid {
             prev: None,
             x_new: vec![0.0; n],
             f_new: vec![0.0; n],
-            r: DVector::zeros(n),
+            r: vec![0.0; n],
             work: vec![0.0; n],
             evaluations: 0,
             jacobians: 0,
@@ -193,7 +197,7 @@ impl Trapezoid {
         for i in 0..self.n {
             m[(i, i)] += 1.0;
         }
-        self.lu = Some((m.lu(), h));
+        self.lu = Some((RealLu::new(m), h));
     }
 
     /// Advance `x` by `h` in place.
@@ -259,7 +263,7 @@ impl Trapezoid {
                     break;
                 }
                 previous = residual;
-                let Some((lu, _)) = &self.lu else { break };
+                let Some((lu, _)) = &mut self.lu else { break };
                 if !lu.solve_mut(&mut self.r) {
                     break;
                 }

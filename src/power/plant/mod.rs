@@ -400,6 +400,8 @@ pub struct Plant {
     initial: Model,
     integrator: Trapezoid,
     x: Vec<f64>,
+    /// Work: the state at the start of an internal step (for the retries in substeps).
+    x_start: Vec<f64>,
     time: f64,
     actions: Vec<Action>,
     next_action: usize,
@@ -438,6 +440,7 @@ impl Plant {
             initial: model.clone(),
             model,
             integrator: Trapezoid::new(n, config.integrator),
+            x_start: x.clone(),
             x,
             time: 0.0,
             actions: Vec::new(),
@@ -869,7 +872,14 @@ impl Plant {
     /// ESAC1A's regulator swinging from one limit to the other at a fault clearing); shorter steps
     /// resolve the crossing. Deterministic: the sequence of attempts is fixed.
     fn advance(&mut self, dt: f64) -> Result<(), StepFailure<PlantError>> {
-        let x_start = self.x.clone();
+        let mut x_start = std::mem::take(&mut self.x_start);
+        x_start.clone_from(&self.x);
+        let result = self.advance_from(dt, &x_start);
+        self.x_start = x_start;
+        result
+    }
+
+    fn advance_from(&mut self, dt: f64, x_start: &[f64]) -> Result<(), StepFailure<PlantError>> {
         let mut failure = {
             let (model, inputs) = (&mut self.model, &self.inputs);
             let mut f = |x: &[f64], dx: &mut [f64]| model.rhs(x, inputs, dx);
@@ -880,7 +890,7 @@ impl Plant {
             }
         };
         for pieces in [2_u32, 4, 8, 16] {
-            self.x.copy_from_slice(&x_start);
+            self.x.copy_from_slice(x_start);
             self.integrator.invalidate();
             let h = dt / f64::from(pieces);
             let (model, inputs) = (&mut self.model, &self.inputs);
@@ -891,7 +901,7 @@ impl Plant {
                 Err(e) => failure = e,
             }
         }
-        self.x.copy_from_slice(&x_start);
+        self.x.copy_from_slice(x_start);
         Err(failure)
     }
 

@@ -186,6 +186,8 @@ pub(crate) struct Model {
     /// Work: node voltages of the last evaluation, sources, rotations of salient machines.
     pub v: Vec<Complex64>,
     source: Vec<Complex64>,
+    /// Per generator `e^{j(δ − π/2)}` at the last network solution, and its square.
+    rot: Vec<Complex64>,
     rot2: Vec<Complex64>,
     pub last_iterations: usize,
     /// Linear network solves so far.
@@ -456,6 +458,7 @@ impl Model {
         let solver = NetworkSolver::reduced(y, &kept, net_options)?;
         Ok(Self {
             base_mva: base,
+            rot: vec![ZERO; gens.len()],
             rot2: vec![ZERO; gens.len()],
             gens,
             motors,
@@ -509,6 +512,7 @@ impl Model {
             let r = Complex64::from_polar(1.0, delta - std::f64::consts::FRAC_PI_2);
             // Norton source of the stator: I_dq = E'q/X'd along d (module network, salient_split).
             self.source[g.node] += r * (e_qp / g.p.xd_prime);
+            self.rot[i] = r;
             self.rot2[i] = r * r;
         }
         for m in &self.motors {
@@ -552,7 +556,9 @@ impl Model {
     pub fn rhs(&mut self, x: &[f64], u: &PlantInputs, dx: &mut [f64]) -> Result<(), PlantError> {
         self.solve_network(x)?;
         for (i, g) in self.gens.iter().enumerate() {
-            let s = gen_signals(g, x, &self.v, u, i);
+            // conj(e^{j(δ − π/2)}) is the rotation `one_axis::to_dq` computes, bit for bit (cos is
+            // even and sin odd in libm): one sin/cos per machine and evaluation instead of two.
+            let s = gen_signals_rotated(g, x, &self.v, u, i, self.rot[i].conj());
             let o = g.offset;
             let state = GeneratorState {
                 delta: x[o],
@@ -642,11 +648,26 @@ pub(crate) fn gen_signals(
     u: &PlantInputs,
     i: usize,
 ) -> GenSignals {
+    let delta = x[g.offset];
+    let to_dq = Complex64::from_polar(1.0, -(delta - std::f64::consts::FRAC_PI_2));
+    gen_signals_rotated(g, x, v, u, i, to_dq)
+}
+
+/// [`gen_signals`] with the rotation into the machine frame `e^{−j(δ − π/2)}` given.
+fn gen_signals_rotated(
+    g: &GenUnit,
+    x: &[f64],
+    v: &[Complex64],
+    u: &PlantInputs,
+    i: usize,
+    to_dq: Complex64,
+) -> GenSignals {
     let o = g.offset;
-    let (delta, omega, e_qp, vtr) = (x[o], x[o + 1], x[o + 2], x[o + 3]);
+    let (omega, e_qp, vtr) = (x[o + 1], x[o + 2], x[o + 3]);
     let vbus = v[g.node];
     // Stator (one_axis::stator_currents, with one rotation): Id = (E'q − Vq)/X'd, Iq = Vd/Xq_s.
-    let (vd, vq) = one_axis::to_dq(vbus, delta);
+    let r = vbus * to_dq;
+    let (vd, vq) = (r.re, r.im);
     let id = (e_qp - vq) / g.p.xd_prime;
     let iq = vd / g.p.xq_stator();
     let internal_vs = match (&g.pss, g.pss_offset, &g.ieeest) {
