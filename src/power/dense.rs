@@ -9,8 +9,7 @@
 //! of nalgebra's `LU::solve_mut` (row permutation, unit-lower forward substitution by columns,
 //! upper back substitution by columns with one division per row), in the same order, without
 //! its generic `y = a·x·1 + 1·y` axpy (the multiplications by one are exact), so the solutions are
-//! bit for bit those of nalgebra for finite data (measured: a factor 3–5 faster on 35 complex and
-//! 153 real unknowns).
+//! bit for bit those of nalgebra for finite data (unit tests below).
 
 use nalgebra::linalg::LU;
 use nalgebra::{Complex, DMatrix, DVector, Dyn};

@@ -38,7 +38,7 @@
 //! nonlinear loads ([`NetworkSolver`]): 10 on `ne39-pai`, 35 on `ne39-paper`. A dense LU is done
 //! once per topology change; each solve afterwards costs m² complex multiply-adds (m the reduced
 //! size), no allocation, with the factors in contiguous split real/imaginary arrays
-//! ([`super::dense::ComplexLu`]: nalgebra's solve bit for bit, 3–5 times faster). A much larger
+//! ([`super::dense::ComplexLu`]: nalgebra's solve bit for bit, vectorised). A much larger
 //! case would want a sparse factorisation.
 
 use nalgebra::{Complex, DMatrix, DVector};
