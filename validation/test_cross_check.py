@@ -26,6 +26,11 @@ import subprocess
 import numpy as np
 import pytest
 
+# fmpy 0.3.32's validate_signal imports from the deprecated `scipy.ndimage.filters` namespace on
+# every call (fmpy's code, not ours): that one warning is silenced here, nothing else.
+pytestmark = pytest.mark.filterwarnings(
+    "ignore:Please import `m.*_filter1d` from the `scipy.ndimage` namespace:DeprecationWarning")
+
 MODELS = ["RobustExcitation", "Ieee421Baseline", "NewEngland39"]
 # Outputs with direct feedthrough from an input (their recorded value depends on when the
 # importer samples them): the PSS (lead-lag feedthrough Kstab*T1*T3/(T2*T4)) and ESAC1A's Efd
