@@ -362,6 +362,26 @@ def fmu2slave_master(unzipped, fmus: dict, wires, record, stop, h_step, ordering
     return res
 
 
+# The wiring of the exported pairs (gridfmu's `experiments::pairing`): plant <-> RobustExcitation
+# (configurations designed, vc, design-b) and plant <-> Ieee421Baseline (baseline).
+CTRL_WIRES = [("plant.G4.dVtr", "ctrl.G4.dVtr"), ("plant.G2.dOmega", "ctrl.G2.dOmega"),
+              ("ctrl.G4.Vc", "plant.G4.Vc"), ("ctrl.G2.Vs", "plant.G2.Vs")]
+BASE_WIRES = [("plant.G4.dVt", "base.G4.dVt"), ("plant.G4.dIfd", "base.G4.dIfd"),
+              ("plant.G2.dOmega", "base.G2.dOmega"), ("base.G4.dEfd", "plant.G4.dEfd"),
+              ("base.G2.Vs", "plant.G2.Vs")]
+
+
+def feedthrough_outputs(fmu_path):
+    """The outputs whose ModelStructure lists an input among their dependencies (direct
+    feedthrough), as the FMU declares them; an output without a dependency list counts too."""
+    import fmpy
+
+    md = fmpy.read_model_description(str(fmu_path))
+    inputs = {v.name for v in md.modelVariables if v.causality == "input"}
+    return {o.variable.name for o in md.outputs
+            if o.dependencies is None or any(d.name in inputs for d in o.dependencies)}
+
+
 def ssp_stop_time(ssp):
     """The DefaultExperiment stopTime of an SSP package (the scenario's stop time)."""
     import xml.etree.ElementTree as ET

@@ -26,17 +26,15 @@ import subprocess
 import numpy as np
 import pytest
 
+from conftest import feedthrough_outputs
+
 # fmpy 0.3.32's validate_signal imports from the deprecated `scipy.ndimage.filters` namespace on
 # every call (fmpy's code, not ours): that one warning is silenced here, nothing else.
 pytestmark = pytest.mark.filterwarnings(
     "ignore:Please import `m.*_filter1d` from the `scipy.ndimage` namespace:DeprecationWarning")
 
 MODELS = ["RobustExcitation", "Ieee421Baseline", "NewEngland39"]
-# Outputs with direct feedthrough from an input (their recorded value depends on when the
-# importer samples them): the PSS (lead-lag feedthrough Kstab*T1*T3/(T2*T4)) and ESAC1A's Efd
-# (FEX(KC*IFD/VE) reads dIfd directly).
-FEEDTHROUGH = {"RobustExcitation": {"G2.Vs"}, "Ieee421Baseline": {"G2.Vs", "G4.dEfd"},
-               "NewEngland39": set()}
+
 
 
 @pytest.fixture(scope="module")
@@ -76,6 +74,9 @@ def test_each_fmu_passes_the_cross_check_in_fmpy(repo, model, figures, tmp_path)
     ref = read_csv(str(d / f"{model}_ref.csv"))
     inp = read_csv(str(d / f"{model}_in.csv"))
     names = list(ref.dtype.names[1:])
+    # Outputs with direct feedthrough, as the FMU's ModelStructure declares them (the PSS's Vs,
+    # ESAC1A's Efd): their recorded value depends on when the importer samples them.
+    feedthrough = feedthrough_outputs(d / f"{model}.fmu")
     # Exactly the call of `python -m fmpy.cross_check --simulate` (fmpy/cross_check/__main__.py):
     # for co-simulation fmpy then steps at its automatic output interval (0.008 s for 5 s), not
     # at StepSize, and interpolates the inputs linearly between rows.
@@ -96,17 +97,17 @@ def test_each_fmu_passes_the_cross_check_in_fmpy(repo, model, figures, tmp_path)
     worst_lag, worst_direct = 0.0, 0.0
     for n in names:
         d_rel = np.max(np.abs(res[n] - ref[n]) / np.maximum(1.0, np.abs(ref[n])))
-        if n in FEEDTHROUGH[model]:
+        if n in feedthrough:
             worst_lag = max(worst_lag, d_rel)
         else:
             worst_direct = max(worst_direct, d_rel)
-    if set(names) - FEEDTHROUGH[model]:
+    if set(names) - feedthrough:
         figures(f"cross-check {model}: fmpy vs _ref.csv, outputs without feedthrough",
                 f"{worst_direct:.2e} relative")
-    if FEEDTHROUGH[model]:
+    if feedthrough & set(names):
         figures(f"cross-check {model}: feedthrough outputs (sampling instant differs)",
                 f"{worst_lag:.2e} relative")
-    # The reference is written with 12 significant digits.
+    # The files hold shortest round-trip decimals: the values themselves.
     assert worst_direct <= 1e-9, worst_direct
 
     # File the result as the cross-check repository expects and validate that too.

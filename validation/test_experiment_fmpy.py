@@ -16,14 +16,9 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import fmu2slave_master, run_cosim, ssp_stop_time
+from conftest import BASE_WIRES, CTRL_WIRES, fmu2slave_master, run_cosim, ssp_stop_time
 
 H = 0.005
-CTRL_WIRES = [("plant.G4.dVtr", "ctrl.G4.dVtr"), ("plant.G2.dOmega", "ctrl.G2.dOmega"),
-              ("ctrl.G4.Vc", "plant.G4.Vc"), ("ctrl.G2.Vs", "plant.G2.Vs")]
-BASE_WIRES = [("plant.G4.dVt", "base.G4.dVt"), ("plant.G4.dIfd", "base.G4.dIfd"),
-              ("plant.G2.dOmega", "base.G2.dOmega"), ("base.G4.dEfd", "plant.G4.dEfd"),
-              ("base.G2.Vs", "plant.G2.Vs")]
 PLANT = ["plant.G4.Vt", "plant.G4.P", "plant.G2.Vt", "plant.G2.Q", "plant.G2.delta",
          "plant.G4.delta", "plant.G5.delta"]
 # (scenario, configuration) of the paper's figures, as in src/cli/experiments.rs

@@ -26,22 +26,15 @@ import zipfile
 import numpy as np
 import pytest
 
-from conftest import run_cosim, ssp_stop_time
+from conftest import BASE_WIRES, CTRL_WIRES, feedthrough_outputs, run_cosim, ssp_stop_time
 
 H = 0.005  # the stop time: the scenario's, from the SSD's DefaultExperiment
 PLANT = ["G4.Vt", "G4.P", "G2.Vt", "G2.Q", "G2.delta", "G4.delta", "G5.delta"]
 PAIRS = {
-    # plant-config -> (ssp name, partner instance, partner fmu, wires, partner outputs w/o feedthrough)
-    "designed": ("NewEngland39_RobustExcitation", "ctrl", "RobustExcitation.fmu",
-                 [("plant.G4.dVtr", "ctrl.G4.dVtr"), ("plant.G2.dOmega", "ctrl.G2.dOmega"),
-                  ("ctrl.G4.Vc", "plant.G4.Vc"), ("ctrl.G2.Vs", "plant.G2.Vs")], ["G4.Vc"]),
-    "vc": ("NewEngland39_RobustExcitation", "ctrl", "RobustExcitation.fmu",
-           [("plant.G4.dVtr", "ctrl.G4.dVtr"), ("plant.G2.dOmega", "ctrl.G2.dOmega"),
-            ("ctrl.G4.Vc", "plant.G4.Vc"), ("ctrl.G2.Vs", "plant.G2.Vs")], ["G4.Vc"]),
-    "baseline-fmu": ("NewEngland39_Ieee421Baseline", "base", "Ieee421Baseline.fmu",
-                     [("plant.G4.dVt", "base.G4.dVt"), ("plant.G4.dIfd", "base.G4.dIfd"),
-                      ("plant.G2.dOmega", "base.G2.dOmega"), ("base.G4.dEfd", "plant.G4.dEfd"),
-                      ("base.G2.Vs", "plant.G2.Vs")], []),
+    # plant-config -> (ssp name, partner instance, partner fmu, wires)
+    "designed": ("NewEngland39_RobustExcitation", "ctrl", "RobustExcitation.fmu", CTRL_WIRES),
+    "vc": ("NewEngland39_RobustExcitation", "ctrl", "RobustExcitation.fmu", CTRL_WIRES),
+    "baseline-fmu": ("NewEngland39_Ieee421Baseline", "base", "Ieee421Baseline.fmu", BASE_WIRES),
 }
 
 
@@ -90,7 +83,10 @@ def test_simulate_ssp_agrees_with_gridfmu(exported, tmp_path, gridfmu_bin, figur
     from fmpy.ssp.simulation import simulate_ssp
 
     pc, out = exported
-    name, partner, partner_fmu, wires, direct = PAIRS[pc]
+    name, partner, partner_fmu, wires = PAIRS[pc]
+    # The partner's connected outputs without direct feedthrough (its ModelStructure says which).
+    direct = [a.split(".", 1)[1] for a, _ in wires if a.startswith(f"{partner}.")]
+    direct = [v for v in direct if v not in feedthrough_outputs(out / partner_fmu)]
     ssp = out / f"{name}.ssp"
     params = ssp_parameters(ssp)
     if pc == "vc":

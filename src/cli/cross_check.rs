@@ -172,13 +172,6 @@ pub fn default_specs() -> Vec<CrossCheckSpec> {
     ]
 }
 
-/// Twelve significant digits: far below any importer's tolerance, and the files stay small.
-fn num(x: f64) -> String {
-    let s = format!("{x:.11e}");
-    // 1.00000000000e0 -> shortest form that parses to the printed value
-    s.parse::<f64>().map_or(s, |v| format!("{v}"))
-}
-
 /// Write the cross-check folder of one FMU under `root` (`root/fmus/2.0/cs/linux64/...`).
 pub fn write_one(
     fmu: &Path,
@@ -205,26 +198,24 @@ pub fn write_one(
     }
     csv.push('\n');
     for &t in &times {
-        csv.push_str(&num(t));
+        // Shortest round-trip decimals: any importer reads back exactly these values.
+        let _ = write!(csv, "{t}");
         for (_, s) in &spec.inputs {
-            let _ = write!(csv, ",{}", num(s.at(t)));
+            let _ = write!(csv, ",{}", s.at(t));
         }
         csv.push('\n');
     }
     let in_path = dir.join(format!("{}_in.csv", spec.model));
     std::fs::write(&in_path, &csv).with_context(|| format!("writing {}", in_path.display()))?;
 
-    // The reference: the FMU alone on exactly those input values (as written, re-parsed).
+    // The reference: the FMU alone on exactly those input values.
     let mut m = Master::new();
     m.add_fmu("m", fmu, InstantiateOptions::default())?;
     for (name, s) in &spec.inputs {
         m.drive(InputSeries {
             target: format!("m.{name}"),
             times: times.clone(),
-            values: times
-                .iter()
-                .map(|&t| num(s.at(t)).parse().unwrap_or(f64::NAN))
-                .collect(),
+            values: times.iter().map(|&t| s.at(t)).collect(),
         })?;
     }
     for o in &spec.outputs {
@@ -249,7 +240,7 @@ pub fn write_one(
     }
     csv.push('\n');
     for r in &rec.rows {
-        let cells: Vec<String> = r.iter().map(|&x| num(x)).collect();
+        let cells: Vec<String> = r.iter().map(|x| x.to_string()).collect();
         csv.push_str(&cells.join(","));
         csv.push('\n');
     }

@@ -227,6 +227,7 @@ pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
         _ => None,
     };
     if let Some(config) = config {
+        // `pairing` picks the controller by configuration; here there is just the one exported.
         let ctrls = super::experiments::Controllers {
             design_a: ctrl.clone(),
             design_b: ctrl.clone(),
