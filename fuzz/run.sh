@@ -4,10 +4,11 @@
 #
 #   bash fuzz/run.sh [EXECS]        (default 1500; FUZZ_SEED=S picks another seed)
 #
-# Steps: (1) build gridfmu's cdylib, its `gridfmu` binary and fuzz-calls with ASan for
-# x86_64-unknown-linux-gnu (--target keeps build scripts and proc-macros unsanitized); (2) export
-# RobustExcitation.fmu and NewEngland39.fmu around the ASan library; (3) run fuzz-calls with
-# detect_leaks=1.
+# Steps: (1) build the FMUs' cdylib (gridfmu-models) and fuzz-calls with ASan for
+# x86_64-unknown-linux-gnu (--target keeps build scripts and proc-macros unsanitized); the CLI
+# crates (clap, plotters, fonts) are not in this build; (2) export RobustExcitation.fmu and
+# NewEngland39.fmu around the ASan library with the normal `gridfmu` binary (export only packages
+# the library, it never loads it); (3) run fuzz-calls with detect_leaks=1.
 #
 # Runtime linking: rustc links the ASan runtime statically into *executables* only; the cdylib
 # keeps its __asan_* references undefined. They resolve at dlopen time against the runtime inside
@@ -27,11 +28,17 @@ out="$CARGO_TARGET_DIR/$TRIPLE/release"
 fmus="$CARGO_TARGET_DIR/fuzz-fmus"
 
 t0=$(date +%s)
-# One build, in the fuzz workspace: gridfmu (its cdylib, rlib and `gridfmu` export binary) and
-# fuzz-calls. (Building gridfmu from its own workspace into the same target dir as well makes the
-# two workspaces rebuild each other's gridfmu every time.)
-echo "fuzz: building gridfmu (cdylib + export binary) and fuzz-calls with AddressSanitizer"
-cargo build --release --target "$TRIPLE" --manifest-path "$here/Cargo.toml" -p gridfmu -p gridfmu-models -p gridfmu-fuzz
+# The export binary, built normally in gridfmu's own workspace and target dir (a no-op when
+# test.sh has built it).
+echo "fuzz: building the gridfmu export binary (normal build)"
+(unset RUSTFLAGS RUSTC_BOOTSTRAP CARGO_TARGET_DIR
+ cargo build --release --quiet --manifest-path "$root/Cargo.toml" -p gridfmu --bin gridfmu)
+exporter="$root/target/release/gridfmu"
+# One ASan build, in the fuzz workspace: the cdylib and fuzz-calls. (Building gridfmu-models from
+# its own workspace into the same target dir as well makes the two workspaces rebuild each
+# other's crates every time.)
+echo "fuzz: building the FMU library (gridfmu-models cdylib) and fuzz-calls with AddressSanitizer"
+cargo build --release --target "$TRIPLE" --manifest-path "$here/Cargo.toml" -p gridfmu-models -p gridfmu-fuzz
 t1=$(date +%s)
 
 lib="$out/libgridfmu_models.so"
@@ -43,8 +50,7 @@ fi
 echo "fuzz: $lib is ASan-instrumented ($n_asan __asan imports)"
 
 rm -rf "$fmus" && mkdir -p "$fmus"
-# The export binary is ASan-built too (it shares the build); its own leaks are not our subject.
-ASAN_OPTIONS=detect_leaks=0 "$out/gridfmu" export --library "$lib" \
+"$exporter" export --library "$lib" \
   --design "$root/data/designs/test-diagonal-7.json" --out "$fmus" >/dev/null
 echo "fuzz: exported $(cd "$fmus" && ls *.fmu | tr '\n' ' ')"
 

@@ -22,12 +22,12 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use arbitrary::{Arbitrary, Unstructured};
-use gridfmu::control::design_file::DesignFile;
-use gridfmu::fmi::import::{Fmu, Instance, InstantiateOptions};
-use gridfmu::fmi::state::SavedState;
-use gridfmu::fmi::types::*;
-use gridfmu::fmi::variables::VarType;
-use gridfmu::power::case::parse_case;
+use gridfmu_models::control::design_file::DesignFile;
+use gridfmu_host::import::{Fmu, Instance, InstantiateOptions};
+use gridfmu_fmi::state::SavedState;
+use gridfmu_fmi::types::*;
+use gridfmu_fmi::variables::VarType;
+use gridfmu_models::power::case::parse_case;
 
 // ---------------------------------------------------------------- deterministic generator ----
 

@@ -29,6 +29,7 @@
 //! log γ; a controller exists iff γ* < 1 for some multipliers. [`optimise_multipliers`] minimises
 //! γ* over (log τ, log θ): a scan of τ at θ = 1, then a compass search over every coordinate.
 
+use crate::numeric::search::{Stop, bisect};
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
@@ -351,22 +352,15 @@ fn least_level(p: &Problem, tau: f64, which: Which, o: &MultiplierOptions) -> f6
         Which::All => p.holds_at_level(tau, g).is_ok(),
         Which::Only(part) => p.part_holds_at_level(part, tau, g),
     };
-    let (mut lo, mut hi) = (o.gamma_range[0].ln(), o.gamma_range[1].ln());
+    let (lo, hi) = (o.gamma_range[0].ln(), o.gamma_range[1].ln());
     if !holds(hi.exp()) {
         return f64::INFINITY;
     }
     if holds(lo.exp()) {
         return lo.exp();
     }
-    while hi - lo > o.gamma_rel_tol.ln_1p() {
-        let mid = 0.5 * (lo + hi);
-        if holds(mid.exp()) {
-            hi = mid;
-        } else {
-            lo = mid;
-        }
-    }
-    hi.exp()
+    let stop = Stop::Width(o.gamma_rel_tol.ln_1p());
+    bisect(lo, hi, stop, |mid| holds(mid.exp())).1.exp()
 }
 
 /// γ* at (log10 τ, log10 θ of the non-reference channels).

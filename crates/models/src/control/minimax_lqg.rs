@@ -13,6 +13,7 @@
 // `!(x < limit)` is deliberate throughout: a NaN must fail every check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+use crate::numeric::search::{Stop, bisect};
 use nalgebra::{DMatrix, SymmetricEigen};
 use serde::{Deserialize, Serialize};
 
@@ -1104,14 +1105,16 @@ impl<'a> Search<'a> {
     /// Bisection in log τ between an infeasible τ and a feasible solution, down to rel_tol;
     /// returns the feasible end.
     fn bisect(&mut self, infeasible: f64, mut feasible: TauSolution) -> TauSolution {
-        let mut bad = infeasible.ln();
-        while (feasible.tau.ln() - bad).abs() > self.opts.rel_tol.ln_1p() {
-            let mid = 0.5 * (bad + feasible.tau.ln());
+        let stop = Stop::Width(self.opts.rel_tol.ln_1p());
+        bisect(infeasible.ln(), feasible.tau.ln(), stop, |mid| {
             match self.solve(mid.exp()) {
-                Ok(s) => feasible = s,
-                Err(_) => bad = mid,
+                Ok(s) => {
+                    feasible = s;
+                    true
+                }
+                Err(_) => false,
             }
-        }
+        });
         feasible
     }
 }

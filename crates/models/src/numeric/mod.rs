@@ -6,10 +6,12 @@
 //!   exact Jacobians and their enclosures over a box;
 //! - [`Real`]: the arithmetic a model needs, implemented by all three, so that one generic model
 //!   function serves plain evaluation, Jacobians and enclosures;
-//! - [`Cx`]: complex numbers over any [`Real`] (the network phasors of the models).
+//! - [`Cx`]: complex numbers over any [`Real`] (the network phasors of the models);
+//! - [`search`]: the one bisection and the one golden-section search of the project.
 
 pub mod dual;
 pub mod interval;
+pub mod search;
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
