@@ -8,7 +8,14 @@ set -euo pipefail
 cd "$(dirname "$0")"
 root=$(pwd)
 
-step() { printf '\n=== %s ===\n' "$*"; }
+t_start=$(date +%s)
+t_step=$t_start
+# Each step's header also says how long the previous one took (where CI time goes).
+step() {
+    local now; now=$(date +%s)
+    printf '\n=== %s === (previous step %d s, total %d s)\n' "$*" $((now - t_step)) $((now - t_start))
+    t_step=$now
+}
 
 step "format and lints"
 cargo fmt --check
@@ -68,3 +75,4 @@ fi
 "$venv/bin/pip" install -q --disable-pip-version-check -r validation/requirements.txt
 GRIDFMU_BIN="$root/target/release/gridfmu" GRIDFMU_FMU_DIR="$fmus" \
     "$venv/bin/python" -m pytest validation -q -p no:cacheprovider
+step "done"
