@@ -2,11 +2,13 @@
 //! the test design, `enableVc = false`) coupled through the importer for a long simulated run
 //! (default 1 h at a 10 ms step) with repeated faults, ONE pair of instances for the whole run.
 //!
-//! Wiring (exchanged at every step, Gauss–Seidel: plant, then controller, then the controller's
-//! output into the plant for the next step):
-//!   ctrl.G2.dOmega <- plant.G2.dOmega, ctrl.G4.dVtr <- plant.G4.dVtr, plant.G2.Vs <- ctrl.G2.Vs
+//! Wiring: the designed pair's (`gridfmu::studies::pairs::pairing_with`), exchanged at every
+//! step, Gauss–Seidel: plant, then controller, then the controller's outputs into the plant for
+//! the next step:
+//!   ctrl.G4.dVtr <- plant.G4.dVtr, ctrl.G2.dOmega <- plant.G2.dOmega,
+//!   plant.G4.Vc <- ctrl.G4.Vc, plant.G2.Vs <- ctrl.G2.Vs
 //! (G2 in `baseline` is on its AVR with its IEEEST and the external Vs adds to it; G4 is on the
-//! ESAC1A and Vc is off anyway).
+//! ESAC1A, which does not read Vc, and Vc is off anyway).
 //!
 //! Disturbances (the plant has 4 event slots, armed before initialisation), at 1/6, 2/6, 3/6
 //! and 4/6 of the run (600, 1200, 1800, 2400 s for an hour), each cleared after 100 ms without
@@ -40,6 +42,7 @@ use gridfmu::fmus::{self, FmuConfig, TEST_DESIGN};
 use gridfmu::power::case::load_case;
 use gridfmu::power::disturbance::Scenario;
 use gridfmu::power::plant::config::Configuration;
+use gridfmu::studies::pairs::pairing_with;
 
 type Error = Box<dyn std::error::Error>;
 
@@ -225,11 +228,24 @@ fn run() -> Result<bool, Error> {
     plant.exit_initialization_mode()?;
     ctrl.exit_initialization_mode()?;
 
-    let s = |v: &[&str]| v.iter().map(|x| x.to_string()).collect::<Vec<_>>();
-    let from_plant = refs(&pf, &s(&["G2.dOmega", "G4.dVtr"]))?;
-    let to_ctrl = refs(&cf, &s(&["G2.dOmega", "G4.dVtr"]))?;
-    let from_ctrl = refs(&cf, &s(&["G2.Vs"]))?;
-    let to_plant = refs(&pf, &s(&["G2.Vs"]))?;
+    // The designed pair's one wiring, split by direction (variable names without the instance).
+    let wiring = pairing_with(Configuration::Designed, &ctrl_path);
+    let (mut from_plant, mut to_ctrl, mut from_ctrl, mut to_plant) =
+        (vec![], vec![], vec![], vec![]);
+    for (a, b) in &wiring.connections {
+        let var = |sig: &str| sig.split_once('.').map_or(sig, |x| x.1).to_string();
+        if a.starts_with("plant.") {
+            from_plant.push(var(a));
+            to_ctrl.push(var(b));
+        } else {
+            from_ctrl.push(var(a));
+            to_plant.push(var(b));
+        }
+    }
+    let from_plant = refs(&pf, &from_plant)?;
+    let to_ctrl = refs(&cf, &to_ctrl)?;
+    let from_ctrl = refs(&cf, &from_ctrl)?;
+    let to_plant = refs(&pf, &to_plant)?;
     let buses = refs(
         &pf,
         &(1..=39).map(|b| format!("Bus{b}.Vm")).collect::<Vec<_>>(),

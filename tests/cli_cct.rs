@@ -60,6 +60,10 @@ fn fault_of(site: &str, from: &str, to: &str, clearing: &str, tc: f64) -> Distur
 }
 
 /// Stable iff `simulate` does not terminate before `1 + clearing + window`.
+///
+/// Deliberately not `gridfmu::studies::cct`'s stability test (the shared fault-on run, the
+/// prefault plant): an independent oracle, built from the plain plant library, that the study's
+/// bounds are checked against.
 fn stable(case: &str, config: Configuration, fault: Disturbance, tc: f64) -> bool {
     let case = load_case(case).unwrap();
     let window = 2.0;

@@ -13,6 +13,7 @@ use gridfmu::fmus::{self, FmuConfig};
 use gridfmu::power::case::load_case;
 use gridfmu::power::disturbance::Scenario;
 use gridfmu::power::plant::{Configuration, PlantConfig, simulate};
+use gridfmu::studies::pairs::pairing_with;
 
 #[test]
 fn the_designed_pair_rides_through_and_matches_the_library() {
@@ -39,13 +40,11 @@ fn the_designed_pair_rides_through_and_matches_the_library() {
         let mut m = Master::new();
         m.add_fmu("plant", &plant, InstantiateOptions::default())
             .unwrap();
-        m.add_fmu("ctrl", &ctrl, InstantiateOptions::default())
+        // The pair's one wiring (it also records the controller's outputs).
+        pairing_with(Configuration::Designed, &ctrl)
+            .wire(&mut m)
             .unwrap();
-        m.connect("plant.G4.dVtr", "ctrl.G4.dVtr").unwrap();
-        m.connect("plant.G2.dOmega", "ctrl.G2.dOmega").unwrap();
-        m.connect("ctrl.G4.Vc", "plant.G4.Vc").unwrap();
-        m.connect("ctrl.G2.Vs", "plant.G2.Vs").unwrap();
-        for s in ["plant.G4.Vt", "plant.G2.delta", "ctrl.G4.Vc"] {
+        for s in ["plant.G4.Vt", "plant.G2.delta"] {
             m.record(s).unwrap();
         }
         let (rec, end) = m
@@ -125,12 +124,10 @@ fn the_pairs_pulse_response_carries_the_closed_loop_modes() {
     let mut m = Master::new();
     m.add_fmu("plant", &plant, InstantiateOptions::default())
         .unwrap();
-    m.add_fmu("ctrl", &ctrl, InstantiateOptions::default())
+    // The pair's one wiring (it also records the controller's outputs).
+    pairing_with(Configuration::Designed, &ctrl)
+        .wire(&mut m)
         .unwrap();
-    m.connect("plant.G4.dVtr", "ctrl.G4.dVtr").unwrap();
-    m.connect("plant.G2.dOmega", "ctrl.G2.dOmega").unwrap();
-    m.connect("ctrl.G4.Vc", "plant.G4.Vc").unwrap();
-    m.connect("ctrl.G2.Vs", "plant.G2.Vs").unwrap();
     m.drive(InputSeries {
         target: "plant.G3.Vs".into(),
         times: vec![0.0, start, start + length],

@@ -380,13 +380,30 @@ def fmu2slave_master(unzipped, fmus: dict, wires, record, stop, h_step, ordering
     return res
 
 
-# The wiring of the exported pairs (gridfmu's `experiments::pairing`): plant <-> RobustExcitation
-# (configurations designed, vc, design-b) and plant <-> Ieee421Baseline (baseline).
-CTRL_WIRES = [("plant.G4.dVtr", "ctrl.G4.dVtr"), ("plant.G2.dOmega", "ctrl.G2.dOmega"),
-              ("ctrl.G4.Vc", "plant.G4.Vc"), ("ctrl.G2.Vs", "plant.G2.Vs")]
-BASE_WIRES = [("plant.G4.dVt", "base.G4.dVt"), ("plant.G4.dIfd", "base.G4.dIfd"),
-              ("plant.G2.dOmega", "base.G2.dOmega"), ("base.G4.dEfd", "plant.G4.dEfd"),
-              ("base.G2.Vs", "plant.G2.Vs")]
+def pair_wiring(ssp):
+    """The wiring of an exported pair as gridfmu states it once (`studies::pairs::pairing`), read
+    from the SSD of the SSP package `gridfmu export` writes beside the FMUs: the connections as
+    ("instance.variable", "instance.variable") pairs, in the SSD's order, and the inline parameter
+    bindings as {"instance.variable": value} (a Boolean as 0.0 / 1.0)."""
+    import xml.etree.ElementTree as ET
+    import zipfile
+
+    with zipfile.ZipFile(ssp) as z:
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+    ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+          "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
+    wires = [(f"{c.get('startElement')}.{c.get('startConnector')}",
+              f"{c.get('endElement')}.{c.get('endConnector')}")
+             for c in root.iterfind(".//ssd:Connections/ssd:Connection", ns)]
+    params = {}
+    for comp in root.iterfind(".//ssd:Elements/ssd:Component", ns):
+        for p in comp.iterfind(".//ssv:Parameter", ns):
+            (v,) = list(p)
+            value = v.get("value")
+            if v.tag.endswith("Boolean"):
+                value = 1.0 if value in ("true", "1") else 0.0
+            params[f"{comp.get('name')}.{p.get('name')}"] = float(value)
+    return wires, params
 
 
 def feedthrough_outputs(fmu_path):

@@ -5,10 +5,12 @@ hand-written fmpy FMU2Slave master and by `gridfmu cosim` with the same wiring, 
 time in both.
 
 The runs are those of `gridfmu reproduce` (section 6), at their full length: the stop time is the
-scenario's, read from the DefaultExperiment of the SSP package the export writes beside the FMUs. Each configuration's FMUs: the plant side of
-`designed` (G4 `external_vc`, G2's PSS outside) with RobustExcitation.fmu of Design A (`designed`,
-`vc` with enablePss = false) or of Design B (`design-b`); the plant side `baseline-fmu` with
-Ieee421Baseline.fmu (`baseline`).
+scenario's, read from the DefaultExperiment of the SSP package the export writes beside the FMUs,
+and so is the wiring (connections and parameter bindings: gridfmu's `studies::pairs::pairing`).
+Each configuration's FMUs: the plant side of `designed` (G4 `external_vc`, G2's PSS outside) with
+RobustExcitation.fmu of Design A (`designed`) or of Design B (`design-b`); the plant side of `vc`
+(G4 `external_vc`, G2 without PSS) with Design A and enablePss = false (`vc`); the plant side
+`baseline-fmu` with Ieee421Baseline.fmu (`baseline`).
 """
 
 import subprocess
@@ -16,12 +18,12 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import BASE_WIRES, CTRL_WIRES, fmu2slave_master, run_cosim, ssp_stop_time
+from conftest import fmu2slave_master, pair_wiring, run_cosim, ssp_stop_time
 
 H = 0.005
 PLANT = ["plant.G4.Vt", "plant.G4.P", "plant.G2.Vt", "plant.G2.Q", "plant.G2.delta",
          "plant.G4.delta", "plant.G5.delta"]
-# (scenario, configuration) of the paper's figures, as in src/cli/experiments.rs
+# (scenario, configuration) of the paper's figures, as in crates/studies/src/experiments.rs
 RUNS = [("line16-19-3ph", "designed"), ("line16-19-3ph", "vc"),
         ("line5-6-2lg", "designed"), ("line5-6-2lg", "vc"),
         ("bus20-load-step", "designed"), ("bus20-load-step", "design-b"),
@@ -49,16 +51,21 @@ def exports(gridfmu_bin, design_file, tmp_path_factory):
 
 
 def setup(exports, scenario, config):
+    """The FMUs, the wiring (connections and parameters, from the SSD the export writes), the
+    signals to record and the stop time of one run."""
     if config == "baseline":
         d = exports(scenario, "baseline-fmu")
-        return ({"plant": d / "NewEngland39.fmu", "base": d / "Ieee421Baseline.fmu"}, BASE_WIRES,
-                PLANT + ["base.G4.dEfd", "base.G2.Vs"], {},
-                ssp_stop_time(d / "NewEngland39_Ieee421Baseline.ssp"))
-    d = exports(scenario, "designed", "B" if config == "design-b" else "A")
-    params = {"ctrl.enablePss": 0.0} if config == "vc" else {}
-    return ({"plant": d / "NewEngland39.fmu", "ctrl": d / "RobustExcitation.fmu"}, CTRL_WIRES,
-            PLANT + ["ctrl.G4.Vc", "ctrl.G2.Vs"], params,
-            ssp_stop_time(d / "NewEngland39_RobustExcitation.ssp"))
+        ssp = d / "NewEngland39_Ieee421Baseline.ssp"
+        wires, params = pair_wiring(ssp)
+        return ({"plant": d / "NewEngland39.fmu", "base": d / "Ieee421Baseline.fmu"}, wires,
+                PLANT + ["base.G4.dEfd", "base.G2.Vs"], params, ssp_stop_time(ssp))
+    # `vc`: its own export, whose SSD binds enablePss = false.
+    d = exports(scenario, "vc" if config == "vc" else "designed",
+                "B" if config == "design-b" else "A")
+    ssp = d / "NewEngland39_RobustExcitation.ssp"
+    wires, params = pair_wiring(ssp)
+    return ({"plant": d / "NewEngland39.fmu", "ctrl": d / "RobustExcitation.fmu"}, wires,
+            PLANT + ["ctrl.G4.Vc", "ctrl.G2.Vs"], params, ssp_stop_time(ssp))
 
 
 @pytest.mark.parametrize("ordering", ["gauss-seidel", "jacobi"])

@@ -26,15 +26,15 @@ import zipfile
 import numpy as np
 import pytest
 
-from conftest import BASE_WIRES, CTRL_WIRES, feedthrough_outputs, run_cosim, ssp_stop_time
+from conftest import feedthrough_outputs, pair_wiring, run_cosim, ssp_stop_time
 
 H = 0.005  # the stop time: the scenario's, from the SSD's DefaultExperiment
 PLANT = ["G4.Vt", "G4.P", "G2.Vt", "G2.Q", "G2.delta", "G4.delta", "G5.delta"]
 PAIRS = {
-    # plant-config -> (ssp name, partner instance, partner fmu, wires)
-    "designed": ("NewEngland39_RobustExcitation", "ctrl", "RobustExcitation.fmu", CTRL_WIRES),
-    "vc": ("NewEngland39_RobustExcitation", "ctrl", "RobustExcitation.fmu", CTRL_WIRES),
-    "baseline-fmu": ("NewEngland39_Ieee421Baseline", "base", "Ieee421Baseline.fmu", BASE_WIRES),
+    # plant-config -> (ssp name, partner instance, partner fmu); the wiring is the SSD's
+    "designed": ("NewEngland39_RobustExcitation", "ctrl", "RobustExcitation.fmu"),
+    "vc": ("NewEngland39_RobustExcitation", "ctrl", "RobustExcitation.fmu"),
+    "baseline-fmu": ("NewEngland39_Ieee421Baseline", "base", "Ieee421Baseline.fmu"),
 }
 
 
@@ -84,11 +84,13 @@ def test_simulate_ssp_agrees_with_gridfmu(exported, tmp_path, gridfmu_bin, figur
     from fmpy.ssp.simulation import simulate_ssp
 
     pc, out = exported
-    name, partner, partner_fmu, wires = PAIRS[pc]
+    name, partner, partner_fmu = PAIRS[pc]
+    ssp = out / f"{name}.ssp"
+    # gridfmu's master gets the wiring the SSD states (the one of `studies::pairs::pairing`).
+    wires, bindings = pair_wiring(ssp)
     # The partner's connected outputs without direct feedthrough (its ModelStructure says which).
     direct = [a.split(".", 1)[1] for a, _ in wires if a.startswith(f"{partner}.")]
     direct = [v for v in direct if v not in feedthrough_outputs(out / partner_fmu)]
-    ssp = out / f"{name}.ssp"
     params = ssp_parameters(ssp)
     if pc == "vc":
         assert [(p.name, p.value) for p in params.parameters] == [("ctrl.enablePss", 0.0)]
@@ -100,7 +102,8 @@ def test_simulate_ssp_agrees_with_gridfmu(exported, tmp_path, gridfmu_bin, figur
 
     fmus = {"plant": out / "NewEngland39.fmu", partner: out / partner_fmu}
     record = [f"plant.{s}" for s in PLANT] + [a for a, _ in wires]
-    cosim_params = {"ctrl.enablePss": 0} if pc == "vc" else None
+    assert bindings == {p.name: p.value for p in params.parameters}
+    cosim_params = {k: int(v) for k, v in bindings.items()} or None  # enablePss is a Boolean
     ours = run_cosim(gridfmu_bin, fmus, stop, H, tmp_path, connect=wires, record=record,
                      ordering="jacobi", params=cosim_params, timeout=300)
     n = len(ours["time"]) - 1

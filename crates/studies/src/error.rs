@@ -8,7 +8,9 @@ use gridfmu_models::control::design::PipelineError;
 use gridfmu_models::control::design_file::DesignError;
 use gridfmu_models::power::case::CaseError;
 use gridfmu_models::power::disturbance::DisturbanceError;
+use gridfmu_models::power::modal::ModalError;
 use gridfmu_models::power::plant::PlantError;
+use gridfmu_models::power::powerflow::PowerFlowError;
 
 /// Why a study could not be run.
 #[derive(Debug, thiserror::Error)]
@@ -83,6 +85,28 @@ pub enum StudyError {
         #[source]
         source: MasterError,
     },
+    /// A power flow that does not solve.
+    #[error("power flow of `{case}`: {source}")]
+    PowerFlow {
+        /// Case name.
+        case: String,
+        /// Why.
+        #[source]
+        source: PowerFlowError,
+    },
+    /// A modal analysis that fails.
+    #[error("{what}: {source}")]
+    Modal {
+        /// Which plant.
+        what: String,
+        /// Why.
+        #[source]
+        source: ModalError,
+    },
+    /// A result that disagrees with what it is checked against (a closed form, a run that must
+    /// complete).
+    #[error("{0}")]
+    Check(String),
     /// A file or folder that cannot be read or written.
     #[error("{}: {source}", path.display())]
     Io {

@@ -1,12 +1,15 @@
 //! gridfmu's studies as a library (no printing; the command line writes the text): which
 //! controllers a configuration carries ([`designs`]), how each pair of FMUs is wired and run
-//! ([`pairs`]), critical clearing times ([`cct`]) and the FMI cross-check files
-//! ([`cross_check`]). Errors are [`StudyError`].
+//! ([`pairs`]), the paper's experiments and their figures of merit ([`experiments`]), the steps
+//! of `gridfmu reproduce` ([`reproduce`]), critical clearing times ([`cct`]) and the FMI
+//! cross-check files ([`cross_check`]). Errors are [`StudyError`].
 
 pub mod cct;
 pub mod cross_check;
 pub mod designs;
 pub mod error;
+pub mod experiments;
 pub mod pairs;
+pub mod reproduce;
 
 pub use error::StudyError;

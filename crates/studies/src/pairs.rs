@@ -7,7 +7,7 @@
 use std::path::{Path, PathBuf};
 
 use gridfmu_host::import::InstantiateOptions;
-use gridfmu_host::master::{Experiment, Master, Ordering, Recording, RunEnd};
+use gridfmu_host::master::{Experiment, Master, MasterError, Ordering, Recording, RunEnd};
 use gridfmu_host::ssp::{ConnectorKind, SspComponent, SspSystem};
 use gridfmu_models::control::design_file::DesignFile;
 use gridfmu_models::fmus::ieee421_baseline::BaselineConfig;
@@ -141,10 +141,42 @@ pub struct Pairing {
     pub recorded: Vec<&'static str>,
 }
 
-/// The wiring of `config` (the plant is instance `plant`).
+impl Pairing {
+    /// Wire the pair into `m`, which holds the plant as instance `plant`: add the controller,
+    /// connect, set its parameters, record its outputs.
+    pub fn wire(&self, m: &mut Master) -> Result<(), MasterError> {
+        if let Some((name, fmu)) = &self.partner {
+            m.add_fmu(name, fmu, InstantiateOptions::default())?;
+        }
+        for (a, b) in &self.connections {
+            m.connect(a, b)?;
+        }
+        for (sig, v) in &self.parameters {
+            m.set_parameter(sig, *v)?;
+        }
+        for sig in &self.recorded {
+            m.record(sig)?;
+        }
+        Ok(())
+    }
+}
+
+/// The wiring of `config` (the plant is instance `plant`) with the controller FMUs of `ctrls`.
 pub fn pairing(config: Configuration, ctrls: &Controllers) -> Pairing {
-    let designed = |fmu: &PathBuf, pss_off: bool| Pairing {
-        partner: Some(("ctrl", fmu.clone())),
+    let partner = match config {
+        Configuration::DesignB => &ctrls.design_b,
+        Configuration::Baseline => &ctrls.baseline,
+        _ => &ctrls.design_a,
+    };
+    pairing_with(config, partner)
+}
+
+/// The wiring of `config` with `partner` as its controller FMU (RobustExcitation.fmu for the
+/// designed configurations, Ieee421Baseline.fmu for `baseline`; unused for configurations
+/// without a controller FMU).
+pub fn pairing_with(config: Configuration, partner: &Path) -> Pairing {
+    let designed = |fmu: &Path, pss_off: bool| Pairing {
+        partner: Some(("ctrl", fmu.to_path_buf())),
         connections: vec![
             ("plant.G4.dVtr", "ctrl.G4.dVtr"),
             ("plant.G2.dOmega", "ctrl.G2.dOmega"),
@@ -160,11 +192,10 @@ pub fn pairing(config: Configuration, ctrls: &Controllers) -> Pairing {
         recorded: vec!["ctrl.G4.Vc", "ctrl.G2.Vs"],
     };
     match config {
-        Configuration::Designed => designed(&ctrls.design_a, false),
-        Configuration::Vc => designed(&ctrls.design_a, true),
-        Configuration::DesignB => designed(&ctrls.design_b, false),
+        Configuration::Designed | Configuration::DesignB => designed(partner, false),
+        Configuration::Vc => designed(partner, true),
         Configuration::Baseline => Pairing {
-            partner: Some(("base", ctrls.baseline.clone())),
+            partner: Some(("base", partner.to_path_buf())),
             connections: vec![
                 ("plant.G4.dVt", "base.G4.dVt"),
                 ("plant.G4.dIfd", "base.G4.dIfd"),
@@ -197,20 +228,9 @@ pub fn run(
     let mut m = Master::new();
     m.add_fmu("plant", plant, InstantiateOptions::default())
         .map_err(e("loading the plant FMU"))?;
-    let p = pairing(config, ctrls);
-    if let Some((name, fmu)) = &p.partner {
-        m.add_fmu(name, fmu, InstantiateOptions::default())
-            .map_err(e("loading the controller FMU"))?;
-    }
-    for (a, b) in &p.connections {
-        m.connect(a, b).map_err(e("connecting"))?;
-    }
-    for (sig, v) in &p.parameters {
-        m.set_parameter(sig, *v).map_err(e("setting a parameter"))?;
-    }
-    for sig in &p.recorded {
-        m.record(sig).map_err(e("recording"))?;
-    }
+    pairing(config, ctrls)
+        .wire(&mut m)
+        .map_err(e("wiring the controller FMU"))?;
     for s in SIGNALS {
         m.record(&format!("plant.{s}")).map_err(e("recording"))?;
     }
