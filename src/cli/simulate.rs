@@ -1,6 +1,5 @@
 //! `gridfmu simulate`: run a scenario on the plant library (no FMU, no master) and write CSV.
 
-use std::io::Write as _;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -95,20 +94,16 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
             })
             .collect::<anyhow::Result<_>>()?
     };
-    let mut f = std::io::BufWriter::new(
-        std::fs::File::create(&a.out).with_context(|| format!("creating {}", a.out.display()))?,
-    );
-    let header: Vec<&str> = std::iter::once("time")
-        .chain(cols.iter().map(|&k| ts.names[k].as_str()))
-        .collect();
-    writeln!(f, "{}", header.join(","))?;
+    let mut w =
+        csv::Writer::from_path(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
+    w.write_record(std::iter::once("time").chain(cols.iter().map(|&k| ts.names[k].as_str())))?;
+    // Numbers as Rust's shortest round-trip `Display` (handed to the writer as text).
     for (t, row) in ts.time.iter().zip(&ts.values) {
-        let line: Vec<String> = std::iter::once(format!("{t}"))
-            .chain(cols.iter().map(|&k| format!("{}", row[k])))
-            .collect();
-        writeln!(f, "{}", line.join(","))?;
+        w.write_record(
+            std::iter::once(format!("{t}")).chain(cols.iter().map(|&k| format!("{}", row[k]))),
+        )?;
     }
-    f.flush()?;
+    w.flush()?;
     println!(
         "{} on {} ({}): {} samples to {:.3} s in {:.3} s wall ({:.0}× real time) -> {}",
         scenario.name,

@@ -902,10 +902,28 @@ pub fn run(req: &CctRequest, progress: &(dyn Fn() + Sync)) -> Result<CctOutcome,
 }
 
 /// Write the table as CSV: `case,configuration,from,to,clearing,cct_s,lower_s,upper_s,runs,bound,site`
-/// (one row per fault site and configuration; a bus site has `to` empty).
+/// (one row per fault site and configuration; a bus site has `to` empty). The numbers are
+/// formatted here (times to 0.1 ms) and handed to the writer as text.
 pub fn write_csv(path: &Path, outcome: &CctOutcome) -> Result<(), StudyError> {
-    let mut f =
-        String::from("case,configuration,from,to,clearing,cct_s,lower_s,upper_s,runs,bound,site\n");
+    let err = |source| StudyError::Csv {
+        path: path.to_path_buf(),
+        source,
+    };
+    let mut w = csv::Writer::from_path(path).map_err(err)?;
+    w.write_record([
+        "case",
+        "configuration",
+        "from",
+        "to",
+        "clearing",
+        "cct_s",
+        "lower_s",
+        "upper_s",
+        "runs",
+        "bound",
+        "site",
+    ])
+    .map_err(err)?;
     for (&(t, l), r) in outcome.tasks.iter().zip(&outcome.results) {
         let tab = &outcome.tables[t];
         let site = &tab.sites[l];
@@ -913,22 +931,22 @@ pub fn write_csv(path: &Path, outcome: &CctOutcome) -> Result<(), StudyError> {
             Site::Line(line) => (line.from.to_string(), line.to.to_string()),
             Site::Bus(bus) => (bus.to_string(), String::new()),
         };
-        f.push_str(&format!(
-            "{},{},{},{},{},{:.4},{:.4},{},{},{},{}\n",
-            tab.case.name,
-            tab.config,
+        w.write_record([
+            tab.case.name.clone(),
+            tab.config.to_string(),
             from,
             to,
-            clearing_name(site.clearing()),
-            r.cct,
-            r.lower,
+            clearing_name(site.clearing()).to_string(),
+            format!("{:.4}", r.cct),
+            format!("{:.4}", r.lower),
             r.upper.map(|u| format!("{u:.4}")).unwrap_or_default(),
-            r.runs,
-            r.bound.name(),
-            site.kind()
-        ));
+            r.runs.to_string(),
+            r.bound.name().to_string(),
+            site.kind().to_string(),
+        ])
+        .map_err(err)?;
     }
-    std::fs::write(path, f).map_err(StudyError::io(path))
+    w.flush().map_err(StudyError::io(path))
 }
 
 #[cfg(test)]

@@ -107,6 +107,15 @@ pub enum StudyError {
     /// complete).
     #[error("{0}")]
     Check(String),
+    /// A CSV file that cannot be written.
+    #[error("{}: {source}", path.display())]
+    Csv {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        #[source]
+        source: csv::Error,
+    },
     /// A file or folder that cannot be read or written.
     #[error("{}: {source}", path.display())]
     Io {
