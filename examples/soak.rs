@@ -242,6 +242,10 @@ fn run() -> Result<bool, Error> {
             to_plant.push(var(b));
         }
     }
+    let vs_at = from_ctrl
+        .iter()
+        .position(|v| v == "G2.Vs")
+        .ok_or("the designed pair has no G2.Vs")?;
     let from_plant = refs(&pf, &from_plant)?;
     let to_ctrl = refs(&cf, &to_ctrl)?;
     let from_ctrl = refs(&cf, &from_ctrl)?;
@@ -298,7 +302,7 @@ fn run() -> Result<bool, Error> {
         }
         ctrl.get_real_into(&from_ctrl, &mut bp)?;
         plant.set_real(&to_plant, &bp)?;
-        max_vs = max_vs.max(bp[0].abs());
+        max_vs = max_vs.max(bp[vs_at].abs());
         let tn = t + STEP;
         if k % 100 == 0 {
             plant.get_real_into(&all_out, &mut all)?;
