@@ -1,15 +1,16 @@
 //! The C boundary: implementations of the 34 FMI 2.0 co-simulation functions over raw
-//! arguments, and the [`export_fmi2!`](crate::export_fmi2) macro that defines the unprefixed
-//! `extern "C"` symbols calling them. Every function here
+//! arguments, and the [`export_fmi2!`](crate::export_fmi2) macro whose table states each C
+//! signature once and defines the unprefixed `extern "C"` symbol forwarding to its
+//! implementation. The four getters and four setters are [`get`] and [`set`] over a
+//! [`ValueType`]. Every function here
 //! - refuses a component pointer that is not a live instance of this library (a registry of
 //!   addresses, so a stale or foreign pointer is never dereferenced),
 //! - checks every pointer argument for NULL,
 //! - catches panics (they become fmi2Fatal with a log message; none unwinds into the host).
 
+use std::borrow::Cow;
 use std::collections::HashSet;
-#[cfg(test)]
-use std::ffi::CString;
-use std::ffi::{CStr, c_char, c_void};
+use std::ffi::{CStr, CString, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::Path;
 use std::sync::{LazyLock, RwLock};
@@ -20,7 +21,7 @@ use super::model::ModelBundle;
 use super::state::SavedState;
 use super::types::*;
 use super::uri::resource_path;
-use super::variables::VarType;
+use super::variables::{Values, VarType};
 
 /// Builds the model for an FMU from its unpacked `resources/` folder.
 pub type Factory = fn(resources: &Path) -> Result<ModelBundle, String>;
@@ -295,184 +296,201 @@ pub unsafe fn reset(c: Fmi2Component) -> Fmi2Status {
     with_instance(c, "fmi2Reset", |i| i.reset().map(|_| Fmi2Status::Ok))
 }
 
-macro_rules! getter {
-    ($name:ident, $fname:literal, $ty:expr, $cty:ty, |$i:ident, $k:ident| $read:expr) => {
-        /// The FMI 2.0 getter of this type.
-        ///
-        /// # Safety
-        /// FMI 2.0 arguments.
-        pub unsafe fn $name(
-            c: Fmi2Component,
-            vr: *const Fmi2ValueReference,
-            n: usize,
-            value: *mut $cty,
-        ) -> Fmi2Status {
-            with_instance(c, $fname, |$i| {
-                let (Some(vrs), Some(out)) = (unsafe { slice(vr, n) }, unsafe { slice_mut(value, n) })
-                else {
-                    return $i.fail($fname, "vr or value is NULL while nvr > 0");
-                };
-                $i.prepare_get($fname, $ty, vrs)?;
-                for (o, &$k) in out.iter_mut().zip(vrs) {
-                    let $k = $k as usize;
-                    *o = $read;
-                }
-                Ok(Fmi2Status::Ok)
-            })
-        }
-    };
+/// One FMI 2.0 value type (Real, Integer, Boolean, String): its C type, where its values are
+/// stored, and how values cross the boundary. [`get`] and [`set`] are written once over it, so
+/// the four getters and the four setters check and log alike; what differs per type is here.
+pub trait ValueType {
+    /// The C type of one value (`fmi2Real`, …).
+    type C: Copy;
+    /// The stored type of one value.
+    type Stored: Clone;
+    /// The variable type the value references are checked against.
+    const TYPE: VarType;
+    /// The getter's name, for messages.
+    const GET: &'static str;
+    /// The setter's name, for messages.
+    const SET: &'static str;
+    /// The values of this type.
+    fn column(values: &mut Values) -> &mut Vec<Self::Stored>;
+    /// Write the values at `vrs` (checked) to `out`.
+    fn write_out(inst: &mut Instance, vrs: &[u32], out: &mut [Self::C]);
+    /// The values as Reals for the finiteness and range checks of a set (`None`: no such checks).
+    fn as_reals(_vals: &[Self::C]) -> Option<Cow<'_, [f64]>> {
+        None
+    }
+    /// The values to store; an error message if one cannot be read.
+    ///
+    /// # Safety
+    /// `vals` as the host passed them (pointer values must be what the standard allows).
+    unsafe fn stored(
+        vals: &[Self::C],
+    ) -> Result<impl ExactSizeIterator<Item = Self::Stored>, &'static str>;
 }
 
-getter!(get_real, "fmi2GetReal", VarType::Real, Fmi2Real, |i, k| i
-    .values
-    .reals[k]);
-getter!(
-    get_integer,
-    "fmi2GetInteger",
-    VarType::Integer,
-    Fmi2Integer,
-    |i, k| i.values.integers[k]
-);
-getter!(
-    get_boolean,
-    "fmi2GetBoolean",
-    VarType::Boolean,
-    Fmi2Boolean,
-    |i, k| i.values.booleans[k] as Fmi2Boolean
-);
+/// Copy stored values to the host, converted by `to_c`.
+fn copy_out<T: ValueType>(
+    inst: &mut Instance,
+    vrs: &[u32],
+    out: &mut [T::C],
+    to_c: impl Fn(&T::Stored) -> T::C,
+) {
+    let column = T::column(&mut inst.values);
+    for (o, &k) in out.iter_mut().zip(vrs) {
+        *o = to_c(&column[k as usize]);
+    }
+}
 
-/// `fmi2GetString`: the strings stay valid until the next call on the instance.
+/// `fmi2Real`: inputs are checked finite and within the variable's bounds.
+pub struct RealValue;
+/// `fmi2Integer`: inputs are checked within the variable's bounds.
+pub struct IntegerValue;
+/// `fmi2Boolean`: any non-zero `int` is true; true is returned as 1.
+pub struct BooleanValue;
+/// `fmi2String`: returned strings stay valid until the next call on the instance.
+pub struct StringValue;
+
+impl ValueType for RealValue {
+    type C = Fmi2Real;
+    type Stored = f64;
+    const TYPE: VarType = VarType::Real;
+    const GET: &'static str = "fmi2GetReal";
+    const SET: &'static str = "fmi2SetReal";
+    fn column(values: &mut Values) -> &mut Vec<f64> {
+        &mut values.reals
+    }
+    fn write_out(inst: &mut Instance, vrs: &[u32], out: &mut [Fmi2Real]) {
+        copy_out::<Self>(inst, vrs, out, |&x| x);
+    }
+    fn as_reals(vals: &[Fmi2Real]) -> Option<Cow<'_, [f64]>> {
+        Some(Cow::Borrowed(vals))
+    }
+    unsafe fn stored(
+        vals: &[Fmi2Real],
+    ) -> Result<impl ExactSizeIterator<Item = f64>, &'static str> {
+        Ok(vals.iter().copied())
+    }
+}
+
+impl ValueType for IntegerValue {
+    type C = Fmi2Integer;
+    type Stored = i32;
+    const TYPE: VarType = VarType::Integer;
+    const GET: &'static str = "fmi2GetInteger";
+    const SET: &'static str = "fmi2SetInteger";
+    fn column(values: &mut Values) -> &mut Vec<i32> {
+        &mut values.integers
+    }
+    fn write_out(inst: &mut Instance, vrs: &[u32], out: &mut [Fmi2Integer]) {
+        copy_out::<Self>(inst, vrs, out, |&x| x);
+    }
+    fn as_reals(vals: &[Fmi2Integer]) -> Option<Cow<'_, [f64]>> {
+        Some(Cow::Owned(vals.iter().map(|&x| x as f64).collect()))
+    }
+    unsafe fn stored(
+        vals: &[Fmi2Integer],
+    ) -> Result<impl ExactSizeIterator<Item = i32>, &'static str> {
+        Ok(vals.iter().copied())
+    }
+}
+
+impl ValueType for BooleanValue {
+    type C = Fmi2Boolean;
+    type Stored = bool;
+    const TYPE: VarType = VarType::Boolean;
+    const GET: &'static str = "fmi2GetBoolean";
+    const SET: &'static str = "fmi2SetBoolean";
+    fn column(values: &mut Values) -> &mut Vec<bool> {
+        &mut values.booleans
+    }
+    fn write_out(inst: &mut Instance, vrs: &[u32], out: &mut [Fmi2Boolean]) {
+        copy_out::<Self>(inst, vrs, out, |&x| x as Fmi2Boolean);
+    }
+    unsafe fn stored(
+        vals: &[Fmi2Boolean],
+    ) -> Result<impl ExactSizeIterator<Item = bool>, &'static str> {
+        Ok(vals.iter().map(|&x| x != 0))
+    }
+}
+
+impl ValueType for StringValue {
+    type C = Fmi2String;
+    type Stored = String;
+    const TYPE: VarType = VarType::String;
+    const GET: &'static str = "fmi2GetString";
+    const SET: &'static str = "fmi2SetString";
+    fn column(values: &mut Values) -> &mut Vec<String> {
+        &mut values.strings
+    }
+    /// The instance owns copies (a C string holds no NUL, so any is dropped) until its next call.
+    fn write_out(inst: &mut Instance, vrs: &[u32], out: &mut [Fmi2String]) {
+        inst.string_buf = vrs
+            .iter()
+            .map(|&k| {
+                CString::new(inst.values.strings[k as usize].replace('\0', "")).unwrap_or_default()
+            })
+            .collect();
+        for (o, s) in out.iter_mut().zip(&inst.string_buf) {
+            *o = s.as_ptr();
+        }
+    }
+    /// Copies every string before any is stored, so a bad one changes nothing.
+    unsafe fn stored(
+        vals: &[Fmi2String],
+    ) -> Result<impl ExactSizeIterator<Item = String>, &'static str> {
+        let mut strs = Vec::with_capacity(vals.len());
+        for &p in vals {
+            match unsafe { cstr(p) } {
+                Some(s) => strs.push(s.to_string()),
+                None => return Err("a string value is NULL or not UTF-8"),
+            }
+        }
+        Ok(strs.into_iter())
+    }
+}
+
+/// `fmi2GetReal`, `fmi2GetInteger`, `fmi2GetBoolean`, `fmi2GetString`.
 ///
 /// # Safety
 /// FMI 2.0 arguments.
-pub unsafe fn get_string(
+pub unsafe fn get<T: ValueType>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     n: usize,
-    value: *mut Fmi2String,
+    value: *mut T::C,
 ) -> Fmi2Status {
-    const F: &str = "fmi2GetString";
-    with_instance(c, F, |i| {
+    with_instance(c, T::GET, |i| {
         let (Some(vrs), Some(out)) = (unsafe { slice(vr, n) }, unsafe { slice_mut(value, n) })
         else {
-            return i.fail(F, "vr or value is NULL while nvr > 0");
+            return i.fail(T::GET, "vr or value is NULL while nvr > 0");
         };
-        i.prepare_get(F, VarType::String, vrs)?;
-        i.string_buf = vrs
-            .iter()
-            .map(|&k| {
-                std::ffi::CString::new(i.values.strings[k as usize].replace('\0', ""))
-                    .unwrap_or_default()
-            })
-            .collect();
-        for (o, s) in out.iter_mut().zip(&i.string_buf) {
-            *o = s.as_ptr();
-        }
+        i.prepare_get(T::GET, T::TYPE, vrs)?;
+        T::write_out(i, vrs, out);
         Ok(Fmi2Status::Ok)
     })
 }
 
-/// `fmi2SetReal`.
+/// `fmi2SetReal`, `fmi2SetInteger`, `fmi2SetBoolean`, `fmi2SetString`: the whole call is
+/// validated before any value is stored.
 ///
 /// # Safety
 /// FMI 2.0 arguments.
-pub unsafe fn set_real(
+pub unsafe fn set<T: ValueType>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     n: usize,
-    value: *const Fmi2Real,
+    value: *const T::C,
 ) -> Fmi2Status {
-    const F: &str = "fmi2SetReal";
-    with_instance(c, F, |i| {
+    with_instance(c, T::SET, |i| {
         let (Some(vrs), Some(vals)) = (unsafe { slice(vr, n) }, unsafe { slice(value, n) }) else {
-            return i.fail(F, "vr or value is NULL while nvr > 0");
+            return i.fail(T::SET, "vr or value is NULL while nvr > 0");
         };
-        i.prepare_set(F, VarType::Real, vrs, Some(vals))?;
-        i.apply_set(F, VarType::Real, vrs, vals.iter().copied(), |v| {
-            &mut v.reals
-        })
-        .map(|_| Fmi2Status::Ok)
-    })
-}
-
-/// `fmi2SetInteger`.
-///
-/// # Safety
-/// FMI 2.0 arguments.
-pub unsafe fn set_integer(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    n: usize,
-    value: *const Fmi2Integer,
-) -> Fmi2Status {
-    const F: &str = "fmi2SetInteger";
-    with_instance(c, F, |i| {
-        let (Some(vrs), Some(vals)) = (unsafe { slice(vr, n) }, unsafe { slice(value, n) }) else {
-            return i.fail(F, "vr or value is NULL while nvr > 0");
+        i.prepare_set(T::SET, T::TYPE, vrs, T::as_reals(vals).as_deref())?;
+        let stored = match unsafe { T::stored(vals) } {
+            Ok(s) => s,
+            Err(m) => return i.fail(T::SET, m),
         };
-        let as_real: Vec<f64> = vals.iter().map(|&x| x as f64).collect();
-        i.prepare_set(F, VarType::Integer, vrs, Some(&as_real))?;
-        i.apply_set(F, VarType::Integer, vrs, vals.iter().copied(), |v| {
-            &mut v.integers
-        })
-        .map(|_| Fmi2Status::Ok)
-    })
-}
-
-/// `fmi2SetBoolean`.
-///
-/// # Safety
-/// FMI 2.0 arguments.
-pub unsafe fn set_boolean(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    n: usize,
-    value: *const Fmi2Boolean,
-) -> Fmi2Status {
-    const F: &str = "fmi2SetBoolean";
-    with_instance(c, F, |i| {
-        let (Some(vrs), Some(vals)) = (unsafe { slice(vr, n) }, unsafe { slice(value, n) }) else {
-            return i.fail(F, "vr or value is NULL while nvr > 0");
-        };
-        i.prepare_set(F, VarType::Boolean, vrs, None)?;
-        i.apply_set(
-            F,
-            VarType::Boolean,
-            vrs,
-            vals.iter().map(|&x| x != 0),
-            |v| &mut v.booleans,
-        )
-        .map(|_| Fmi2Status::Ok)
-    })
-}
-
-/// `fmi2SetString`.
-///
-/// # Safety
-/// FMI 2.0 arguments.
-pub unsafe fn set_string(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    n: usize,
-    value: *const Fmi2String,
-) -> Fmi2Status {
-    const F: &str = "fmi2SetString";
-    with_instance(c, F, |i| {
-        let (Some(vrs), Some(vals)) = (unsafe { slice(vr, n) }, unsafe { slice(value, n) }) else {
-            return i.fail(F, "vr or value is NULL while nvr > 0");
-        };
-        i.prepare_set(F, VarType::String, vrs, None)?;
-        let mut strs = Vec::with_capacity(n);
-        for &p in vals {
-            match unsafe { cstr(p) } {
-                Some(s) => strs.push(s.to_string()),
-                None => return i.fail(F, "a string value is NULL or not UTF-8"),
-            }
-        }
-        i.apply_set(F, VarType::String, vrs, strs.into_iter(), |v| {
-            &mut v.strings
-        })
-        .map(|_| Fmi2Status::Ok)
+        i.apply_set(T::SET, T::TYPE, vrs, stored, T::column)
+            .map(|_| Fmi2Status::Ok)
     })
 }
 
@@ -741,304 +759,108 @@ pub unsafe fn get_boolean_status(
 
 /// Defines the 34 unprefixed FMI 2.0 co-simulation functions of the library, with `$factory`
 /// (a [`Factory`]) building models in `fmi2Instantiate`. Invoke once per cdylib.
+///
+/// The table in the `@table` arm is the one statement of each C signature: a line
+/// `name(arguments) -> status => implementation;` becomes a `#[no_mangle] extern "C"` symbol
+/// forwarding to the implementation in this module (which does the checks, the logging and the
+/// panic guard). A new function is one line here and, if it is new behaviour, one function above.
 #[macro_export]
 macro_rules! export_fmi2 {
     ($factory:path) => {
         mod fmi2_exports {
-            #![allow(non_snake_case, clippy::missing_safety_doc)]
+            #![allow(non_snake_case, unused_unsafe, clippy::missing_safety_doc)]
             use std::ffi::c_void;
-            use $crate::export as e;
+            use $crate::export::*;
             use $crate::instance::Op;
             use $crate::types::*;
 
-            #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2GetTypesPlatform() -> Fmi2String {
-                TYPES_PLATFORM.as_ptr()
-            }
-            #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2GetVersion() -> Fmi2String {
-                FMI_VERSION.as_ptr()
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(
-                c: Fmi2Component,
-                on: Fmi2Boolean,
-                n: usize,
-                cats: *const Fmi2String,
-            ) -> Fmi2Status {
-                unsafe { e::set_debug_logging(c, on, n, cats) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2Instantiate(
-                name: Fmi2String,
-                ty: Fmi2Type,
-                guid: Fmi2String,
-                res: Fmi2String,
-                f: *const Fmi2CallbackFunctions,
-                visible: Fmi2Boolean,
-                logging: Fmi2Boolean,
-            ) -> Fmi2Component {
-                unsafe { e::instantiate($factory, name, ty, guid, res, f, visible, logging) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
-                unsafe { e::free_instance(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetupExperiment(
-                c: Fmi2Component,
-                td: Fmi2Boolean,
-                tol: Fmi2Real,
-                start: Fmi2Real,
-                sd: Fmi2Boolean,
-                stop: Fmi2Real,
-            ) -> Fmi2Status {
-                unsafe { e::setup_experiment(c, td, tol, start, sd, stop) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
-                unsafe { e::enter_initialization_mode(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
-                unsafe { e::exit_initialization_mode(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
-                unsafe { e::terminate(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
-                unsafe { e::reset(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetReal(
-                c: Fmi2Component,
-                vr: *const Fmi2ValueReference,
-                n: usize,
-                v: *mut Fmi2Real,
-            ) -> Fmi2Status {
-                unsafe { e::get_real(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetInteger(
-                c: Fmi2Component,
-                vr: *const Fmi2ValueReference,
-                n: usize,
-                v: *mut Fmi2Integer,
-            ) -> Fmi2Status {
-                unsafe { e::get_integer(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBoolean(
-                c: Fmi2Component,
-                vr: *const Fmi2ValueReference,
-                n: usize,
-                v: *mut Fmi2Boolean,
-            ) -> Fmi2Status {
-                unsafe { e::get_boolean(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetString(
-                c: Fmi2Component,
-                vr: *const Fmi2ValueReference,
-                n: usize,
-                v: *mut Fmi2String,
-            ) -> Fmi2Status {
-                unsafe { e::get_string(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetReal(
-                c: Fmi2Component,
-                vr: *const Fmi2ValueReference,
-                n: usize,
-                v: *const Fmi2Real,
-            ) -> Fmi2Status {
-                unsafe { e::set_real(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetInteger(
-                c: Fmi2Component,
-                vr: *const Fmi2ValueReference,
-                n: usize,
-                v: *const Fmi2Integer,
-            ) -> Fmi2Status {
-                unsafe { e::set_integer(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetBoolean(
-                c: Fmi2Component,
-                vr: *const Fmi2ValueReference,
-                n: usize,
-                v: *const Fmi2Boolean,
-            ) -> Fmi2Status {
-                unsafe { e::set_boolean(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetString(
-                c: Fmi2Component,
-                vr: *const Fmi2ValueReference,
-                n: usize,
-                v: *const Fmi2String,
-            ) -> Fmi2Status {
-                unsafe { e::set_string(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetFMUstate(
-                c: Fmi2Component,
-                s: *mut Fmi2FmuState,
-            ) -> Fmi2Status {
-                unsafe { e::get_fmu_state(c, s) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetFMUstate(
-                c: Fmi2Component,
-                s: Fmi2FmuState,
-            ) -> Fmi2Status {
-                unsafe { e::set_fmu_state(c, s) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(
-                c: Fmi2Component,
-                s: *mut Fmi2FmuState,
-            ) -> Fmi2Status {
-                unsafe { e::free_fmu_state(c, s) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-                c: Fmi2Component,
-                s: Fmi2FmuState,
-                size: *mut usize,
-            ) -> Fmi2Status {
-                unsafe { e::serialized_fmu_state_size(c, s, size) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(
-                c: Fmi2Component,
-                s: Fmi2FmuState,
-                b: *mut Fmi2Byte,
-                size: usize,
-            ) -> Fmi2Status {
-                unsafe { e::serialize_fmu_state(c, s, b, size) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-                c: Fmi2Component,
-                b: *const Fmi2Byte,
-                size: usize,
-                s: *mut Fmi2FmuState,
-            ) -> Fmi2Status {
-                unsafe { e::deserialize_fmu_state(c, b, size, s) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-                c: Fmi2Component,
-                _u: *const Fmi2ValueReference,
-                _nu: usize,
-                _z: *const Fmi2ValueReference,
-                _nz: usize,
-                _dv: *const Fmi2Real,
-                _dz: *mut Fmi2Real,
-            ) -> Fmi2Status {
-                unsafe {
-                    e::unsupported(
-                        c,
-                        "fmi2GetDirectionalDerivative",
-                        Op::Get,
-                        "providesDirectionalDerivative is false",
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-                c: Fmi2Component,
-                _vr: *const Fmi2ValueReference,
-                _n: usize,
-                _order: *const Fmi2Integer,
-                _v: *const Fmi2Real,
-            ) -> Fmi2Status {
-                unsafe {
-                    e::unsupported(
-                        c,
-                        "fmi2SetRealInputDerivatives",
-                        Op::SetInputDerivatives,
-                        "canInterpolateInputs is false",
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-                c: Fmi2Component,
-                _vr: *const Fmi2ValueReference,
-                _n: usize,
-                _order: *const Fmi2Integer,
-                _v: *mut Fmi2Real,
-            ) -> Fmi2Status {
-                unsafe {
-                    e::unsupported(
-                        c,
-                        "fmi2GetRealOutputDerivatives",
-                        Op::GetOutputDerivatives,
-                        "maxOutputDerivativeOrder is 0",
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2DoStep(
-                c: Fmi2Component,
-                t: Fmi2Real,
-                h: Fmi2Real,
-                _no_prior: Fmi2Boolean,
-            ) -> Fmi2Status {
-                unsafe { e::do_step(c, t, h) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
-                unsafe {
-                    e::unsupported(c, "fmi2CancelStep", Op::CancelStep, "steps are synchronous")
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStatus(
-                c: Fmi2Component,
-                k: Fmi2StatusKind,
-                v: *mut c_void,
-            ) -> Fmi2Status {
-                unsafe { e::get_status(c, k, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetRealStatus(
-                c: Fmi2Component,
-                k: Fmi2StatusKind,
-                v: *mut Fmi2Real,
-            ) -> Fmi2Status {
-                unsafe { e::get_real_status(c, k, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(
-                c: Fmi2Component,
-                k: Fmi2StatusKind,
-                v: *mut Fmi2Integer,
-            ) -> Fmi2Status {
-                unsafe { e::get_status(c, k, v as *mut c_void) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(
-                c: Fmi2Component,
-                k: Fmi2StatusKind,
-                v: *mut Fmi2Boolean,
-            ) -> Fmi2Status {
-                unsafe { e::get_boolean_status(c, k, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStringStatus(
-                c: Fmi2Component,
-                k: Fmi2StatusKind,
-                v: *mut Fmi2String,
-            ) -> Fmi2Status {
-                unsafe { e::get_status(c, k, v as *mut c_void) }
-            }
+            const FACTORY: Factory = $factory;
+
+            $crate::export_fmi2!(@table);
         }
+    };
+    (@table) => {
+        $crate::export_fmi2! { @symbols
+            fmi2GetTypesPlatform() -> Fmi2String => TYPES_PLATFORM.as_ptr();
+            fmi2GetVersion() -> Fmi2String => FMI_VERSION.as_ptr();
+            fmi2SetDebugLogging(c: Fmi2Component, on: Fmi2Boolean, n: usize, cats: *const Fmi2String)
+                -> Fmi2Status => set_debug_logging(c, on, n, cats);
+            fmi2Instantiate(name: Fmi2String, ty: Fmi2Type, guid: Fmi2String, res: Fmi2String,
+                f: *const Fmi2CallbackFunctions, visible: Fmi2Boolean, logging: Fmi2Boolean)
+                -> Fmi2Component => instantiate(FACTORY, name, ty, guid, res, f, visible, logging);
+            fmi2FreeInstance(c: Fmi2Component) => free_instance(c);
+            fmi2SetupExperiment(c: Fmi2Component, td: Fmi2Boolean, tol: Fmi2Real, start: Fmi2Real,
+                sd: Fmi2Boolean, stop: Fmi2Real)
+                -> Fmi2Status => setup_experiment(c, td, tol, start, sd, stop);
+            fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status
+                => enter_initialization_mode(c);
+            fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status
+                => exit_initialization_mode(c);
+            fmi2Terminate(c: Fmi2Component) -> Fmi2Status => terminate(c);
+            fmi2Reset(c: Fmi2Component) -> Fmi2Status => reset(c);
+            fmi2GetReal(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, v: *mut Fmi2Real)
+                -> Fmi2Status => get::<RealValue>(c, vr, n, v);
+            fmi2GetInteger(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize,
+                v: *mut Fmi2Integer) -> Fmi2Status => get::<IntegerValue>(c, vr, n, v);
+            fmi2GetBoolean(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize,
+                v: *mut Fmi2Boolean) -> Fmi2Status => get::<BooleanValue>(c, vr, n, v);
+            fmi2GetString(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize,
+                v: *mut Fmi2String) -> Fmi2Status => get::<StringValue>(c, vr, n, v);
+            fmi2SetReal(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize,
+                v: *const Fmi2Real) -> Fmi2Status => set::<RealValue>(c, vr, n, v);
+            fmi2SetInteger(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize,
+                v: *const Fmi2Integer) -> Fmi2Status => set::<IntegerValue>(c, vr, n, v);
+            fmi2SetBoolean(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize,
+                v: *const Fmi2Boolean) -> Fmi2Status => set::<BooleanValue>(c, vr, n, v);
+            fmi2SetString(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize,
+                v: *const Fmi2String) -> Fmi2Status => set::<StringValue>(c, vr, n, v);
+            fmi2GetFMUstate(c: Fmi2Component, s: *mut Fmi2FmuState) -> Fmi2Status
+                => get_fmu_state(c, s);
+            fmi2SetFMUstate(c: Fmi2Component, s: Fmi2FmuState) -> Fmi2Status
+                => set_fmu_state(c, s);
+            fmi2FreeFMUstate(c: Fmi2Component, s: *mut Fmi2FmuState) -> Fmi2Status
+                => free_fmu_state(c, s);
+            fmi2SerializedFMUstateSize(c: Fmi2Component, s: Fmi2FmuState, size: *mut usize)
+                -> Fmi2Status => serialized_fmu_state_size(c, s, size);
+            fmi2SerializeFMUstate(c: Fmi2Component, s: Fmi2FmuState, b: *mut Fmi2Byte, size: usize)
+                -> Fmi2Status => serialize_fmu_state(c, s, b, size);
+            fmi2DeSerializeFMUstate(c: Fmi2Component, b: *const Fmi2Byte, size: usize,
+                s: *mut Fmi2FmuState) -> Fmi2Status => deserialize_fmu_state(c, b, size, s);
+            fmi2GetDirectionalDerivative(c: Fmi2Component, _u: *const Fmi2ValueReference,
+                _nu: usize, _z: *const Fmi2ValueReference, _nz: usize, _dv: *const Fmi2Real,
+                _dz: *mut Fmi2Real) -> Fmi2Status => unsupported(c, "fmi2GetDirectionalDerivative",
+                Op::Get, "providesDirectionalDerivative is false");
+            fmi2SetRealInputDerivatives(c: Fmi2Component, _vr: *const Fmi2ValueReference,
+                _n: usize, _order: *const Fmi2Integer, _v: *const Fmi2Real) -> Fmi2Status
+                => unsupported(c, "fmi2SetRealInputDerivatives", Op::SetInputDerivatives,
+                "canInterpolateInputs is false");
+            fmi2GetRealOutputDerivatives(c: Fmi2Component, _vr: *const Fmi2ValueReference,
+                _n: usize, _order: *const Fmi2Integer, _v: *mut Fmi2Real) -> Fmi2Status
+                => unsupported(c, "fmi2GetRealOutputDerivatives", Op::GetOutputDerivatives,
+                "maxOutputDerivativeOrder is 0");
+            fmi2DoStep(c: Fmi2Component, t: Fmi2Real, h: Fmi2Real, _no_prior: Fmi2Boolean)
+                -> Fmi2Status => do_step(c, t, h);
+            fmi2CancelStep(c: Fmi2Component) -> Fmi2Status
+                => unsupported(c, "fmi2CancelStep", Op::CancelStep, "steps are synchronous");
+            fmi2GetStatus(c: Fmi2Component, k: Fmi2StatusKind, v: *mut c_void) -> Fmi2Status
+                => get_status(c, k, v);
+            fmi2GetRealStatus(c: Fmi2Component, k: Fmi2StatusKind, v: *mut Fmi2Real) -> Fmi2Status
+                => get_real_status(c, k, v);
+            fmi2GetIntegerStatus(c: Fmi2Component, k: Fmi2StatusKind, v: *mut Fmi2Integer)
+                -> Fmi2Status => get_status(c, k, v as *mut c_void);
+            fmi2GetBooleanStatus(c: Fmi2Component, k: Fmi2StatusKind, v: *mut Fmi2Boolean)
+                -> Fmi2Status => get_boolean_status(c, k, v);
+            fmi2GetStringStatus(c: Fmi2Component, k: Fmi2StatusKind, v: *mut Fmi2String)
+                -> Fmi2Status => get_status(c, k, v as *mut c_void);
+        }
+    };
+    (@symbols $($name:ident($($arg:ident: $ty:ty),*) $(-> $ret:ty)? => $call:expr;)*) => {
+        $(
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn $name($($arg: $ty),*) $(-> $ret)? {
+                unsafe { $call }
+            }
+        )*
     };
 }
 
