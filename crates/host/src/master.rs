@@ -5,7 +5,6 @@
 //! Signals are named `<instance>.<variable>` (the instance name has no dot; the variable name may:
 //! `ctrl.G4.Vc`). Connections are Real → Real.
 
-use std::io::Write;
 use std::path::Path;
 use std::sync::Arc;
 
@@ -117,16 +116,18 @@ impl Recording {
         Some(self.rows.iter().map(|r| r[k]).collect())
     }
 
-    /// Write as CSV (shortest round-trip decimal numbers).
+    /// Write as CSV: the column names, then one row per sample, each number in Rust's shortest
+    /// round-trip decimal (`{}` of an `f64`); a name is quoted only if it holds a comma, a quote or
+    /// a line break.
     pub fn write_csv(&self, path: &Path) -> Result<(), MasterError> {
         let io = |e| MasterError::Io(path.display().to_string(), e);
-        let mut f = std::io::BufWriter::new(std::fs::File::create(path).map_err(io)?);
-        writeln!(f, "{}", self.columns.join(",")).map_err(io)?;
+        let mut w = csv::Writer::from_path(path).map_err(|e| io(e.into()))?;
+        w.write_record(&self.columns).map_err(|e| io(e.into()))?;
         for r in &self.rows {
-            let line: Vec<String> = r.iter().map(|x| format!("{x}")).collect();
-            writeln!(f, "{}", line.join(",")).map_err(io)?;
+            w.write_record(r.iter().map(|x| format!("{x}")))
+                .map_err(|e| io(e.into()))?;
         }
-        f.flush().map_err(io)
+        w.flush().map_err(io)
     }
 }
 
@@ -499,21 +500,27 @@ impl Master {
 }
 
 /// Read input series from a CSV file: a `time` column, then one column per `<instance>.<variable>`.
+/// Fields may be quoted (RFC 4180); blanks around a field and lines holding only blanks are ignored.
 pub fn read_input_csv(path: &Path) -> Result<Vec<InputSeries>, MasterError> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| MasterError::Io(path.display().to_string(), e))?;
-    let mut lines = text.lines().filter(|l| !l.trim().is_empty());
-    let header: Vec<String> = lines
+    let config = |msg: String| MasterError::Config(format!("{}: {msg}", path.display()));
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .from_reader(text.as_bytes());
+    // The reader skips empty lines itself; a line of blanks is one blank field.
+    let is_blank = |r: &csv::StringRecord| r.len() == 1 && r[0].trim().is_empty();
+    let mut records = reader.records().filter(|r| !r.as_ref().is_ok_and(is_blank));
+    let header: Vec<String> = records
         .next()
-        .ok_or_else(|| MasterError::Config(format!("{}: empty input file", path.display())))?
-        .split(',')
+        .ok_or_else(|| config("empty input file".into()))?
+        .map_err(|e| config(e.to_string()))?
+        .iter()
         .map(|s| s.trim().trim_matches('"').to_string())
         .collect();
     if header.first().map(|s| s.as_str()) != Some("time") {
-        return Err(MasterError::Config(format!(
-            "{}: the first column must be `time`",
-            path.display()
-        )));
+        return Err(config("the first column must be `time`".into()));
     }
     let mut series: Vec<InputSeries> = header[1..]
         .iter()
@@ -523,25 +530,103 @@ pub fn read_input_csv(path: &Path) -> Result<Vec<InputSeries>, MasterError> {
             values: vec![],
         })
         .collect();
-    for (ln, line) in lines.enumerate() {
-        let cells: Vec<&str> = line.split(',').collect();
-        if cells.len() != header.len() {
-            return Err(MasterError::Config(format!(
-                "{}: line {} has {} cells, the header {}",
-                path.display(),
-                ln + 2,
-                cells.len(),
+    for record in records {
+        let record = record.map_err(|e| config(e.to_string()))?;
+        let line = record_line(&text, &record);
+        if record.len() != header.len() {
+            return Err(config(format!(
+                "line {line} has {} cells, the header {}",
+                record.len(),
                 header.len()
             )));
         }
-        let nums: Result<Vec<f64>, _> = cells.iter().map(|c| c.trim().parse::<f64>()).collect();
-        let nums = nums.map_err(|e| {
-            MasterError::Config(format!("{}: line {}: {e}", path.display(), ln + 2))
-        })?;
+        let nums: Result<Vec<f64>, _> = record.iter().map(|c| c.trim().parse::<f64>()).collect();
+        let nums = nums.map_err(|e| config(format!("line {line}: {e}")))?;
         for (k, s) in series.iter_mut().enumerate() {
             s.times.push(nums[0]);
             s.values.push(nums[k + 1]);
         }
     }
     Ok(series)
+}
+
+/// The 1-based line on which a record starts (the reader's own position is where the previous
+/// record ended, before the empty lines it skipped).
+fn record_line(text: &str, record: &csv::StringRecord) -> usize {
+    let bytes = text.as_bytes();
+    let end_of_previous = record.position().map_or(0, |p| p.byte() as usize);
+    let start = end_of_previous
+        + bytes[end_of_previous..]
+            .iter()
+            .take_while(|b| matches!(b, b'\n' | b'\r'))
+            .count();
+    1 + bytes[..start].iter().filter(|&&b| b == b'\n').count()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A file in the temporary folder, removed when dropped.
+    struct TempFile(std::path::PathBuf);
+    impl TempFile {
+        fn new(name: &str) -> Self {
+            Self(
+                std::env::temp_dir()
+                    .join(format!("gridfmu-host-{}-{name}.csv", std::process::id())),
+            )
+        }
+    }
+    impl Drop for TempFile {
+        fn drop(&mut self) {
+            let _ = std::fs::remove_file(&self.0);
+        }
+    }
+
+    #[test]
+    fn a_recording_is_written_unquoted_with_shortest_round_trip_numbers() {
+        let f = TempFile::new("write");
+        let rec = Recording {
+            columns: vec!["time".into(), "ctrl.G4.Vc".into(), "plant.y".into()],
+            rows: vec![vec![0.0, 1.5, -0.0], vec![0.1, 1e-7, 1e21]],
+        };
+        rec.write_csv(&f.0).unwrap();
+        assert_eq!(
+            std::fs::read_to_string(&f.0).unwrap(),
+            "time,ctrl.G4.Vc,plant.y\n0,1.5,-0\n0.1,0.0000001,1000000000000000000000\n"
+        );
+    }
+
+    #[test]
+    fn a_quoted_field_with_a_comma_round_trips_through_the_reader() {
+        let f = TempFile::new("quoted");
+        let rec = Recording {
+            columns: vec!["time".into(), "plant.a,b".into(), "plant.c".into()],
+            rows: vec![vec![0.0, 1.0, 2.0], vec![0.5, -3.25, 4.0]],
+        };
+        rec.write_csv(&f.0).unwrap();
+        let text = std::fs::read_to_string(&f.0).unwrap();
+        assert!(text.starts_with("time,\"plant.a,b\",plant.c\n"), "{text}");
+        let series = read_input_csv(&f.0).unwrap();
+        let targets: Vec<&str> = series.iter().map(|s| s.target.as_str()).collect();
+        assert_eq!(targets, ["plant.a,b", "plant.c"]);
+        assert_eq!(series[0].times, [0.0, 0.5]);
+        assert_eq!(series[0].values, [1.0, -3.25]);
+        assert_eq!(series[1].values, [2.0, 4.0]);
+    }
+
+    #[test]
+    fn the_reader_skips_blank_lines_and_names_the_line_of_a_bad_row() {
+        let f = TempFile::new("bad");
+        std::fs::write(&f.0, "\n time , p.u\n  \n0, 1\n\n1,2,3\n").unwrap();
+        let err = read_input_csv(&f.0).unwrap_err().to_string();
+        assert!(err.ends_with("line 6 has 3 cells, the header 2"), "{err}");
+        std::fs::write(&f.0, "time,p.u\r\n0,1\r\n  \r\n1, 2 \r\n").unwrap();
+        let series = read_input_csv(&f.0).unwrap();
+        assert_eq!(series[0].target, "p.u");
+        assert_eq!(series[0].times, [0.0, 1.0]);
+        assert_eq!(series[0].values, [1.0, 2.0]);
+        std::fs::write(&f.0, "u,time\n").unwrap();
+        assert!(read_input_csv(&f.0).is_err());
+    }
 }
