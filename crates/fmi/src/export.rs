@@ -903,7 +903,9 @@ mod tests {
 
     fn factory(_: &Path) -> Result<ModelBundle, String> {
         let mut b = TableBuilder::new();
-        b.real_input("u", 0.0);
+        b.real_input("u", 0.0).range(Some(-1.0), Some(1.0));
+        b.integer_parameter("n", 3, true);
+        b.boolean_parameter("on", false, true);
         let info = ModelInfo {
             model_name: "P".into(),
             model_identifier: "P".into(),
@@ -919,8 +921,8 @@ mod tests {
         })
     }
 
-    #[test]
-    fn a_panic_becomes_fatal_and_the_instance_can_only_be_freed() {
+    /// A live instance of the test factory, named `p`.
+    fn instantiated() -> Fmi2Component {
         let guid = CString::new(factory(Path::new("/")).unwrap().guid()).unwrap();
         let cb = Fmi2CallbackFunctions {
             logger: Some(gridfmu_host::import::gridfmu_importer_logger),
@@ -929,21 +931,74 @@ mod tests {
             step_finished: None,
             component_environment: std::ptr::null_mut(),
         };
-        let name = c"p";
-        let uri = c"file:///tmp/";
         let c = unsafe {
             instantiate(
                 factory,
-                name.as_ptr(),
+                c"p".as_ptr(),
                 FMI2_CO_SIMULATION,
                 guid.as_ptr(),
-                uri.as_ptr(),
+                c"file:///tmp/".as_ptr(),
                 &cb,
                 0,
                 0,
             )
         };
         assert!(!c.is_null());
+        c
+    }
+
+    #[test]
+    fn get_and_set_keep_the_rules_of_each_type() {
+        let c = instantiated();
+        unsafe {
+            assert_eq!(setup_experiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
+            assert_eq!(enter_initialization_mode(c), Fmi2Status::Ok);
+            let vr = [0u32];
+            let real = |x: f64| set::<RealValue>(c, vr.as_ptr(), 1, &x);
+            let read_real = || {
+                let mut x = f64::NAN;
+                assert_eq!(get::<RealValue>(c, vr.as_ptr(), 1, &mut x), Fmi2Status::Ok);
+                x
+            };
+            // A non-finite or out-of-range Real is refused and changes nothing.
+            assert_eq!(real(f64::NAN), Fmi2Status::Error);
+            assert_eq!(real(2.0), Fmi2Status::Error);
+            assert_eq!(read_real(), 0.0);
+            assert_eq!(real(0.5), Fmi2Status::Ok);
+            assert_eq!(read_real(), 0.5);
+            // Any non-zero int is true, returned as 1.
+            assert_eq!(set::<BooleanValue>(c, vr.as_ptr(), 1, &2), Fmi2Status::Ok);
+            let mut b = 0;
+            assert_eq!(
+                get::<BooleanValue>(c, vr.as_ptr(), 1, &mut b),
+                Fmi2Status::Ok
+            );
+            assert_eq!(b, 1);
+            assert_eq!(set::<IntegerValue>(c, vr.as_ptr(), 1, &7), Fmi2Status::Ok);
+            let mut n = 0;
+            assert_eq!(
+                get::<IntegerValue>(c, vr.as_ptr(), 1, &mut n),
+                Fmi2Status::Ok
+            );
+            assert_eq!(n, 7);
+            // This FMU has no String variable; NULL arrays are refused.
+            let s = c"x".as_ptr();
+            assert_eq!(set::<StringValue>(c, vr.as_ptr(), 1, &s), Fmi2Status::Error);
+            assert_eq!(
+                set::<RealValue>(c, vr.as_ptr(), 1, std::ptr::null()),
+                Fmi2Status::Error
+            );
+            assert_eq!(
+                get::<IntegerValue>(c, std::ptr::null(), 1, &mut n),
+                Fmi2Status::Error
+            );
+            free_instance(c);
+        }
+    }
+
+    #[test]
+    fn a_panic_becomes_fatal_and_the_instance_can_only_be_freed() {
+        let c = instantiated();
         unsafe {
             assert_eq!(setup_experiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
             assert_eq!(enter_initialization_mode(c), Fmi2Status::Ok);
