@@ -9,13 +9,31 @@
 //! sine small enough to stay in the controllers' linear range, on a 10 ms grid so that every
 //! communication point has its own input row (no interpolation question between importers).
 
-use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use gridfmu_host::import::InstantiateOptions;
 use gridfmu_host::master::{Experiment, InputSeries, Master, Ordering, RunEnd};
 
 use crate::error::StudyError;
+
+/// A CSV file of a header and rows of already formatted cells (the csv crate quotes a cell only
+/// where it must).
+fn write_table(
+    path: &Path,
+    header: impl IntoIterator<Item = String>,
+    rows: impl Iterator<Item = Vec<String>>,
+) -> Result<(), StudyError> {
+    let err = |source| StudyError::Csv {
+        path: path.to_path_buf(),
+        source,
+    };
+    let mut w = csv::Writer::from_path(path).map_err(err)?;
+    w.write_record(header).map_err(err)?;
+    for r in rows {
+        w.write_record(&r).map_err(err)?;
+    }
+    w.flush().map_err(StudyError::io(path))
+}
 
 /// Cross-check run settings (the `_ref.opt` values).
 #[derive(Debug, Clone, Copy)]
@@ -192,22 +210,17 @@ pub fn write_one(
     let n = ((run.stop - run.start) / run.step).round() as usize;
     let times: Vec<f64> = (0..=n).map(|k| run.start + k as f64 * run.step).collect();
 
-    // Inputs: one row per communication point.
-    let mut csv = String::from("time");
-    for (name, _) in &spec.inputs {
-        let _ = write!(csv, ",{name}");
-    }
-    csv.push('\n');
-    for &t in &times {
-        // Shortest round-trip decimals: any importer reads back exactly these values.
-        let _ = write!(csv, "{t}");
-        for (_, s) in &spec.inputs {
-            let _ = write!(csv, ",{}", s.at(t));
-        }
-        csv.push('\n');
-    }
+    // Inputs: one row per communication point, as shortest round-trip decimals (`{}` of f64):
+    // any importer reads back exactly these values.
     let in_path = dir.join(format!("{}_in.csv", spec.model));
-    std::fs::write(&in_path, &csv).map_err(StudyError::io(&in_path))?;
+    let header =
+        std::iter::once("time".to_string()).chain(spec.inputs.iter().map(|(n, _)| n.clone()));
+    let rows = times.iter().map(|&t| {
+        std::iter::once(t.to_string())
+            .chain(spec.inputs.iter().map(|(_, s)| s.at(t).to_string()))
+            .collect::<Vec<_>>()
+    });
+    write_table(&in_path, header, rows)?;
 
     // The reference: the FMU alone on exactly those input values.
     let e = |what: &str| StudyError::master(format!("{}: cross-check run, {what}", spec.model));
@@ -240,18 +253,13 @@ pub fn write_one(
             spec.model
         )));
     }
-    let mut csv = String::from("time");
-    for o in &spec.outputs {
-        let _ = write!(csv, ",{o}");
-    }
-    csv.push('\n');
-    for r in &rec.rows {
-        let cells: Vec<String> = r.iter().map(|x| x.to_string()).collect();
-        csv.push_str(&cells.join(","));
-        csv.push('\n');
-    }
     let ref_path = dir.join(format!("{}_ref.csv", spec.model));
-    std::fs::write(&ref_path, &csv).map_err(StudyError::io(&ref_path))?;
+    let header = std::iter::once("time".to_string()).chain(spec.outputs.iter().cloned());
+    let rows = rec
+        .rows
+        .iter()
+        .map(|r| r.iter().map(|x| x.to_string()).collect::<Vec<_>>());
+    write_table(&ref_path, header, rows)?;
     let opt = format!(
         "StartTime,{}\nStopTime,{}\nStepSize,{}\nRelTol,1e-6\n",
         run.start, run.stop, run.step
