@@ -6,7 +6,7 @@ mod common;
 
 use std::sync::Arc;
 
-use gridfmu::control::pss::{PssParams, step_response};
+use gridfmu::control::pss::{LeadLagPss, step_response};
 use gridfmu::fmi::import::{Fmu, Instance, InstantiateOptions};
 use gridfmu::fmi::master::{Experiment, InputSeries, Master, Ordering, RunEnd};
 use gridfmu::fmi::types::Fmi2Status;
@@ -62,7 +62,7 @@ fn run_steps(step: f64, stop: f64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
 
 #[test]
 fn step_responses_match_closed_forms_at_every_communication_point() {
-    let pss = PssParams::default();
+    let pss = LeadLagPss::default();
     for step in [1e-3, 1e-2] {
         let (t, vc, vs) = run_steps(step, 3.0);
         assert_eq!(t.len(), (3.0 / step).round() as usize + 1);
@@ -135,7 +135,7 @@ fn limits_switches_and_feedthrough() {
     assert_eq!(i.get_real(&[vc]).unwrap()[0], 0.5);
     // Vs responds to dOmega at the same instant (direct feedthrough, declared in the XML).
     i.set_real(&[domega], &[1e-4]).unwrap();
-    let pss = PssParams::default();
+    let pss = LeadLagPss::default();
     let hf = pss.Kstab * pss.T1 / pss.T2 * pss.T3 / pss.T4;
     assert!((i.get_real(&[vs]).unwrap()[0] - hf * 1e-4).abs() < 1e-15);
     // Switches are tunable: off means exactly 0.

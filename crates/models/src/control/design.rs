@@ -29,8 +29,8 @@ use super::feasibility::{
 use super::iqc::{self, Described, DescriptionSpec, Multipliers};
 use super::minimax_lqg::{self, DesignModel, MinimaxDesign, MinimaxError, MinimaxOptions, Weights};
 use super::minimax_lqg::{ConditionMap, condition_map};
-use super::pss::PssParams;
-use super::pss_tuning::{self, ModeSummary, PssTuning, PssTuningOptions, TuningError, as_lead_lag};
+use super::pss::LeadLagPss;
+use super::pss_tuning::{self, ModeSummary, PssTuning, PssTuningOptions, TuningError};
 use super::rows_of;
 use super::uncertainty::{Bound, BoundOptions, cauchy_remainder_bound};
 use crate::numeric::{Dual, Interval};
@@ -363,7 +363,7 @@ pub struct Design {
     /// The voltage controller.
     pub vc: VoltageDesign,
     /// The PSS.
-    pub pss: PssParams,
+    pub pss: LeadLagPss,
     /// The tuning, if tuned.
     pub tuning: Option<PssTuning>,
     /// Closed-loop modes of the full plant with both controllers (configuration `designed` or
@@ -776,7 +776,7 @@ pub fn voltage_design(
     vd.vc_only = plant_modes(
         case,
         Configuration::Vc,
-        &supplementary(&vd, &PssParams::default(), settings),
+        &supplementary(&vd, &LeadLagPss::default(), settings),
     )?;
     Ok(vd)
 }
@@ -798,14 +798,14 @@ impl VoltageDesign {
 /// Both controllers for the plant.
 pub fn supplementary(
     vc: &VoltageDesign,
-    pss: &PssParams,
+    pss: &LeadLagPss,
     settings: &DesignSettings,
 ) -> Supplementary {
     Supplementary {
         vc_generator: settings.vc_generator,
         voltage_controller: vc.controller(settings.vc_limits),
         pss_generator: settings.pss_generator,
-        pss: as_lead_lag(pss),
+        pss: pss.clone(),
     }
 }
 
@@ -830,12 +830,12 @@ pub fn finish(
     settings: &DesignSettings,
 ) -> Result<Design, PipelineError> {
     let (pss, tuning) = match settings.pss {
-        PssChoice::Paper => (PssParams::default(), None),
+        PssChoice::Paper => (LeadLagPss::default(), None),
         PssChoice::Tuned => {
             let base = match order {
                 DesignOrder::A => {
                     let mut c = PlantConfig::new(Configuration::Vc);
-                    c.supplementary = Some(supplementary(&vc, &PssParams::default(), settings));
+                    c.supplementary = Some(supplementary(&vc, &LeadLagPss::default(), settings));
                     c
                 }
                 DesignOrder::B => PlantConfig::new(Configuration::None),
@@ -1093,7 +1093,7 @@ pub fn supplementary_from_file(file: &DesignFile) -> Result<Supplementary, Strin
             vc_max: file.vc_limits[1],
         },
         pss_generator: num(&file.pss_generator)?,
-        pss: as_lead_lag(&file.pss),
+        pss: file.pss.clone(),
     })
 }
 

@@ -1,7 +1,7 @@
 //! The design file (docs/model.md §Product, "The design file"): JSON written by `gridfmu design` and
 //! turned into a controller FMU by `gridfmu export`. The controller is
 //! `dx/dt = Ac·x + Bc·dVtr`, `Vc = Cc·x` (so `Bc` is the observer gain L of eq. 28, acting on
-//! dVtr = Vtr − Vtr0), plus the PSS of [`PssParams`].
+//! dVtr = Vtr − Vtr0), plus the PSS of [`LeadLagPss`].
 
 use std::path::Path;
 
@@ -9,7 +9,7 @@ use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
 use super::lti::StateSpace;
-use super::pss::PssParams;
+use super::pss::{self, LeadLagPss};
 
 /// A matrix as a list of rows.
 pub type Rows = Vec<Vec<f64>>;
@@ -69,8 +69,9 @@ pub struct DesignFile {
     pub controller: ControllerMatrices,
     /// [min, max] of Vc (pu).
     pub vc_limits: [f64; 2],
-    /// PSS constants.
-    pub pss: PssParams,
+    /// PSS constants (keys `Kstab`, `Tw`, …, `VsMax`).
+    #[serde(with = "pss::design_names")]
+    pub pss: LeadLagPss,
     /// Free-text provenance (e.g. "test design with a closed-form response").
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub note: Option<String>,
@@ -109,7 +110,7 @@ pub struct Controller {
     /// Vc limits (pu).
     pub vc_limits: [f64; 2],
     /// PSS constants.
-    pub pss: PssParams,
+    pub pss: LeadLagPss,
 }
 
 impl DesignFile {

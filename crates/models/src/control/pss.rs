@@ -2,111 +2,72 @@
 //! `Vs = Kstab · sTw/(1+sTw) · (1+sT1)/(1+sT2) · (1+sT3)/(1+sT4) · Δω`, with output limits,
 //! as a state-space system (washout, then two lead-lag stages).
 
-use nalgebra::{DMatrix, DVector};
-use serde::{Deserialize, Serialize};
-
 use super::lti::StateSpace;
+use nalgebra::{DMatrix, DVector};
 
-/// PSS constants. Defaults are the paper's §6 values (Tw = 5 s, Kstab = 0.43, T1 = 0.25 s,
-/// T2 = 0.02 s, T3 = 0.252 s — printed "0:0:252", read as 0.252 — T4 = 0.039 s) and the
-/// project's output limits ±0.1 pu (not given by the paper; docs/model.md §D7).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[allow(non_snake_case)]
-pub struct PssParams {
-    /// Gain (pu/pu).
-    pub Kstab: f64,
-    /// Washout time constant (s).
-    pub Tw: f64,
-    /// First lead (s).
-    pub T1: f64,
-    /// First lag (s).
-    pub T2: f64,
-    /// Second lead (s).
-    pub T3: f64,
-    /// Second lag (s).
-    pub T4: f64,
-    /// Lower output limit (pu).
-    pub VsMin: f64,
-    /// Upper output limit (pu).
-    pub VsMax: f64,
+pub use crate::power::devices::lead_lag_pss::{LeadLagPss, PssError};
+
+/// The unlimited linear part of the PSS as a state-space system (3 states).
+pub fn state_space(p: &LeadLagPss) -> Result<StateSpace, PssError> {
+    p.validate()?;
+    // Washout sTw/(1+sTw): x' = (u − x)/Tw, y = u − x.
+    let washout = first_order(p.Tw, -1.0, 1.0);
+    // (1+sTa)/(1+sTb): x' = (u − x)/Tb, y = (Ta/Tb)·u + (1 − Ta/Tb)·x.
+    let lead_lag = |ta: f64, tb: f64| first_order(tb, 1.0 - ta / tb, ta / tb);
+    Ok(washout
+        .then(&lead_lag(p.T1, p.T2))
+        .then(&lead_lag(p.T3, p.T4))
+        .then(&StateSpace::gain(p.Kstab)))
 }
 
-impl Default for PssParams {
-    fn default() -> Self {
-        Self {
-            Kstab: 0.43,
-            Tw: 5.0,
-            T1: 0.25,
-            T2: 0.02,
-            T3: 0.252,
-            T4: 0.039,
-            VsMin: -0.1,
-            VsMax: 0.1,
-        }
-    }
-}
+/// The PSS constants as a design file writes them: the paper's symbols as keys (`Kstab`, `Tw`,
+/// `T1`…`T4`, `VsMin`, `VsMax`; docs/model.md §Product), for `#[serde(with = "design_names")]`.
+pub mod design_names {
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-/// Why PSS constants are unusable.
-#[derive(Debug, thiserror::Error, PartialEq)]
-pub enum PssError {
-    /// A time constant out of range.
-    #[error("PSS constant {name} = {value} is invalid: {why}")]
-    Invalid {
-        /// Constant.
-        name: &'static str,
-        /// Value.
-        value: f64,
-        /// Reason.
-        why: &'static str,
-    },
-}
+    use super::LeadLagPss;
 
-impl PssParams {
-    /// Check ranges: Tw, T2, T4 > 0 (otherwise the transfer function is improper), T1, T3 ≥ 0,
-    /// finite gain, VsMin < VsMax.
-    pub fn validate(&self) -> Result<(), PssError> {
-        let bad = |name, value, why| Err(PssError::Invalid { name, value, why });
-        for (name, v) in [
-            ("Kstab", self.Kstab),
-            ("Tw", self.Tw),
-            ("T1", self.T1),
-            ("T2", self.T2),
-            ("T3", self.T3),
-            ("T4", self.T4),
-            ("VsMin", self.VsMin),
-            ("VsMax", self.VsMax),
-        ] {
-            if !v.is_finite() {
-                return bad(name, v, "must be finite");
-            }
-        }
-        for (name, v) in [("Tw", self.Tw), ("T2", self.T2), ("T4", self.T4)] {
-            if v <= 0.0 {
-                return bad(name, v, "must be > 0 s");
-            }
-        }
-        for (name, v) in [("T1", self.T1), ("T3", self.T3)] {
-            if v < 0.0 {
-                return bad(name, v, "must be ≥ 0 s");
-            }
-        }
-        if self.VsMin >= self.VsMax {
-            return bad("VsMin", self.VsMin, "must be below VsMax");
-        }
-        Ok(())
+    #[derive(Serialize, Deserialize)]
+    #[allow(non_snake_case)]
+    struct Keys {
+        Kstab: f64,
+        Tw: f64,
+        T1: f64,
+        T2: f64,
+        T3: f64,
+        T4: f64,
+        VsMin: f64,
+        VsMax: f64,
     }
 
-    /// The unlimited linear part as a state-space system (3 states).
-    pub fn state_space(&self) -> Result<StateSpace, PssError> {
-        self.validate()?;
-        // Washout sTw/(1+sTw): x' = (u − x)/Tw, y = u − x.
-        let washout = first_order(self.Tw, -1.0, 1.0);
-        // (1+sTa)/(1+sTb): x' = (u − x)/Tb, y = (Ta/Tb)·u + (1 − Ta/Tb)·x.
-        let lead_lag = |ta: f64, tb: f64| first_order(tb, 1.0 - ta / tb, ta / tb);
-        Ok(washout
-            .then(&lead_lag(self.T1, self.T2))
-            .then(&lead_lag(self.T3, self.T4))
-            .then(&StateSpace::gain(self.Kstab)))
+    /// Write with the design file's keys.
+    pub fn serialize<S: Serializer>(p: &LeadLagPss, s: S) -> Result<S::Ok, S::Error> {
+        Keys {
+            Kstab: p.Kstab,
+            Tw: p.Tw,
+            T1: p.T1,
+            T2: p.T2,
+            T3: p.T3,
+            T4: p.T4,
+            VsMin: p.VsMin,
+            VsMax: p.VsMax,
+        }
+        .serialize(s)
+    }
+
+    /// Read with the design file's keys.
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<LeadLagPss, D::Error> {
+        let k = Keys::deserialize(d)?;
+        Ok(LeadLagPss {
+            Kstab: k.Kstab,
+            Tw: k.Tw,
+            T1: k.T1,
+            T2: k.T2,
+            T3: k.T3,
+            T4: k.T4,
+            VsMin: k.VsMin,
+            VsMax: k.VsMax,
+        })
     }
 }
 
@@ -122,7 +83,7 @@ fn first_order(t: f64, c: f64, d: f64) -> StateSpace {
 
 /// The closed-form unit-step response of the unlimited PSS, by partial fractions (distinct lag
 /// time constants): an independent check of the state-space form.
-pub fn step_response(p: &PssParams, t: f64) -> f64 {
+pub fn step_response(p: &LeadLagPss, t: f64) -> f64 {
     // Y(s) = K·Tw·(1+sT1)(1+sT3) / [(1+sTw)(1+sT2)(1+sT4)]; residue at s = −1/Ti.
     let lags = [p.Tw, p.T2, p.T4];
     let mut y = 0.0;
@@ -147,8 +108,8 @@ mod tests {
 
     #[test]
     fn state_space_matches_closed_form_step() {
-        let p = PssParams::default();
-        let ss = p.state_space().unwrap();
+        let p = LeadLagPss::default();
+        let ss = state_space(&p).unwrap();
         assert_eq!(ss.order(), 3);
         let h = 1e-3;
         let d = ss.zoh(h);
@@ -171,7 +132,7 @@ mod tests {
 
     #[test]
     fn rejects_improper_and_nonsense() {
-        let p = PssParams {
+        let p = LeadLagPss {
             T2: 0.0,
             ..Default::default()
         };
@@ -179,7 +140,7 @@ mod tests {
             p.validate(),
             Err(PssError::Invalid { name: "T2", .. })
         ));
-        let p = PssParams {
+        let p = LeadLagPss {
             VsMin: 0.2,
             ..Default::default()
         };

@@ -20,8 +20,8 @@
 use nalgebra::{Complex, DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
-use super::pss::PssParams;
-use crate::power::case::{Case, ExcitationMode, LeadLagPss, Pss};
+use super::pss::{self, LeadLagPss};
+use crate::power::case::{Case, ExcitationMode, Pss};
 use crate::power::modal::{self, ModalError, Mode};
 use crate::power::plant::{
     Configuration, InputKind, Plant, PlantConfig, PlantError, apply_configuration,
@@ -89,8 +89,9 @@ pub struct PssTuning {
     pub gep_phase_deg: f64,
     /// Phase the two lead-lags give there (degrees).
     pub lead_deg: f64,
-    /// The tuned PSS.
-    pub pss: PssParams,
+    /// The tuned PSS (written with the design file's keys).
+    #[serde(with = "pss::design_names")]
+    pub pss: LeadLagPss,
     /// The machine's mode with it (on the linearisation used for the tuning).
     pub mode_after: ModeSummary,
     /// Whether the target damping was reached.
@@ -204,7 +205,7 @@ pub fn tune_pss(
     let alpha = (1.0 + half.sin()) / (1.0 - half.sin());
     let t2 = 1.0 / (wm * alpha.sqrt());
     let t1 = alpha * t2;
-    let with_gain = |k: f64| PssParams {
+    let with_gain = |k: f64| LeadLagPss {
         Kstab: k,
         Tw: opts.tw,
         T1: t1,
@@ -311,30 +312,16 @@ pub fn tune_pss(
     })
 }
 
-/// The PSS constants as the plant's lead-lag PSS.
-pub fn as_lead_lag(p: &PssParams) -> LeadLagPss {
-    LeadLagPss {
-        k: p.Kstab,
-        tw: p.Tw,
-        t1: p.T1,
-        t2: p.T2,
-        t3: p.T3,
-        t4: p.T4,
-        vs_min: p.VsMin,
-        vs_max: p.VsMax,
-    }
-}
-
 /// `[[J + b·D·e_ωᵀ, b·C], [B·e_ωᵀ, A_pss]]`: the linearisation closed with the PSS's linear part.
 fn close_with_pss(
     j: &DMatrix<f64>,
     b: &[f64],
     w_idx: usize,
-    p: &PssParams,
+    p: &LeadLagPss,
     names: &[String],
     generator: u32,
 ) -> (DMatrix<f64>, Vec<String>) {
-    let ss = p.state_space().expect("validated constants");
+    let ss = pss::state_space(p).expect("validated constants");
     let (n, k) = (j.nrows(), ss.a.nrows());
     let mut a = DMatrix::zeros(n + k, n + k);
     a.view_mut((0, 0), (n, n)).copy_from(j);

@@ -17,7 +17,7 @@ use nalgebra::DVector;
 
 use crate::control::design_file::DesignFile;
 use crate::control::lti::{Discrete, StateSpace};
-use crate::control::pss::PssParams;
+use crate::control::pss::{self, LeadLagPss};
 use gridfmu_fmi::model::{Messages, Model, ModelBundle, ModelError, StepOutcome};
 use gridfmu_fmi::variables::{ModelInfo, TableBuilder, UnitDef, Values, VariableTable};
 
@@ -248,7 +248,7 @@ impl RobustExcitation {
         let b = DVector::from_fn(n, |i, _| r[l.bc + i]);
         let c = DVector::from_fn(n, |i, _| r[l.cc + i]);
         let vc = StateSpace::new(a, b, c, 0.0).map_err(|e| ModelError(e.to_string()))?;
-        let p = PssParams {
+        let p = LeadLagPss {
             Kstab: r[l.pss[0]],
             Tw: r[l.pss[1]],
             T1: r[l.pss[2]],
@@ -258,7 +258,7 @@ impl RobustExcitation {
             VsMin: r[l.pss[6]],
             VsMax: r[l.pss[7]],
         };
-        let pss = p.state_space().map_err(|e| ModelError(e.to_string()))?;
+        let pss = pss::state_space(&p).map_err(|e| ModelError(e.to_string()))?;
         if r[l.vc_min] >= r[l.vc_max] {
             return Err(ModelError(format!(
                 "VcMin = {} must be below VcMax = {}",

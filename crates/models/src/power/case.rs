@@ -399,27 +399,8 @@ pub enum Pss {
     External,
 }
 
-/// Vs = K · sTw/(1+sTw) · (1+sT1)/(1+sT2) · (1+sT3)/(1+sT4) · Δω, clamped (docs/model.md §P6).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct LeadLagPss {
-    /// Gain K (Kstab).
-    pub k: f64,
-    /// Washout time constant (s).
-    pub tw: f64,
-    /// First lead (s).
-    pub t1: f64,
-    /// First lag (s).
-    pub t2: f64,
-    /// Second lead (s).
-    pub t3: f64,
-    /// Second lag (s).
-    pub t4: f64,
-    /// Lower output limit (pu).
-    pub vs_min: f64,
-    /// Upper output limit (pu).
-    pub vs_max: f64,
-}
+/// The conventional lead-lag PSS on Δω (docs/model.md §P6): the device's own parameters.
+pub use crate::power::devices::lead_lag_pss::LeadLagPss;
 
 /// IEEEST (IEEE Std 421.5), see docs/model.md §D2: the device's own parameters, so the case
 /// file and the device model share one definition.
@@ -1404,11 +1385,11 @@ fn check_machine(i: usize, m: &Machine) -> Result<(), CaseError> {
     }
     match &m.pss {
         Pss::LeadLag(p) => {
-            positive(&f("pss.tw"), p.tw)?;
-            positive(&f("pss.t2"), p.t2)?;
-            positive(&f("pss.t4"), p.t4)?;
-            if p.vs_min >= p.vs_max {
-                return Err(invalid(&f("pss.vs_min"), p.vs_min, "must be below vs_max"));
+            positive(&f("pss.tw"), p.Tw)?;
+            positive(&f("pss.t2"), p.T2)?;
+            positive(&f("pss.t4"), p.T4)?;
+            if p.VsMin >= p.VsMax {
+                return Err(invalid(&f("pss.vs_min"), p.VsMin, "must be below vs_max"));
             }
         }
         Pss::Ieeest(p) => {
@@ -1671,7 +1652,9 @@ mod tests {
         assert!(matches!(&case.machines[1].pss, Pss::Ieeest(p) if p.ks == 20.0));
         assert_eq!(case.machines[3].pss, Pss::External);
         assert_eq!(case.machines[3].excitation, ExcitationMode::Fixed);
-        assert!(matches!(&case.machines[2].pss, Pss::LeadLag(p) if p.k == 20.0 && p.tw == 10.0));
+        assert!(
+            matches!(&case.machines[2].pss, Pss::LeadLag(p) if p.Kstab == 20.0 && p.Tw == 10.0)
+        );
     }
 
     #[test]

@@ -10,20 +10,126 @@
 //! - second lead-lag `x2`: `dx2/dt = (y2 − x2)/T4`, output `y3 = x2 + (T3/T4)·(y2 − x2)`;
 //!
 //! and `Vs = clamp(y3)` (an output clamp: the blocks themselves are linear).
+//!
+//! [`LeadLagPss`] is the one set of PSS constants of the project: the case file's lead-lag PSS
+//! (keys `k`, `tw`, …, `vs_max`), the design's PSS (written in design files with the paper's
+//! symbols `Kstab`, `Tw`, …, `VsMax`, see `crate::control::pss::design_names`) and the
+//! controller FMU's parameters.
 
-use crate::power::case::LeadLagPss;
+use serde::{Deserialize, Serialize};
+
+/// PSS constants, in the paper's symbols. Defaults are the paper's §6 values (Tw = 5 s,
+/// Kstab = 0.43, T1 = 0.25 s, T2 = 0.02 s, T3 = 0.252 s — printed "0:0:252", read as 0.252 —
+/// T4 = 0.039 s) and the project's output limits ±0.1 pu (not given by the paper;
+/// docs/model.md §D7). In a case file the keys are lower case (`k`, `tw`, `t1`, …, `vs_min`,
+/// `vs_max`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(non_snake_case)]
+pub struct LeadLagPss {
+    /// Gain K (Kstab, pu/pu).
+    #[serde(rename = "k")]
+    pub Kstab: f64,
+    /// Washout time constant (s).
+    #[serde(rename = "tw")]
+    pub Tw: f64,
+    /// First lead (s).
+    #[serde(rename = "t1")]
+    pub T1: f64,
+    /// First lag (s).
+    #[serde(rename = "t2")]
+    pub T2: f64,
+    /// Second lead (s).
+    #[serde(rename = "t3")]
+    pub T3: f64,
+    /// Second lag (s).
+    #[serde(rename = "t4")]
+    pub T4: f64,
+    /// Lower output limit (pu).
+    #[serde(rename = "vs_min")]
+    pub VsMin: f64,
+    /// Upper output limit (pu).
+    #[serde(rename = "vs_max")]
+    pub VsMax: f64,
+}
+
+impl Default for LeadLagPss {
+    fn default() -> Self {
+        Self {
+            Kstab: 0.43,
+            Tw: 5.0,
+            T1: 0.25,
+            T2: 0.02,
+            T3: 0.252,
+            T4: 0.039,
+            VsMin: -0.1,
+            VsMax: 0.1,
+        }
+    }
+}
+
+/// Why PSS constants are unusable.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum PssError {
+    /// A time constant out of range.
+    #[error("PSS constant {name} = {value} is invalid: {why}")]
+    Invalid {
+        /// Constant.
+        name: &'static str,
+        /// Value.
+        value: f64,
+        /// Reason.
+        why: &'static str,
+    },
+}
+
+impl LeadLagPss {
+    /// Check ranges: Tw, T2, T4 > 0 (otherwise the transfer function is improper), T1, T3 ≥ 0,
+    /// finite gain, VsMin < VsMax.
+    pub fn validate(&self) -> Result<(), PssError> {
+        let bad = |name, value, why| Err(PssError::Invalid { name, value, why });
+        for (name, v) in [
+            ("Kstab", self.Kstab),
+            ("Tw", self.Tw),
+            ("T1", self.T1),
+            ("T2", self.T2),
+            ("T3", self.T3),
+            ("T4", self.T4),
+            ("VsMin", self.VsMin),
+            ("VsMax", self.VsMax),
+        ] {
+            if !v.is_finite() {
+                return bad(name, v, "must be finite");
+            }
+        }
+        for (name, v) in [("Tw", self.Tw), ("T2", self.T2), ("T4", self.T4)] {
+            if v <= 0.0 {
+                return bad(name, v, "must be > 0 s");
+            }
+        }
+        for (name, v) in [("T1", self.T1), ("T3", self.T3)] {
+            if v < 0.0 {
+                return bad(name, v, "must be ≥ 0 s");
+            }
+        }
+        if self.VsMin >= self.VsMax {
+            return bad("VsMin", self.VsMin, "must be below VsMax");
+        }
+        Ok(())
+    }
+}
 
 /// Number of states.
 pub const STATES: usize = 3;
 
 /// Output Vs and derivatives of the three states `[xw, x1, x2]` for the speed deviation `d_omega`.
 pub fn evaluate(p: &LeadLagPss, x: &[f64], d_omega: f64) -> (f64, [f64; STATES]) {
-    let u = p.k * d_omega;
+    let u = p.Kstab * d_omega;
     let y1 = u - x[0];
-    let y2 = x[1] + (p.t1 / p.t2) * (y1 - x[1]);
-    let y3 = x[2] + (p.t3 / p.t4) * (y2 - x[2]);
-    let vs = y3.clamp(p.vs_min, p.vs_max);
-    (vs, [y1 / p.tw, (y1 - x[1]) / p.t2, (y2 - x[2]) / p.t4])
+    let y2 = x[1] + (p.T1 / p.T2) * (y1 - x[1]);
+    let y3 = x[2] + (p.T3 / p.T4) * (y2 - x[2]);
+    let vs = y3.clamp(p.VsMin, p.VsMax);
+    (vs, [y1 / p.Tw, (y1 - x[1]) / p.T2, (y2 - x[2]) / p.T4])
 }
 
 #[cfg(test)]
@@ -32,14 +138,14 @@ mod tests {
 
     fn pss() -> LeadLagPss {
         LeadLagPss {
-            k: 20.0,
-            tw: 10.0,
-            t1: 0.15,
-            t2: 0.05,
-            t3: 0.15,
-            t4: 0.05,
-            vs_min: -0.1,
-            vs_max: 0.1,
+            Kstab: 20.0,
+            Tw: 10.0,
+            T1: 0.15,
+            T2: 0.05,
+            T3: 0.15,
+            T4: 0.05,
+            VsMin: -0.1,
+            VsMax: 0.1,
         }
     }
 

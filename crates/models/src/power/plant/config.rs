@@ -137,14 +137,14 @@ impl FromStr for Configuration {
 /// The conventional lead-lag PSS of docs/model.md §D2.
 pub fn conventional_pss() -> LeadLagPss {
     LeadLagPss {
-        k: 20.0,
-        tw: 10.0,
-        t1: 0.15,
-        t2: 0.05,
-        t3: 0.15,
-        t4: 0.05,
-        vs_min: -0.1,
-        vs_max: 0.1,
+        Kstab: 20.0,
+        Tw: 10.0,
+        T1: 0.15,
+        T2: 0.05,
+        T3: 0.15,
+        T4: 0.05,
+        VsMin: -0.1,
+        VsMax: 0.1,
     }
 }
 
