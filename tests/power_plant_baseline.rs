@@ -7,8 +7,8 @@
 use gridfmu::power::case::{ExcitationMode, Pss, load_case};
 use gridfmu::power::disturbance::Scenario;
 use gridfmu::power::plant::{
-    Configuration, Plant, PlantConfig, PlantInputs, TerminationReason, apply_configuration,
-    simulate,
+    Configuration, Plant, PlantConfig, PlantInputs, StudyGenerators, TerminationReason,
+    apply_configuration, simulate,
 };
 use nalgebra::{Complex, DMatrix, DVector};
 
@@ -335,7 +335,11 @@ fn d_efd_adds_to_the_esac1a_output_and_vs_enters_through_the_states() {
 #[test]
 fn a_case_file_carries_esac1a_data_and_bad_data_names_the_field() {
     let mut case = load_case("ne39-pai").expect("case");
-    apply_configuration(&mut case, Configuration::Baseline);
+    apply_configuration(
+        &mut case,
+        Configuration::Baseline,
+        StudyGenerators::default(),
+    );
     let text = toml::to_string(&case).expect("serialises");
     // Absent `esac1a` data is not written (the sample data apply).
     assert!(!text.contains("[machines.esac1a]"));
@@ -362,7 +366,11 @@ fn a_case_file_carries_esac1a_data_and_bad_data_names_the_field() {
     assert!(err.to_string().contains("esac1a.te"), "{err}");
 
     let mut case = load_case("ne39-pai").expect("case");
-    apply_configuration(&mut case, Configuration::Baseline);
+    apply_configuration(
+        &mut case,
+        Configuration::Baseline,
+        StudyGenerators::default(),
+    );
     let g2 = case
         .machines
         .iter_mut()
@@ -382,7 +390,11 @@ fn a_case_file_carries_esac1a_data_and_bad_data_names_the_field() {
 /// `ne39-pai` in `baseline`, but G2 without a PSS (the open loop the IEEEST is tuned on).
 fn open_loop() -> Plant {
     let mut case = load_case("ne39-pai").expect("case");
-    apply_configuration(&mut case, Configuration::Baseline);
+    apply_configuration(
+        &mut case,
+        Configuration::Baseline,
+        StudyGenerators::default(),
+    );
     let g2 = case
         .machines
         .iter_mut()
@@ -474,7 +486,11 @@ fn tune_g2_ieeest() {
         };
         let h = transfer_function(&ie, Complex::new(0.0, mode.1));
         let mut case = load_case("ne39-pai").expect("case");
-        apply_configuration(&mut case, Configuration::Baseline);
+        apply_configuration(
+            &mut case,
+            Configuration::Baseline,
+            StudyGenerators::default(),
+        );
         let g2 = case
             .machines
             .iter_mut()

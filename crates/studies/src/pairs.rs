@@ -15,13 +15,23 @@ use gridfmu_models::fmus::new_england39::PlantFmuConfig;
 use gridfmu_models::fmus::{self, FmuConfig};
 use gridfmu_models::power::case::Case;
 use gridfmu_models::power::disturbance::Scenario;
-use gridfmu_models::power::plant::Configuration;
+use gridfmu_models::power::plant::{Configuration, StudyGenerators};
 
 use crate::error::{StudyError, load_case};
 
-pub const SIGNALS: [&str; 7] = [
-    "G4.Vt", "G4.P", "G2.Vt", "G2.Q", "G2.delta", "G4.delta", "G5.delta",
-];
+/// The plant signals every run records (G4 and G2 are the study's generators `g`).
+pub fn signals(g: StudyGenerators) -> [String; 7] {
+    let (g2, g4) = (g.pss, g.vc);
+    [
+        format!("G{g4}.Vt"),
+        format!("G{g4}.P"),
+        format!("G{g2}.Vt"),
+        format!("G{g2}.Q"),
+        format!("G{g2}.delta"),
+        format!("G{g4}.delta"),
+        "G5.delta".to_string(),
+    ]
+}
 
 /// The controller FMUs a run may need.
 pub struct Controllers {
@@ -134,22 +144,31 @@ pub struct Pairing {
     /// Instance name and FMU of the controller.
     pub partner: Option<(&'static str, PathBuf)>,
     /// Connections `(from, to)`, signal names `instance.variable`.
-    pub connections: Vec<(&'static str, &'static str)>,
+    pub connections: Vec<(String, String)>,
     /// Parameters `(instance.variable, value)` set before initialisation.
     pub parameters: Vec<(&'static str, f64)>,
     /// The controller outputs recorded.
-    pub recorded: Vec<&'static str>,
+    pub recorded: Vec<String>,
 }
 
-/// The wiring of `config` (the plant is instance `plant`).
+/// The wiring of `config` (the plant is instance `plant`), the study's controllers on the
+/// default generators.
 pub fn pairing(config: Configuration, ctrls: &Controllers) -> Pairing {
+    pairing_on(config, ctrls, StudyGenerators::default())
+}
+
+/// The wiring of `config` with the study's controllers on the generators `g` (G4 = `g.vc`,
+/// G2 = `g.pss`).
+pub fn pairing_on(config: Configuration, ctrls: &Controllers, g: StudyGenerators) -> Pairing {
+    let (g2, g4) = (g.pss, g.vc);
+    let link = |from: String, to: String| (from, to);
     let designed = |fmu: &PathBuf, pss_off: bool| Pairing {
         partner: Some(("ctrl", fmu.clone())),
         connections: vec![
-            ("plant.G4.dVtr", "ctrl.G4.dVtr"),
-            ("plant.G2.dOmega", "ctrl.G2.dOmega"),
-            ("ctrl.G4.Vc", "plant.G4.Vc"),
-            ("ctrl.G2.Vs", "plant.G2.Vs"),
+            link(format!("plant.G{g4}.dVtr"), format!("ctrl.G{g4}.dVtr")),
+            link(format!("plant.G{g2}.dOmega"), format!("ctrl.G{g2}.dOmega")),
+            link(format!("ctrl.G{g4}.Vc"), format!("plant.G{g4}.Vc")),
+            link(format!("ctrl.G{g2}.Vs"), format!("plant.G{g2}.Vs")),
         ],
         // "Voltage controller only": the PSS output off.
         parameters: if pss_off {
@@ -157,7 +176,7 @@ pub fn pairing(config: Configuration, ctrls: &Controllers) -> Pairing {
         } else {
             vec![]
         },
-        recorded: vec!["ctrl.G4.Vc", "ctrl.G2.Vs"],
+        recorded: vec![format!("ctrl.G{g4}.Vc"), format!("ctrl.G{g2}.Vs")],
     };
     match config {
         Configuration::Designed => designed(&ctrls.design_a, false),
@@ -166,14 +185,14 @@ pub fn pairing(config: Configuration, ctrls: &Controllers) -> Pairing {
         Configuration::Baseline => Pairing {
             partner: Some(("base", ctrls.baseline.clone())),
             connections: vec![
-                ("plant.G4.dVt", "base.G4.dVt"),
-                ("plant.G4.dIfd", "base.G4.dIfd"),
-                ("plant.G2.dOmega", "base.G2.dOmega"),
-                ("base.G4.dEfd", "plant.G4.dEfd"),
-                ("base.G2.Vs", "plant.G2.Vs"),
+                link(format!("plant.G{g4}.dVt"), format!("base.G{g4}.dVt")),
+                link(format!("plant.G{g4}.dIfd"), format!("base.G{g4}.dIfd")),
+                link(format!("plant.G{g2}.dOmega"), format!("base.G{g2}.dOmega")),
+                link(format!("base.G{g4}.dEfd"), format!("plant.G{g4}.dEfd")),
+                link(format!("base.G{g2}.Vs"), format!("plant.G{g2}.Vs")),
             ],
             parameters: vec![],
-            recorded: vec!["base.G4.dEfd", "base.G2.Vs"],
+            recorded: vec![format!("base.G{g4}.dEfd"), format!("base.G{g2}.Vs")],
         },
         _ => Pairing {
             partner: None,
@@ -211,7 +230,7 @@ pub fn run(
     for sig in &p.recorded {
         m.record(sig).map_err(e("recording"))?;
     }
-    for s in SIGNALS {
+    for s in signals(StudyGenerators::default()) {
         m.record(&format!("plant.{s}")).map_err(e("recording"))?;
     }
     let (rec, end) = m
@@ -227,7 +246,7 @@ pub fn run(
 }
 
 /// The SSP 1.0 system of one run: the plant FMU and its controller, wired as [`pairing`] says,
-/// with the plant's [`SIGNALS`] as extra output connectors (so that SSP tools record them).
+/// with the plant's [`signals`] as extra output connectors (so that SSP tools record them).
 pub fn ssp_system(
     name: &str,
     plant: &Path,
@@ -267,7 +286,7 @@ pub fn ssp_system(
     for (sig, _) in &p.parameters {
         add(sig, ConnectorKind::Parameter);
     }
-    for s in SIGNALS {
+    for s in signals(StudyGenerators::default()) {
         add(&format!("plant.{s}"), ConnectorKind::Output);
     }
     for s in &p.recorded {

@@ -37,7 +37,9 @@ use crate::numeric::{Dual, Interval};
 use crate::power::case::{Case, LinearVoltageController};
 use crate::power::modal::{self, ModalError, Mode};
 use crate::power::plant::local::{LocalModel, idx};
-use crate::power::plant::{Configuration, Plant, PlantConfig, PlantError, Supplementary};
+use crate::power::plant::{
+    Configuration, Plant, PlantConfig, PlantError, StudyGenerators, Supplementary,
+};
 
 /// Half-widths of the polytope Ω around the operating point (docs/model.md §P4, the paper's own Ω).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -268,11 +270,30 @@ pub struct DesignSettings {
     pub pss_tuning: PssTuningOptions,
 }
 
+impl DesignSettings {
+    /// The generators the design puts its controllers on.
+    pub fn generators(&self) -> StudyGenerators {
+        StudyGenerators {
+            vc: self.vc_generator,
+            pss: self.pss_generator,
+        }
+    }
+
+    /// The plant configuration `configuration` with the controllers on [`Self::generators`].
+    fn plant_config(&self, configuration: Configuration) -> PlantConfig {
+        PlantConfig {
+            generators: self.generators(),
+            ..PlantConfig::new(configuration)
+        }
+    }
+}
+
 impl Default for DesignSettings {
     fn default() -> Self {
+        let generators = StudyGenerators::default();
         Self {
-            vc_generator: 4,
-            pss_generator: 2,
+            vc_generator: generators.vc,
+            pss_generator: generators.pss,
             polytope_source: PolytopeSource::Paper,
             polytope: Polytope::default(),
             fault_polytope: FaultPolytope::default(),
@@ -588,7 +609,7 @@ pub fn voltage_design(
             settings.d2
         )));
     }
-    let plant = Plant::new(case, &PlantConfig::new(Configuration::None))?;
+    let plant = Plant::new(case, &settings.plant_config(Configuration::None))?;
     let local = LocalModel::new(plant.local_unit(settings.vc_generator)?);
     let (settings, fault_runs) = match settings.polytope_source {
         PolytopeSource::Paper => (settings.clone(), Vec::new()),
@@ -834,11 +855,11 @@ pub fn finish(
         PssChoice::Tuned => {
             let base = match order {
                 DesignOrder::A => {
-                    let mut c = PlantConfig::new(Configuration::Vc);
+                    let mut c = settings.plant_config(Configuration::Vc);
                     c.supplementary = Some(supplementary(&vc, &LeadLagPss::default(), settings));
                     c
                 }
-                DesignOrder::B => PlantConfig::new(Configuration::None),
+                DesignOrder::B => settings.plant_config(Configuration::None),
             };
             let t =
                 pss_tuning::tune_pss(case, &base, settings.pss_generator, &settings.pss_tuning)?;

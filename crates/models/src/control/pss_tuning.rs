@@ -123,7 +123,7 @@ pub enum TuningError {
 /// The case of `base` with its configuration (and designed controllers) applied.
 pub fn configured_case(case: &Case, base: &PlantConfig) -> Case {
     let mut c = case.clone();
-    apply_configuration(&mut c, base.configuration);
+    apply_configuration(&mut c, base.configuration, base.study_generators());
     if let Some(sup) = &base.supplementary {
         apply_supplementary(&mut c, base.configuration, sup);
     }

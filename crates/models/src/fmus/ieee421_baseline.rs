@@ -63,7 +63,7 @@ use serde::{Deserialize, Serialize};
 use crate::power::case::{Case, Pss};
 use crate::power::devices::esac1a::{self, Esac1aInputs, Esac1aParams, Esac1aState};
 use crate::power::devices::ieeest::{self, IeeestParams};
-use crate::power::plant::config::{Configuration, baseline_ieeest};
+use crate::power::plant::config::{Configuration, StudyGenerators, baseline_ieeest};
 use crate::power::plant::{Plant, PlantConfig, esac1a_derivatives};
 use gridfmu_fmi::model::{Messages, Model, ModelBundle, ModelError, StepOutcome};
 use gridfmu_fmi::variables::{ModelInfo, TableBuilder, UnitDef, Values, VariableTable};
@@ -102,9 +102,18 @@ impl BaselineConfig {
     /// From a case: the plant of configuration `baseline` gives G4's operating point, its ESAC1A
     /// data and G2's IEEEST.
     pub fn new(case: &Case) -> Result<Self, String> {
-        let plant = Plant::new(case, &PlantConfig::new(Configuration::Baseline))
+        Self::with_generators(case, StudyGenerators::default())
+    }
+
+    /// As [`Self::new`], the ESAC1A on `generators.vc` and the IEEEST on `generators.pss`.
+    pub fn with_generators(case: &Case, generators: StudyGenerators) -> Result<Self, String> {
+        let config = PlantConfig {
+            generators,
+            ..PlantConfig::new(Configuration::Baseline)
+        };
+        let plant = Plant::new(case, &config)
             .map_err(|e| format!("baseline plant of `{}`: {e}", case.name))?;
-        let (g4, g2) = (4, 2);
+        let (g4, g2) = (generators.vc, generators.pss);
         let op = plant
             .generator_operating_point(g4)
             .ok_or_else(|| format!("case `{}` has no G{g4}", case.name))?;

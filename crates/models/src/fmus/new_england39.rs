@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::power::case::{Case, ExcitationMode};
 use crate::power::disturbance::{Clearing, Disturbance, FaultKind, Scenario};
-use crate::power::plant::config::{Configuration, apply_configuration};
+use crate::power::plant::config::{Configuration, StudyGenerators, apply_configuration};
 use crate::power::plant::{Plant, PlantConfig, PlantInputs, StepReport, TerminationReason};
 use gridfmu_fmi::model::{Messages, Model, ModelBundle, ModelError, StepOutcome};
 use gridfmu_fmi::variables::{ModelInfo, TableBuilder, UnitDef, Values, VariableTable};
@@ -78,10 +78,21 @@ pub struct PlantFmuConfig {
 }
 
 impl PlantFmuConfig {
-    /// A configuration from a case, a named configuration and a scenario.
+    /// A configuration from a case, a named configuration and a scenario, the study's
+    /// controllers on the default generators ([`StudyGenerators::default`]).
     pub fn new(
+        case: Case,
+        configuration: Configuration,
+        scenario: Scenario,
+    ) -> Result<Self, String> {
+        Self::with_generators(case, configuration, StudyGenerators::default(), scenario)
+    }
+
+    /// As [`Self::new`], the study's controllers on the generators `generators`.
+    pub fn with_generators(
         mut case: Case,
         configuration: Configuration,
+        generators: StudyGenerators,
         scenario: Scenario,
     ) -> Result<Self, String> {
         if scenario.disturbances.len() > EVENT_SLOTS {
@@ -91,7 +102,7 @@ impl PlantFmuConfig {
                 scenario.disturbances.len()
             ));
         }
-        apply_configuration(&mut case, configuration);
+        apply_configuration(&mut case, configuration, generators);
         Ok(Self {
             case: Box::new(case),
             configuration: configuration.name().into(),

@@ -47,7 +47,7 @@ use serde::Serialize;
 use thiserror::Error;
 
 use super::case::{Case, CaseError};
-use super::plant::config::Configuration;
+use super::plant::config::{Configuration, StudyGenerators};
 use super::plant::{Plant, PlantConfig, PlantError};
 
 /// A complex number (num-complex, shared by nalgebra and faer).
@@ -472,14 +472,17 @@ pub const PAPER_ELECTROMECHANICAL: (f64, f64, f64) = (-0.0091, 3.1, 0.0029);
 pub const PAPER_REAL: f64 = 0.45;
 
 /// The paper comparison of `modes` (of a matrix whose states are `names`, as
-/// [`Plant::state_names`]); `g4_bus` is the bus of G4 (its terminal motor is the paper's IM4).
+/// [`Plant::state_names`]); the paper's G2 and G4 are the study's generators `gens`, `g4_bus` is
+/// the bus of G4 (its terminal motor is the paper's IM4).
 pub fn paper_comparison(
     modes: &[Mode],
     names: &[String],
+    gens: StudyGenerators,
     g4_bus: Option<u32>,
     zero_tolerance: f64,
 ) -> PaperComparison {
-    let em = least_damped_of_generator(modes, 2, zero_tolerance).cloned();
+    let (g_pss, g_vc) = (gens.pss, gens.vc);
+    let em = least_damped_of_generator(modes, g_pss, zero_tolerance).cloned();
     let real = rightmost_real(modes, zero_tolerance).cloned();
     let pp = |mode: &Option<Mode>, paper: &str, state: String, factor: f64| PaperParticipant {
         paper: paper.to_string(),
@@ -492,9 +495,9 @@ pub fn paper_comparison(
     };
     let im4 = |s: &str| match g4_bus {
         Some(b) => format!("IM{b}.{s}"),
-        None => format!("IM(G4).{s}"),
+        None => format!("IM(G{g_vc}).{s}"),
     };
-    let g4_states = ["G4.Eqp".to_string(), im4("Eqp"), im4("Edp")];
+    let g4_states = [format!("G{g_vc}.Eqp"), im4("Eqp"), im4("Edp")];
     let g4 = modes
         .iter()
         .filter(|m| m.magnitude() >= zero_tolerance)
@@ -507,7 +510,7 @@ pub fn paper_comparison(
         .cloned();
     let real_participants = |mode: &Option<Mode>| {
         vec![
-            pp(mode, "ΔE'q4", "G4.Eqp".into(), 1.0),
+            pp(mode, "ΔE'q4", format!("G{g_vc}.Eqp"), 1.0),
             pp(mode, "ΔE'qr4", im4("Eqp"), 0.78),
             pp(mode, "ΔE'dr4", im4("Edp"), 0.71),
         ]
@@ -517,14 +520,14 @@ pub fn paper_comparison(
         zero_tolerance,
         electromechanical: CriticalMode {
             selection: format!(
-                "least-damped oscillatory mode with G2.omega or G2.delta among its top participants (|λ| ≥ {zero_tolerance})"
+                "least-damped oscillatory mode with G{g_pss}.omega or G{g_pss}.delta among its top participants (|λ| ≥ {zero_tolerance})"
             ),
             paper_re: re,
             paper_im: im,
             paper_damping: z,
             paper_participation: vec![
-                pp(&em, "Δω2", "G2.omega".into(), 1.0),
-                pp(&em, "Δδ2", "G2.delta".into(), 0.99),
+                pp(&em, "Δω2", format!("G{g_pss}.omega"), 1.0),
+                pp(&em, "Δδ2", format!("G{g_pss}.delta"), 0.99),
                 pp(&em, "Δω3", "G3.omega".into(), 0.26),
             ],
             project: em,
@@ -611,13 +614,14 @@ pub fn analyse_plant(plant: &mut Plant, options: &ModalOptions) -> Result<ModalR
     let jacobian_error = jacobian_error_between(&a, &b, options.eps);
     let names = plant.state_names().to_vec();
     let modes = modes_impl(&a, &names, options.top, options.conjugates)?;
+    let gens = plant.config().study_generators();
     let g4_bus = plant
         .case()
         .machines
         .iter()
-        .find(|m| m.generator == 4)
+        .find(|m| m.generator == gens.vc)
         .map(|m| m.bus);
-    let paper_comparison = paper_comparison(&modes, &names, g4_bus, options.zero_tolerance);
+    let paper_comparison = paper_comparison(&modes, &names, gens, g4_bus, options.zero_tolerance);
     Ok(ModalReport {
         case: plant.case().name.clone(),
         configuration: plant.config().configuration.name().to_string(),

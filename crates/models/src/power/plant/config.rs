@@ -21,8 +21,9 @@
 //!
 //! "Conventional PSS" is the lead-lag PSS the case gives the machine; when the case gives it none
 //! (or another kind), [`conventional_pss`] (K = 20, Tw = 10 s, T1 = T3 = 0.15 s, T2 = T4 = 0.05 s,
-//! ±0.1 pu: docs/model.md §D2 measured facts, §7 limits). G2 and G4 are found by their generator
-//! number (`gen` of the machine table).
+//! ±0.1 pu: docs/model.md §D2 measured facts, §7 limits). "G4" and "G2" stand for the generators
+//! of [`StudyGenerators`] (by default the paper's G4 and G2, docs/model.md §D2), found by their
+//! generator number (`gen` of the machine table).
 //!
 //! The designed configurations (`vc`, `designed`, `design-b`) put the designed voltage controller on
 //! G4 (`external_vc`) and, for `designed` and `design-b`, the designed PSS on G2 (on its AVR); `vc`
@@ -40,6 +41,52 @@ use serde::{Deserialize, Serialize};
 use crate::power::case::{
     Case, ExcitationMode, IeeestPss, LeadLagPss, LinearVoltageController, Pss,
 };
+
+/// Which generators carry the study's controllers (docs/model.md §D2): the voltage controller
+/// (and the baseline's ESAC1A) on `vc`, the PSS (and the baseline's IEEEST) on `pss`. The
+/// default is the paper's choice, G4 and G2 (docs/model.md §P1, "Control task").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct StudyGenerators {
+    /// Generator number of the voltage controller (G4 in the paper).
+    pub vc: u32,
+    /// Generator number of the PSS (G2 in the paper).
+    pub pss: u32,
+}
+
+impl Default for StudyGenerators {
+    fn default() -> Self {
+        Self { vc: 4, pss: 2 }
+    }
+}
+
+impl StudyGenerators {
+    /// Whether these are the defaults (to leave them out of serialised configurations).
+    pub fn is_default(&self) -> bool {
+        *self == Self::default()
+    }
+
+    /// The role of generator `generator`.
+    fn role(&self, generator: u32) -> Role {
+        if generator == self.vc {
+            Role::Vc
+        } else if generator == self.pss {
+            Role::Pss
+        } else {
+            Role::Other
+        }
+    }
+}
+
+/// What a generator carries in a configuration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Role {
+    /// The voltage controller's generator (G4).
+    Vc,
+    /// The PSS's generator (G2).
+    Pss,
+    /// Any other generator.
+    Other,
+}
 
 /// The designed controllers of configurations `vc`, `designed` and `design-b`, to run inside the
 /// plant.
@@ -78,6 +125,16 @@ pub enum Configuration {
     Designed,
     /// Design B: the voltage controller on G4 and the PSS tuned before it, on G2.
     DesignB,
+}
+
+impl Supplementary {
+    /// The generators the designed controllers sit on.
+    pub fn generators(&self) -> StudyGenerators {
+        StudyGenerators {
+            vc: self.vc_generator,
+            pss: self.pss_generator,
+        }
+    }
 }
 
 impl Configuration {
@@ -190,8 +247,9 @@ pub fn baseline_ieeest() -> IeeestPss {
     }
 }
 
-/// Set the excitation mode and PSS of every machine of `case` for `config`.
-pub fn apply_configuration(case: &mut Case, config: Configuration) {
+/// Set the excitation mode and PSS of every machine of `case` for `config`, with the study's
+/// controllers on the generators `gens`.
+pub fn apply_configuration(case: &mut Case, config: Configuration, gens: StudyGenerators) {
     if config == Configuration::AsCase {
         return;
     }
@@ -200,21 +258,22 @@ pub fn apply_configuration(case: &mut Case, config: Configuration) {
             Pss::LeadLag(p) => Pss::LeadLag(p.clone()),
             _ => Pss::LeadLag(conventional_pss()),
         };
-        let (mode, pss) = match (config, m.generator) {
+        let (mode, pss) = match (config, gens.role(m.generator)) {
             (Configuration::Manual, _) => (ExcitationMode::Fixed, Pss::None),
-            (Configuration::None, 4) => (ExcitationMode::Fixed, Pss::None),
-            (Configuration::None | Configuration::Avr, 2) | (Configuration::Avr, 4) => {
-                (ExcitationMode::Avr, Pss::None)
+            (Configuration::None, Role::Vc) => (ExcitationMode::Fixed, Pss::None),
+            (Configuration::None | Configuration::Avr, Role::Pss)
+            | (Configuration::Avr, Role::Vc) => (ExcitationMode::Avr, Pss::None),
+            (Configuration::Baseline, Role::Vc) => (ExcitationMode::Esac1a, Pss::None),
+            (Configuration::Baseline, Role::Pss) => {
+                (ExcitationMode::Avr, Pss::Ieeest(baseline_ieeest()))
             }
-            (Configuration::Baseline, 4) => (ExcitationMode::Esac1a, Pss::None),
-            (Configuration::Baseline, 2) => (ExcitationMode::Avr, Pss::Ieeest(baseline_ieeest())),
-            (Configuration::BaselineFmu, 4) => (ExcitationMode::ExternalEfd, Pss::None),
-            (Configuration::BaselineFmu, 2) => (ExcitationMode::Avr, Pss::External),
-            (Configuration::Vc | Configuration::Designed | Configuration::DesignB, 4) => {
+            (Configuration::BaselineFmu, Role::Vc) => (ExcitationMode::ExternalEfd, Pss::None),
+            (Configuration::BaselineFmu, Role::Pss) => (ExcitationMode::Avr, Pss::External),
+            (Configuration::Vc | Configuration::Designed | Configuration::DesignB, Role::Vc) => {
                 (ExcitationMode::ExternalVc, Pss::None)
             }
-            (Configuration::Vc, 2) => (ExcitationMode::Avr, Pss::None),
-            (Configuration::Designed | Configuration::DesignB, 2) => {
+            (Configuration::Vc, Role::Pss) => (ExcitationMode::Avr, Pss::None),
+            (Configuration::Designed | Configuration::DesignB, Role::Pss) => {
                 (ExcitationMode::Avr, Pss::External)
             }
             _ => (ExcitationMode::Avr, conventional),
@@ -256,7 +315,7 @@ mod tests {
     #[test]
     fn none_is_the_papers_open_loop() {
         let mut case = load_case("ne39-paper").expect("case");
-        apply_configuration(&mut case, Configuration::None);
+        apply_configuration(&mut case, Configuration::None, StudyGenerators::default());
         for m in &case.machines {
             match m.generator {
                 4 => assert_eq!((m.excitation, &m.pss), (ExcitationMode::Fixed, &Pss::None)),
@@ -272,13 +331,13 @@ mod tests {
     #[test]
     fn manual_and_avr() {
         let mut case = load_case("ne39-pai").expect("case");
-        apply_configuration(&mut case, Configuration::Manual);
+        apply_configuration(&mut case, Configuration::Manual, StudyGenerators::default());
         assert!(
             case.machines
                 .iter()
                 .all(|m| m.excitation == ExcitationMode::Fixed && m.pss == Pss::None)
         );
-        apply_configuration(&mut case, Configuration::Avr);
+        apply_configuration(&mut case, Configuration::Avr, StudyGenerators::default());
         let g4 = case.machines.iter().find(|m| m.generator == 4).expect("G4");
         assert_eq!((g4.excitation, &g4.pss), (ExcitationMode::Avr, &Pss::None));
         let g3 = case.machines.iter().find(|m| m.generator == 3).expect("G3");
@@ -295,7 +354,11 @@ mod tests {
     #[test]
     fn baseline_puts_esac1a_on_g4_and_ieeest_on_g2() {
         let mut case = load_case("ne39-paper").expect("case");
-        apply_configuration(&mut case, Configuration::Baseline);
+        apply_configuration(
+            &mut case,
+            Configuration::Baseline,
+            StudyGenerators::default(),
+        );
         for m in &case.machines {
             match m.generator {
                 4 => assert_eq!((m.excitation, &m.pss), (ExcitationMode::Esac1a, &Pss::None)),
@@ -315,7 +378,11 @@ mod tests {
         );
         assert_eq!(Configuration::Baseline.to_string(), "baseline");
         let mut case = load_case("ne39-paper").expect("case");
-        apply_configuration(&mut case, Configuration::BaselineFmu);
+        apply_configuration(
+            &mut case,
+            Configuration::BaselineFmu,
+            StudyGenerators::default(),
+        );
         for m in &case.machines {
             match m.generator {
                 4 => assert_eq!(

@@ -59,7 +59,8 @@ use serde::Serialize;
 use thiserror::Error;
 
 pub use config::{
-    Configuration, Supplementary, apply_configuration, apply_supplementary, conventional_pss,
+    Configuration, StudyGenerators, Supplementary, apply_configuration, apply_supplementary,
+    conventional_pss,
 };
 pub use integrator::IntegratorOptions;
 pub(crate) use model::esac1a_derivatives;
@@ -87,6 +88,9 @@ pub struct PlantConfig {
     /// Designed controllers run inside the plant (configurations `vc`, `designed`, `design-b`);
     /// without them those configurations leave Vc and G2's Vs to the inputs.
     pub supplementary: Option<Supplementary>,
+    /// The generators of the study's controllers (G4 and G2 by default); with
+    /// [`Self::supplementary`], its generators instead (see [`Self::study_generators`]).
+    pub generators: StudyGenerators,
 }
 
 impl PlantConfig {
@@ -98,7 +102,16 @@ impl PlantConfig {
             network: NetworkOptions::default(),
             stall_slip: 0.5,
             supplementary: None,
+            generators: StudyGenerators::default(),
         }
+    }
+
+    /// The generators the configuration puts the study's controllers on: the designed
+    /// controllers' if there are any, else [`Self::generators`].
+    pub fn study_generators(&self) -> StudyGenerators {
+        self.supplementary
+            .as_ref()
+            .map_or(self.generators, Supplementary::generators)
     }
 }
 
@@ -420,7 +433,7 @@ impl Plant {
     /// copy of the case), at t = 0 in equilibrium.
     pub fn new(case: &Case, config: &PlantConfig) -> Result<Self, PlantError> {
         let mut case = case.clone();
-        apply_configuration(&mut case, config.configuration);
+        apply_configuration(&mut case, config.configuration, config.study_generators());
         if let Some(sup) = &config.supplementary {
             apply_supplementary(&mut case, config.configuration, sup);
         }
