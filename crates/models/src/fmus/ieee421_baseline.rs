@@ -25,10 +25,13 @@
 //! classical explicit Runge–Kutta method (RK4) with the inputs held over the communication step, in
 //! n = ⌈h/integratorStep⌉ equal substeps (the last one lands exactly on the communication point).
 //! The ESAC1A derivatives are those of the plant's mode `esac1a` (its non-windup limits written as
-//! continuous functions of the state, `power::plant::esac1a_derivatives`). The fastest
+//! continuous functions of the state, [`esac1a::derivatives_continuous`]). The fastest
 //! eigenvalues of the blocks with the default data are about −50 1/s (TR, TA), −25 ± j13 1/s (the
 //! rate-feedback loop) and −200 1/s (the VE ≥ 0 floor, active only near VE = 0), so h·|λ| ≤ 0.2 at
 //! the default 1 ms substep, well inside RK4's stability region (|hλ| < 2.78 on the real axis).
+//! The plant's integrator ([`crate::power::plant::integrator`], implicit trapezoidal) is not used
+//! here: a second-order scheme in place of RK4 would move the FMU's trajectories by its
+//! truncation error, not by round-off.
 //!
 //! # Parameters (defaults of the export from `ne39-pai`/`ne39-paper`)
 //!
@@ -64,7 +67,7 @@ use crate::power::case::{Case, Pss};
 use crate::power::devices::esac1a::{self, Esac1aInputs, Esac1aParams, Esac1aState};
 use crate::power::devices::ieeest::{self, IeeestParams};
 use crate::power::plant::config::{Configuration, StudyGenerators, baseline_ieeest};
-use crate::power::plant::{Plant, PlantConfig, esac1a_derivatives};
+use crate::power::plant::{Plant, PlantConfig};
 use gridfmu_fmi::model::{Messages, Model, ModelBundle, ModelError, StepOutcome};
 use gridfmu_fmi::variables::{ModelInfo, TableBuilder, UnitDef, Values, VariableTable};
 
@@ -483,7 +486,7 @@ impl Running {
     /// Derivatives of `[ESAC1A (5), IEEEST (n)]` for the held inputs.
     fn rhs(&self, x: &[f64], inputs: &Esac1aInputs, dw: f64, dx: &mut [f64]) {
         let st = Esac1aState::from_array([x[0], x[1], x[2], x[3], x[4]]);
-        dx[..esac1a::STATES].copy_from_slice(&esac1a_derivatives(&self.e, &st, inputs));
+        dx[..esac1a::STATES].copy_from_slice(&esac1a::derivatives_continuous(&self.e, &st, inputs));
         let n = self.xp.len();
         let (xs, ds) = (&x[esac1a::STATES..], &mut dx[esac1a::STATES..]);
         ieeest::derivatives_into(&self.p, &xs[..n], dw, &mut ds[..n]);

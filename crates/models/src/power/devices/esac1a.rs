@@ -244,6 +244,17 @@ impl Esac1aState {
         [self.vm, self.x_ll, self.va, self.ve, self.xf]
     }
 
+    /// The states from the first five slots of `x`, `[vm, x_ll, va, ve, xf]`.
+    pub fn from_slice(x: &[f64]) -> Self {
+        Self {
+            vm: x[0],
+            x_ll: x[1],
+            va: x[2],
+            ve: x[3],
+            xf: x[4],
+        }
+    }
+
     /// The states from `[vm, x_ll, va, ve, xf]`.
     pub fn from_array(x: [f64; STATES]) -> Self {
         Self {
@@ -538,6 +549,37 @@ pub fn derivatives(p: &Esac1aParams, x: &Esac1aState, inp: &Esac1aInputs) -> Esa
         ve: d_ve,
         xf: d_xf,
     }
+}
+
+/// Rate (1/s) with which the ESAC1A of the plant (and of the baseline FMU) pushes VE back at its lower limit 0 (see
+/// [`derivatives_continuous`]): the bound −K·VE binds only below VE ≈ 0.1 pu (the fastest free decline,
+/// (VRMIN − VFE)/TE, is about −15 pu/s with the sample data), and h·K/2 = 0.5 at the 5 ms step.
+pub const VE_FLOOR_RATE: f64 = 200.0;
+
+/// The ESAC1A derivatives as the plant and the baseline FMU integrate them: [`derivatives`] (IEEE 421.5 AC1A)
+/// for VM, x_LL and xF, with the two non-windup limits written as continuous functions of the
+/// state, because the implicit trapezoidal rule has no solution when dx/dt jumps at a limit (the
+/// standard's "derivative 0 on the limit" makes VA⁺ < VAMAX call for a large rise and VA⁺ ≥ VAMAX
+/// for none: a 150-ms fault at bus 16 stopped the integrator in its first step):
+/// - VA: `TA·dVA/dt = clamp(KA·y, VAMIN, VAMAX) − VA` (the lag's input clamped). From inside the
+///   limits VA never leaves them, sits on a limit while KA·y is beyond it and leaves it as soon as
+///   KA·y comes back, as the non-windup limit does; it approaches a limit exponentially (time
+///   constant TA) instead of at the free rate, e.g. 6 ms instead of 0.5 ms to carry VR from its
+///   operating value to VRMAX on a deep fault. TA = 0: as the device (VA algebraic).
+/// - VE ≥ 0: `dVE/dt = max((VR − VFE)/TE, −K·VE)`, K = [`VE_FLOOR_RATE`]: equal to the free
+///   derivative except within ~0.1 pu of 0, and 0 at VE = 0.
+pub fn derivatives_continuous(
+    p: &Esac1aParams,
+    x: &Esac1aState,
+    inputs: &Esac1aInputs,
+) -> [f64; STATES] {
+    let mut d = derivatives(p, x, inputs);
+    let s = signals(p, x, inputs);
+    if p.ta > 0.0 {
+        d.va = ((p.ka * s.y).clamp(p.vamin, p.vamax) - x.va) / p.ta;
+    }
+    d.ve = ((s.vr - s.vfe) / p.te).max(-VE_FLOOR_RATE * x.ve);
+    d.to_array()
 }
 
 /// Steady state holding field voltage `efd0` (> 0) at field current `ifd0` (≥ 0) and terminal

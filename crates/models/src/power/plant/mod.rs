@@ -63,7 +63,6 @@ pub use config::{
     conventional_pss,
 };
 pub use integrator::IntegratorOptions;
-pub(crate) use model::esac1a_derivatives;
 
 use super::case::{Case, CaseError, FaultDefaults, SequenceAssumptions};
 use super::disturbance::{Action, ActionKind, DisturbanceError, FaultKind, Scenario, expand};

@@ -34,7 +34,7 @@
 //! `E'q + (Xd − X'd)·Id` at the same instant; Vs at the summing junction is the internal PSS's output
 //! (lead-lag or IEEEST) plus the input Vs; Vc is not used. The static exciter's limits do not apply
 //! (the ESAC1A has its own: VAMIN/VAMAX, VRMIN/VRMAX, VE ≥ 0; the two non-windup ones written as
-//! continuous functions of the state for the implicit integrator, see [`esac1a_derivatives`]); its
+//! continuous functions of the state for the implicit integrator, see [`esac1a::derivatives_continuous`]); its
 //! transducer state `Vtr` stays (an output), beside the ESAC1A's own VM.
 
 use nalgebra::{Complex, DMatrix};
@@ -578,14 +578,14 @@ impl Model {
             }
             if let Some(e) = &g.esac1a {
                 let r = e.offset..e.offset + esac1a::STATES;
-                let st = esac1a_state(&x[r.clone()]);
+                let st = Esac1aState::from_slice(&x[r.clone()]);
                 let inputs = Esac1aInputs {
                     vt: s.vt,
                     ifd: s.ifd,
                     vs: s.vs,
                     vref: e.vref,
                 };
-                dx[r].copy_from_slice(&esac1a_derivatives(&e.p, &st, &inputs));
+                dx[r].copy_from_slice(&esac1a::derivatives_continuous(&e.p, &st, &inputs));
             }
             if let (Some(t), Some(go)) = (&g.governor, g.gov_offset) {
                 let (_, dg) = governor::evaluate(t, &x[go..go + 2], g.pm0, x[o + 1]);
@@ -697,7 +697,7 @@ fn gen_signals_rotated(
     let efd = match &g.esac1a {
         // ESAC1A: Efd = VE·FEX(KC·IFD/VE) + dEfd (module docs; IEEE 421.5 AC1A).
         Some(e) => {
-            let st = esac1a_state(&x[e.offset..e.offset + esac1a::STATES]);
+            let st = Esac1aState::from_slice(&x[e.offset..e.offset + esac1a::STATES]);
             esac1a::field_voltage(&e.p, &st, ifd) + inputs.d_efd
         }
         None => static_exciter::field_voltage(g.mode, &g.exciter, &g.op, &inputs).0,
@@ -716,48 +716,6 @@ fn gen_signals_rotated(
         pm,
         p: vd * id + vq * iq,
         q: vq * id - vd * iq,
-    }
-}
-
-/// Rate (1/s) with which the plant's ESAC1A pushes VE back at its lower limit 0 (see
-/// [`esac1a_derivatives`]): the bound −K·VE binds only below VE ≈ 0.1 pu (the fastest free decline,
-/// (VRMIN − VFE)/TE, is about −15 pu/s with the sample data), and h·K/2 = 0.5 at the 5 ms step.
-pub(crate) const ESAC1A_VE_FLOOR_RATE: f64 = 200.0;
-
-/// The ESAC1A derivatives as the plant integrates them: [`esac1a::derivatives`] (IEEE 421.5 AC1A)
-/// for VM, x_LL and xF, with the two non-windup limits written as continuous functions of the
-/// state, because the implicit trapezoidal rule has no solution when dx/dt jumps at a limit (the
-/// standard's "derivative 0 on the limit" makes VA⁺ < VAMAX call for a large rise and VA⁺ ≥ VAMAX
-/// for none: a 150-ms fault at bus 16 stopped the integrator in its first step):
-/// - VA: `TA·dVA/dt = clamp(KA·y, VAMIN, VAMAX) − VA` (the lag's input clamped). From inside the
-///   limits VA never leaves them, sits on a limit while KA·y is beyond it and leaves it as soon as
-///   KA·y comes back, as the non-windup limit does; it approaches a limit exponentially (time
-///   constant TA) instead of at the free rate, e.g. 6 ms instead of 0.5 ms to carry VR from its
-///   operating value to VRMAX on a deep fault. TA = 0: as the device (VA algebraic).
-/// - VE ≥ 0: `dVE/dt = max((VR − VFE)/TE, −K·VE)`, K = [`ESAC1A_VE_FLOOR_RATE`]: equal to the free
-///   derivative except within ~0.1 pu of 0, and 0 at VE = 0.
-pub(crate) fn esac1a_derivatives(
-    p: &Esac1aParams,
-    x: &Esac1aState,
-    inputs: &Esac1aInputs,
-) -> [f64; esac1a::STATES] {
-    let mut d = esac1a::derivatives(p, x, inputs);
-    let s = esac1a::signals(p, x, inputs);
-    if p.ta > 0.0 {
-        d.va = ((p.ka * s.y).clamp(p.vamin, p.vamax) - x.va) / p.ta;
-    }
-    d.ve = ((s.vr - s.vfe) / p.te).max(-ESAC1A_VE_FLOOR_RATE * x.ve);
-    d.to_array()
-}
-
-/// The ESAC1A states from their five slots `[VM, xLL, VA, VE, xF]`.
-fn esac1a_state(x: &[f64]) -> Esac1aState {
-    Esac1aState {
-        vm: x[0],
-        x_ll: x[1],
-        va: x[2],
-        ve: x[3],
-        xf: x[4],
     }
 }
 
