@@ -42,6 +42,7 @@ use gridfmu::fmus::{self, FmuConfig, TEST_DESIGN};
 use gridfmu::power::case::load_case;
 use gridfmu::power::disturbance::Scenario;
 use gridfmu::power::plant::config::Configuration;
+use gridfmu::power::plant::config::StudyGenerators;
 use gridfmu::studies::pairs::pairing_with;
 
 type Error = Box<dyn std::error::Error>;
@@ -229,7 +230,11 @@ fn run() -> Result<bool, Error> {
     ctrl.exit_initialization_mode()?;
 
     // The designed pair's one wiring, split by direction (variable names without the instance).
-    let wiring = pairing_with(Configuration::Designed, &ctrl_path);
+    let wiring = pairing_with(
+        Configuration::Designed,
+        &ctrl_path,
+        StudyGenerators::default(),
+    );
     let (mut from_plant, mut to_ctrl, mut from_ctrl, mut to_plant) =
         (vec![], vec![], vec![], vec![]);
     for (a, b) in &wiring.connections {

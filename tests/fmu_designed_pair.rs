@@ -12,6 +12,7 @@ use gridfmu::fmus::new_england39::PlantFmuConfig;
 use gridfmu::fmus::{self, FmuConfig};
 use gridfmu::power::case::load_case;
 use gridfmu::power::disturbance::Scenario;
+use gridfmu::power::plant::config::StudyGenerators;
 use gridfmu::power::plant::{Configuration, PlantConfig, simulate};
 use gridfmu::studies::pairs::pairing_with;
 
@@ -41,7 +42,7 @@ fn the_designed_pair_rides_through_and_matches_the_library() {
         m.add_fmu("plant", &plant, InstantiateOptions::default())
             .unwrap();
         // The pair's one wiring (it also records the controller's outputs).
-        pairing_with(Configuration::Designed, &ctrl)
+        pairing_with(Configuration::Designed, &ctrl, StudyGenerators::default())
             .wire(&mut m)
             .unwrap();
         for s in ["plant.G4.Vt", "plant.G2.delta"] {
@@ -125,7 +126,7 @@ fn the_pairs_pulse_response_carries_the_closed_loop_modes() {
     m.add_fmu("plant", &plant, InstantiateOptions::default())
         .unwrap();
     // The pair's one wiring (it also records the controller's outputs).
-    pairing_with(Configuration::Designed, &ctrl)
+    pairing_with(Configuration::Designed, &ctrl, StudyGenerators::default())
         .wire(&mut m)
         .unwrap();
     m.drive(InputSeries {

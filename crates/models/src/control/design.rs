@@ -29,15 +29,17 @@ use super::feasibility::{
 use super::iqc::{self, Described, DescriptionSpec, Multipliers};
 use super::minimax_lqg::{self, DesignModel, MinimaxDesign, MinimaxError, MinimaxOptions, Weights};
 use super::minimax_lqg::{ConditionMap, condition_map};
-use super::pss::PssParams;
-use super::pss_tuning::{self, ModeSummary, PssTuning, PssTuningOptions, TuningError, as_lead_lag};
+use super::pss::LeadLagPss;
+use super::pss_tuning::{self, ModeSummary, PssTuning, PssTuningOptions, TuningError};
 use super::rows_of;
 use super::uncertainty::{Bound, BoundOptions, cauchy_remainder_bound};
 use crate::numeric::{Dual, Interval};
 use crate::power::case::{Case, LinearVoltageController};
 use crate::power::modal::{self, ModalError, Mode};
 use crate::power::plant::local::{LocalModel, idx};
-use crate::power::plant::{Configuration, Plant, PlantConfig, PlantError, Supplementary};
+use crate::power::plant::{
+    Configuration, Plant, PlantConfig, PlantError, StudyGenerators, Supplementary,
+};
 
 /// Half-widths of the polytope Ω around the operating point (docs/model.md §P4, the paper's own Ω).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -268,11 +270,30 @@ pub struct DesignSettings {
     pub pss_tuning: PssTuningOptions,
 }
 
+impl DesignSettings {
+    /// The generators the design puts its controllers on.
+    pub fn generators(&self) -> StudyGenerators {
+        StudyGenerators {
+            vc: self.vc_generator,
+            pss: self.pss_generator,
+        }
+    }
+
+    /// The plant configuration `configuration` with the controllers on [`Self::generators`].
+    fn plant_config(&self, configuration: Configuration) -> PlantConfig {
+        PlantConfig {
+            generators: self.generators(),
+            ..PlantConfig::new(configuration)
+        }
+    }
+}
+
 impl Default for DesignSettings {
     fn default() -> Self {
+        let generators = StudyGenerators::default();
         Self {
-            vc_generator: 4,
-            pss_generator: 2,
+            vc_generator: generators.vc,
+            pss_generator: generators.pss,
             polytope_source: PolytopeSource::Paper,
             polytope: Polytope::default(),
             fault_polytope: FaultPolytope::default(),
@@ -363,7 +384,7 @@ pub struct Design {
     /// The voltage controller.
     pub vc: VoltageDesign,
     /// The PSS.
-    pub pss: PssParams,
+    pub pss: LeadLagPss,
     /// The tuning, if tuned.
     pub tuning: Option<PssTuning>,
     /// Closed-loop modes of the full plant with both controllers (configuration `designed` or
@@ -588,7 +609,7 @@ pub fn voltage_design(
             settings.d2
         )));
     }
-    let plant = Plant::new(case, &PlantConfig::new(Configuration::None))?;
+    let plant = Plant::new(case, &settings.plant_config(Configuration::None))?;
     let local = LocalModel::new(plant.local_unit(settings.vc_generator)?);
     let (settings, fault_runs) = match settings.polytope_source {
         PolytopeSource::Paper => (settings.clone(), Vec::new()),
@@ -776,7 +797,7 @@ pub fn voltage_design(
     vd.vc_only = plant_modes(
         case,
         Configuration::Vc,
-        &supplementary(&vd, &PssParams::default(), settings),
+        &supplementary(&vd, &LeadLagPss::default(), settings),
     )?;
     Ok(vd)
 }
@@ -798,14 +819,14 @@ impl VoltageDesign {
 /// Both controllers for the plant.
 pub fn supplementary(
     vc: &VoltageDesign,
-    pss: &PssParams,
+    pss: &LeadLagPss,
     settings: &DesignSettings,
 ) -> Supplementary {
     Supplementary {
         vc_generator: settings.vc_generator,
         voltage_controller: vc.controller(settings.vc_limits),
         pss_generator: settings.pss_generator,
-        pss: as_lead_lag(pss),
+        pss: pss.clone(),
     }
 }
 
@@ -830,15 +851,15 @@ pub fn finish(
     settings: &DesignSettings,
 ) -> Result<Design, PipelineError> {
     let (pss, tuning) = match settings.pss {
-        PssChoice::Paper => (PssParams::default(), None),
+        PssChoice::Paper => (LeadLagPss::default(), None),
         PssChoice::Tuned => {
             let base = match order {
                 DesignOrder::A => {
-                    let mut c = PlantConfig::new(Configuration::Vc);
-                    c.supplementary = Some(supplementary(&vc, &PssParams::default(), settings));
+                    let mut c = settings.plant_config(Configuration::Vc);
+                    c.supplementary = Some(supplementary(&vc, &LeadLagPss::default(), settings));
                     c
                 }
-                DesignOrder::B => PlantConfig::new(Configuration::None),
+                DesignOrder::B => settings.plant_config(Configuration::None),
             };
             let t =
                 pss_tuning::tune_pss(case, &base, settings.pss_generator, &settings.pss_tuning)?;
@@ -1093,7 +1114,7 @@ pub fn supplementary_from_file(file: &DesignFile) -> Result<Supplementary, Strin
             vc_max: file.vc_limits[1],
         },
         pss_generator: num(&file.pss_generator)?,
-        pss: as_lead_lag(&file.pss),
+        pss: file.pss.clone(),
     })
 }
 
