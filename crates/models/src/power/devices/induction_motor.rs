@@ -30,6 +30,7 @@
 use nalgebra::Complex;
 use thiserror::Error;
 
+use crate::numeric::search::{Stop, bisect, golden_section_max};
 use crate::power::case::{LoadTorque, MotorParameters};
 
 type Complex64 = Complex<f64>;
@@ -212,18 +213,7 @@ fn steady_power(c: &MotorConstants, v: Complex64, slip: f64) -> f64 {
 /// Slip of maximum electrical power/torque on (0, 1], by golden-section search (the power is
 /// unimodal in s on the motoring branch).
 fn slip_of_maximum(c: &MotorConstants, v: Complex64) -> f64 {
-    let (mut a, mut b) = (1e-9, 1.0);
-    let g = (5.0_f64.sqrt() - 1.0) / 2.0;
-    for _ in 0..200 {
-        let x1 = b - g * (b - a);
-        let x2 = a + g * (b - a);
-        if steady_power(c, v, x1) < steady_power(c, v, x2) {
-            a = x1;
-        } else {
-            b = x2;
-        }
-    }
-    0.5 * (a + b)
+    golden_section_max((1e-9, 1.0), 200, |s| steady_power(c, v, s))
 }
 
 /// The pull-out (breakdown) point of a motor at terminal voltage `v`: the slip of maximum
@@ -249,18 +239,7 @@ pub fn steady_state_torque(c: &MotorConstants, v: Complex64, slip: f64) -> f64 {
 /// motoring branch). With Rs = 0 it is the maximum of the electrical power too
 /// ([`MotorInit::slip_max_torque`]); with Rs > 0 that one lies slightly further.
 pub fn pull_out(c: &MotorConstants, v: Complex64) -> PullOut {
-    let (mut a, mut b) = (1e-9, 1.0);
-    let g = (5.0_f64.sqrt() - 1.0) / 2.0;
-    for _ in 0..200 {
-        let x1 = b - g * (b - a);
-        let x2 = a + g * (b - a);
-        if steady_state_torque(c, v, x1) < steady_state_torque(c, v, x2) {
-            a = x1;
-        } else {
-            b = x2;
-        }
-    }
-    let slip = 0.5 * (a + b);
+    let slip = golden_section_max((1e-9, 1.0), 200, |s| steady_state_torque(c, v, s));
     PullOut {
         slip,
         torque: steady_state_torque(c, v, slip),
@@ -279,15 +258,10 @@ pub fn initialise(c: &MotorConstants, v: Complex64, p_pu: f64) -> Result<MotorIn
             p_max_pu: p_max,
         });
     }
-    let (mut lo, mut hi) = (0.0, s_max);
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if steady_power(c, v, mid) < p_pu {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
+    // Below the slip the power falls short of p_pu (a NaN counts as above).
+    let (hi, lo) = bisect(s_max, 0.0, Stop::Iterations(200), |s| {
+        steady_power(c, v, s) < p_pu
+    });
     let slip = 0.5 * (lo + hi);
     let current = steady_state_current(c, v, slip);
     let e = steady_state_emf(c, v, slip);
