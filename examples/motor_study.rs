@@ -7,17 +7,15 @@
 //! bus-20 motor's operating and pull-out slips. Prints markdown.
 //!
 //! ```sh
-//! cargo build --release && cargo run --release --example motor_study [-- CASE ...]
+//! cargo run --release --example motor_study [-- CASE ...]
 //! ```
 //!
-//! The clearing times come from the release binary's `gridfmu cct --lines 16-19 --buses 20`
-//! (`target/release/gridfmu`, or `$GRIDFMU_BIN`); everything else from the library, the designed
+//! The clearing times come from the CCT study of the library (`gridfmu::studies::cct`, what
+//! `gridfmu cct --lines 16-19 --buses 20` runs); everything else from the library too, the designed
 //! configurations with the controllers of the default design pipeline (computed per case, as
 //! `simulate` and `cct` do). About 20 s on two cores.
 
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
-use std::process::Command;
 use std::time::Instant;
 
 use gridfmu::control::design::{self, DesignOrder, DesignSettings};
@@ -27,6 +25,7 @@ use gridfmu::power::disturbance::Scenario;
 use gridfmu::power::modal::{self, ModalOptions, Mode, PAPER_ELECTROMECHANICAL};
 use gridfmu::power::plant::config::Configuration;
 use gridfmu::power::plant::{PlantConfig, Supplementary, TerminationReason, TimeSeries, simulate};
+use gridfmu::studies::cct::{self, Bound, CctRequest};
 use nalgebra::Complex;
 
 /// The configurations of the study, in the order of the tables.
@@ -58,16 +57,13 @@ fn main() -> Result<(), Error> {
     } else {
         args
     };
-    let bin = gridfmu_binary()?;
-    let work = std::env::temp_dir().join(format!("gridfmu-motor-study-{}", std::process::id()));
     let mut studies = Vec::new();
     for name in &cases {
         eprintln!("motor study: {name}");
         let case = load_case(name)?;
-        let cct = clearing_times(&bin, name, &work.join(sanitise(name)))?;
+        let cct = clearing_times(name, &case.name)?;
         studies.push(study(case, cct)?);
     }
-    let _ = std::fs::remove_dir_all(&work);
     print!("{}", transient_table(&studies));
     println!();
     print!("{}", small_signal_table(&studies));
@@ -80,89 +76,37 @@ fn main() -> Result<(), Error> {
     Ok(())
 }
 
-/// The release binary: `$GRIDFMU_BIN`, else `gridfmu` one folder above this example's executable
-/// (`target/release/examples/..`).
-fn gridfmu_binary() -> Result<PathBuf, Error> {
-    if let Ok(p) = std::env::var("GRIDFMU_BIN") {
-        return Ok(PathBuf::from(p));
-    }
-    let exe = std::env::current_exe()?;
-    let bin = exe
-        .parent()
-        .and_then(Path::parent)
-        .map(|d| d.join("gridfmu"))
-        .ok_or("no folder above the example's executable")?;
-    if !bin.is_file() {
-        return Err(format!(
-            "{} not found: run `cargo build --release` first (or set GRIDFMU_BIN)",
-            bin.display()
-        )
-        .into());
-    }
-    Ok(bin)
-}
-
-/// A file-system-safe name for a case name or path.
-fn sanitise(name: &str) -> String {
-    name.chars()
-        .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
-        .collect()
-}
-
 /// One row of cct.csv: the bounds as text (`lower–upper`, `>1.000`, `<0.005`).
 type CctCells = BTreeMap<(String, String), String>;
 
-/// `gridfmu cct` on the two faults for every configuration of the study: (configuration, site)
-/// → bounds, for the case's own rows (not the `ne39-pai` reference the command adds).
-fn clearing_times(bin: &Path, case: &str, out: &Path) -> Result<CctCells, Error> {
-    let configs: Vec<&str> = CONFIGS.iter().map(|c| c.name()).collect();
-    let o = Command::new(bin)
-        .args(["cct", "--case", case, "--lines", "16-19", "--buses", "20"])
-        .arg("--configs")
-        .arg(configs.join(","))
-        .arg("--out")
-        .arg(out)
-        .output()?;
-    if !o.status.success() {
-        return Err(format!(
-            "gridfmu cct on {case} failed: {}",
-            String::from_utf8_lossy(&o.stderr)
-        )
-        .into());
-    }
-    let csv = std::fs::read_to_string(out.join("cct.csv"))?;
-    parse_cct(&csv, &load_case(case)?.name)
-}
-
-/// The rows of `case_name` in a cct.csv, keyed by (configuration, `line` or `bus`).
-fn parse_cct(csv: &str, case_name: &str) -> Result<CctCells, Error> {
-    let mut lines = csv.lines();
-    let header: Vec<&str> = lines.next().ok_or("empty cct.csv")?.split(',').collect();
-    let col = |name: &str| {
-        header
-            .iter()
-            .position(|h| *h == name)
-            .ok_or(format!("cct.csv has no column {name}"))
+/// The CCT study on the two faults for every configuration of the study: (configuration, site)
+/// → bounds as cct.csv writes them (4 decimals), for the case's own rows (not the `ne39-pai`
+/// reference the study adds).
+fn clearing_times(case: &str, case_name: &str) -> Result<CctCells, Error> {
+    let req = CctRequest {
+        case: case.to_string(),
+        configs: CONFIGS.to_vec(),
+        lines: "16-19".into(),
+        buses: "20".into(),
+        ..CctRequest::default()
     };
-    let (c_case, c_config) = (col("case")?, col("configuration")?);
-    let (c_lower, c_upper, c_bound, c_site) = (
-        col("lower_s")?,
-        col("upper_s")?,
-        col("bound")?,
-        col("site")?,
-    );
+    let outcome = cct::run(&req, &|| {})?;
     let mut out = BTreeMap::new();
-    for row in lines {
-        let r: Vec<&str> = row.split(',').collect();
-        if r[c_case] != case_name {
+    for (&(t, l), r) in outcome.tasks.iter().zip(&outcome.results) {
+        let tab = &outcome.tables[t];
+        if tab.case.name != case_name {
             continue;
         }
-        let cell = match r[c_bound] {
-            "above_bracket" => format!(">{}", r[c_lower]),
-            "below_tolerance" => format!("<{}", r[c_upper]),
-            _ => format!("{}–{}", r[c_lower], r[c_upper]),
+        let upper = r.upper.map(|u| format!("{u:.4}")).unwrap_or_default();
+        let cell = match r.bound {
+            Bound::AboveBracket => format!(">{:.4}", r.lower),
+            Bound::BelowTolerance => format!("<{upper}"),
+            _ => format!("{:.4}–{upper}", r.lower),
         };
-        out.insert((r[c_config].to_string(), r[c_site].to_string()), cell);
+        out.insert(
+            (tab.config.to_string(), tab.sites[l].kind().to_string()),
+            cell,
+        );
     }
     Ok(out)
 }
