@@ -532,16 +532,18 @@ pub fn read_input_csv(path: &Path) -> Result<Vec<InputSeries>, MasterError> {
         .collect();
     for record in records {
         let record = record.map_err(|e| config(e.to_string()))?;
-        let line = record_line(&text, &record);
+        // The line number only for a message: counting it scans the file up to the record.
+        let line = || record_line(&text, &record);
         if record.len() != header.len() {
             return Err(config(format!(
-                "line {line} has {} cells, the header {}",
+                "line {} has {} cells, the header {}",
+                line(),
                 record.len(),
                 header.len()
             )));
         }
         let nums: Result<Vec<f64>, _> = record.iter().map(|c| c.trim().parse::<f64>()).collect();
-        let nums = nums.map_err(|e| config(format!("line {line}: {e}")))?;
+        let nums = nums.map_err(|e| config(format!("line {}: {e}", line())))?;
         for (k, s) in series.iter_mut().enumerate() {
             s.times.push(nums[0]);
             s.values.push(nums[k + 1]);

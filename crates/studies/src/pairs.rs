@@ -174,18 +174,12 @@ impl Pairing {
 /// The wiring of `config` (the plant is instance `plant`) with the controller FMUs of `ctrls`,
 /// the study's controllers on the default generators.
 pub fn pairing(config: Configuration, ctrls: &Controllers) -> Pairing {
-    pairing_on(config, ctrls, StudyGenerators::default())
-}
-
-/// The wiring of `config` with the controller FMUs of `ctrls` on the generators `g` (G4 = `g.vc`,
-/// G2 = `g.pss`).
-pub fn pairing_on(config: Configuration, ctrls: &Controllers, g: StudyGenerators) -> Pairing {
     let partner = match config {
         Configuration::DesignB => &ctrls.design_b,
         Configuration::Baseline => &ctrls.baseline,
         _ => &ctrls.design_a,
     };
-    pairing_with(config, partner, g)
+    pairing_with(config, partner, StudyGenerators::default())
 }
 
 /// The wiring of `config` with `partner` as its controller FMU (RobustExcitation.fmu for the
@@ -193,14 +187,13 @@ pub fn pairing_on(config: Configuration, ctrls: &Controllers, g: StudyGenerators
 /// without a controller FMU), on the generators `g`.
 pub fn pairing_with(config: Configuration, partner: &Path, g: StudyGenerators) -> Pairing {
     let (g2, g4) = (g.pss, g.vc);
-    let link = |from: String, to: String| (from, to);
     let designed = |fmu: &Path, pss_off: bool| Pairing {
         partner: Some(("ctrl", fmu.to_path_buf())),
         connections: vec![
-            link(format!("plant.G{g4}.dVtr"), format!("ctrl.G{g4}.dVtr")),
-            link(format!("plant.G{g2}.dOmega"), format!("ctrl.G{g2}.dOmega")),
-            link(format!("ctrl.G{g4}.Vc"), format!("plant.G{g4}.Vc")),
-            link(format!("ctrl.G{g2}.Vs"), format!("plant.G{g2}.Vs")),
+            (format!("plant.G{g4}.dVtr"), format!("ctrl.G{g4}.dVtr")),
+            (format!("plant.G{g2}.dOmega"), format!("ctrl.G{g2}.dOmega")),
+            (format!("ctrl.G{g4}.Vc"), format!("plant.G{g4}.Vc")),
+            (format!("ctrl.G{g2}.Vs"), format!("plant.G{g2}.Vs")),
         ],
         // "Voltage controller only": the PSS output off.
         parameters: if pss_off {
@@ -216,11 +209,11 @@ pub fn pairing_with(config: Configuration, partner: &Path, g: StudyGenerators) -
         Configuration::Baseline => Pairing {
             partner: Some(("base", partner.to_path_buf())),
             connections: vec![
-                link(format!("plant.G{g4}.dVt"), format!("base.G{g4}.dVt")),
-                link(format!("plant.G{g4}.dIfd"), format!("base.G{g4}.dIfd")),
-                link(format!("plant.G{g2}.dOmega"), format!("base.G{g2}.dOmega")),
-                link(format!("base.G{g4}.dEfd"), format!("plant.G{g4}.dEfd")),
-                link(format!("base.G{g2}.Vs"), format!("plant.G{g2}.Vs")),
+                (format!("plant.G{g4}.dVt"), format!("base.G{g4}.dVt")),
+                (format!("plant.G{g4}.dIfd"), format!("base.G{g4}.dIfd")),
+                (format!("plant.G{g2}.dOmega"), format!("base.G{g2}.dOmega")),
+                (format!("base.G{g4}.dEfd"), format!("plant.G{g4}.dEfd")),
+                (format!("base.G{g2}.Vs"), format!("plant.G{g2}.Vs")),
             ],
             parameters: vec![],
             recorded: vec![format!("base.G{g4}.dEfd"), format!("base.G{g2}.Vs")],

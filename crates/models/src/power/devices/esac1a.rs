@@ -257,13 +257,7 @@ impl Esac1aState {
 
     /// The states from `[vm, x_ll, va, ve, xf]`.
     pub fn from_array(x: [f64; STATES]) -> Self {
-        Self {
-            vm: x[0],
-            x_ll: x[1],
-            va: x[2],
-            ve: x[3],
-            xf: x[4],
-        }
+        Self::from_slice(&x)
     }
 }
 
