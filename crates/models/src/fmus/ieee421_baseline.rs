@@ -64,8 +64,11 @@ use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 
 use crate::power::case::{Case, Pss};
-use crate::power::devices::esac1a::{self, Esac1aInputs, Esac1aParams, Esac1aState};
-use crate::power::devices::ieeest::{self, IeeestParams};
+use crate::power::devices::Device;
+use crate::power::devices::esac1a::{
+    self, Esac1a, Esac1aOperatingPoint, Esac1aParams, Esac1aTerminal,
+};
+use crate::power::devices::ieeest::{self, Ieeest, IeeestParams};
 use crate::power::plant::config::{Configuration, StudyGenerators, baseline_ieeest};
 use crate::power::plant::{Plant, PlantConfig};
 use gridfmu_fmi::model::{Messages, Model, ModelBundle, ModelError, StepOutcome};
@@ -413,9 +416,10 @@ pub fn bundle(cfg: &BaselineConfig) -> Result<ModelBundle, String> {
 /// The validated parameters and the states of an initialised baseline.
 #[derive(Debug, Clone)]
 struct Running {
-    e: Esac1aParams,
-    p: IeeestParams,
-    vref: f64,
+    /// The plant's ESAC1A device, with the Vref that holds the operating point.
+    esac1a: Esac1a,
+    /// The plant's IEEEST device.
+    ieeest: Ieeest,
     vt0: f64,
     ifd0: f64,
     efd0: f64,
@@ -435,21 +439,21 @@ impl Baseline {
         let r = &v.reals;
         let e = esac1a_from(l.esac1a.map(|k| r[k]));
         let p = ieeest_from(l.ieeest.map(|k| r[k]));
-        p.validate().map_err(|e| ModelError(e.to_string()))?;
+        let ieeest = Ieeest::initialise(p, &()).map_err(|e| ModelError(e.to_string()))?;
         let (vt0, ifd0, efd0) = (r[l.vt0], r[l.ifd0], r[l.efd0]);
-        let (st, vref) =
-            esac1a::initialise(&e, efd0, ifd0, vt0).map_err(|e| ModelError(e.to_string()))?;
+        let at = Esac1aOperatingPoint { efd0, ifd0, vt0 };
+        let esac1a = Esac1a::initialise(e, &at).map_err(|e| ModelError(e.to_string()))?;
         check_step(r[l.integrator_step])?;
-        let n = ieeest::state_count(&p);
+        let mut xe = [0.0; esac1a::STATES];
+        xe.copy_from_slice(&esac1a.x0);
         Ok(Running {
-            e,
-            p,
-            vref,
+            esac1a: esac1a.device,
             vt0,
             ifd0,
             efd0,
-            xe: st.to_array(),
-            xp: vec![0.0; n],
+            xe,
+            xp: ieeest.x0,
+            ieeest: ieeest.device,
         })
     }
 
@@ -459,8 +463,8 @@ impl Baseline {
             return;
         };
         let ifd = run.ifd0 + v.reals[l.difd];
-        v.reals[l.defd] = esac1a::efd_of(run.e.kc, run.xe[3], ifd) - run.efd0;
-        v.reals[l.vs] = ieeest_output(&run.p, &run.xp, v.reals[l.domega]);
+        v.reals[l.defd] = run.esac1a.output(&run.xe, ifd) - run.efd0;
+        v.reals[l.vs] = run.ieeest.output(&run.xp, v.reals[l.domega]);
     }
 }
 
@@ -474,32 +478,24 @@ fn check_step(h: f64) -> Result<(), ModelError> {
     }
 }
 
-fn ieeest_output(p: &IeeestParams, x: &[f64], dw: f64) -> f64 {
-    let mut work = [0.0; ieeest::MAX_STATES];
-    ieeest::derivatives_into(p, x, dw, &mut work[..x.len()]).clamp(p.ls_min, p.ls_max)
-}
-
 /// Number of states of the combined system (ESAC1A + IEEEST).
 const NX: usize = esac1a::STATES + ieeest::MAX_STATES;
 
 impl Running {
     /// Derivatives of `[ESAC1A (5), IEEEST (n)]` for the held inputs.
-    fn rhs(&self, x: &[f64], inputs: &Esac1aInputs, dw: f64, dx: &mut [f64]) {
-        let st = Esac1aState::from_array([x[0], x[1], x[2], x[3], x[4]]);
-        dx[..esac1a::STATES].copy_from_slice(&esac1a::derivatives_continuous(&self.e, &st, inputs));
-        let n = self.xp.len();
-        let (xs, ds) = (&x[esac1a::STATES..], &mut dx[esac1a::STATES..]);
-        ieeest::derivatives_into(&self.p, &xs[..n], dw, &mut ds[..n]);
+    fn rhs(&self, x: &[f64], terminal: &Esac1aTerminal, dw: f64, dx: &mut [f64]) {
+        let (e, m) = (esac1a::STATES, esac1a::STATES + self.ieeest.n);
+        self.esac1a.derivatives(&x[..e], terminal, &mut dx[..e]);
+        self.ieeest.derivatives(&x[e..m], &dw, &mut dx[e..m]);
     }
 
     /// Advance by `h` in `n` RK4 substeps with the inputs held.
     fn advance(&mut self, h: f64, n: usize, dvt: f64, difd: f64, dw: f64) {
         let m = esac1a::STATES + self.xp.len();
-        let inputs = Esac1aInputs {
+        let inputs = Esac1aTerminal {
             vt: self.vt0 + dvt,
             ifd: self.ifd0 + difd,
             vs: 0.0,
-            vref: self.vref,
         };
         let mut x = [0.0; NX];
         x[..esac1a::STATES].copy_from_slice(&self.xe);
@@ -595,8 +591,8 @@ impl Model for Baseline {
             )));
         }
         if let Some(run) = &mut self.run {
-            run.p.ls_min = lo;
-            run.p.ls_max = hi;
+            run.ieeest.p.ls_min = lo;
+            run.ieeest.p.ls_max = hi;
         }
         Ok(())
     }

@@ -19,9 +19,11 @@
 //! steady state xF = VFE and VF = 0.
 //!
 //! Everything is per unit on the machine's base (the same base as the plant's Efd, Ifd and Vt), times
-//! in seconds. The module is self-contained: it depends on no other gridfmu module.
+//! in seconds. The module depends on no other gridfmu module than the device trait.
 
 use serde::{Deserialize, Serialize};
+
+use super::{Device, Initialised};
 
 /// sqrt(3). IEEE Std 421.5 writes FEX with the rounded constants 0.577 (= 1/√3), 0.433 (= √3/4)
 /// and 1.732 (= √3); with the exact values the three arcs join continuously at IN = √3/4 and IN = 0.75.
@@ -638,6 +640,88 @@ pub fn initialise(
     Ok((state, vt0 + u0))
 }
 
+/// The ESAC1A as a plant device ([`Device`]): validated parameters and the reference Vref that
+/// holds its operating point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Esac1a {
+    /// Parameters (validated).
+    pub p: Esac1aParams,
+    /// Voltage reference Vref (pu) ([`initialise`]).
+    pub vref: f64,
+}
+
+/// The operating point an ESAC1A must hold (pu).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Esac1aOperatingPoint {
+    /// Field voltage EFD0 (> 0).
+    pub efd0: f64,
+    /// Field current IFD0 (≥ 0).
+    pub ifd0: f64,
+    /// Terminal voltage Vt0 (> 0).
+    pub vt0: f64,
+}
+
+/// What the ESAC1A reads at one instant (absolute values, pu).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Esac1aTerminal {
+    /// Terminal voltage magnitude Vt.
+    pub vt: f64,
+    /// Field current IFD.
+    pub ifd: f64,
+    /// Stabiliser signal Vs.
+    pub vs: f64,
+}
+
+impl Esac1a {
+    /// Field voltage EFD (pu) of the states `x` at field current `ifd` ([`field_voltage`]).
+    #[inline]
+    pub fn output(&self, x: &[f64], ifd: f64) -> f64 {
+        field_voltage(&self.p, &Esac1aState::from_slice(x), ifd)
+    }
+}
+
+impl Device for Esac1a {
+    type Params = Esac1aParams;
+    type OperatingPoint = Esac1aOperatingPoint;
+    type Inputs = Esac1aTerminal;
+    type Error = Esac1aError;
+
+    /// [`initialise`]: the steady state and Vref.
+    fn initialise(
+        p: Esac1aParams,
+        at: &Esac1aOperatingPoint,
+    ) -> Result<Initialised<Self>, Esac1aError> {
+        let (st, vref) = initialise(&p, at.efd0, at.ifd0, at.vt0)?;
+        Ok(Initialised {
+            device: Self { p, vref },
+            x0: st.to_array().to_vec(),
+        })
+    }
+
+    fn state_names(&self) -> Vec<String> {
+        ["VM", "xLL", "VA", "VE", "xF"]
+            .map(|s| format!("esac1a.{s}"))
+            .to_vec()
+    }
+
+    fn state_count(&self) -> usize {
+        STATES
+    }
+
+    /// [`derivatives_continuous`], the form the implicit integrator needs.
+    #[inline]
+    fn derivatives(&self, x: &[f64], u: &Esac1aTerminal, dx: &mut [f64]) {
+        let inputs = Esac1aInputs {
+            vt: u.vt,
+            ifd: u.ifd,
+            vs: u.vs,
+            vref: self.vref,
+        };
+        let st = Esac1aState::from_slice(x);
+        dx[..STATES].copy_from_slice(&derivatives_continuous(&self.p, &st, &inputs));
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -657,5 +741,26 @@ mod tests {
             let ve = ve_for_efd(0.2, efd, ifd);
             assert!((efd_of(0.2, ve, ifd) - efd).abs() < 1e-14, "{efd} {ifd}");
         }
+    }
+
+    #[test]
+    fn device_rests_at_its_operating_point() {
+        let at = Esac1aOperatingPoint {
+            efd0: 2.1,
+            ifd0: 2.0,
+            vt0: 1.03,
+        };
+        let init = Esac1a::initialise(Esac1aParams::default(), &at).expect("holds");
+        let u = Esac1aTerminal {
+            vt: at.vt0,
+            ifd: at.ifd0,
+            vs: 0.0,
+        };
+        let mut dx = [1.0; STATES];
+        init.device.derivatives(&init.x0, &u, &mut dx);
+        assert!(dx.iter().all(|d| d.abs() < 1e-9), "{dx:?}");
+        assert!((init.device.output(&init.x0, at.ifd0) - at.efd0).abs() < 1e-12);
+        let low = Esac1aOperatingPoint { efd0: -1.0, ..at };
+        assert!(Esac1a::initialise(Esac1aParams::default(), &low).is_err());
     }
 }

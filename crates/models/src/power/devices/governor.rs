@@ -9,6 +9,9 @@
 //!
 //! with `Pref = Pm0` so that `x1 = x2 = Pm0` at the operating point.
 
+use nalgebra::DMatrix;
+
+use super::{Device, Initialised};
 use crate::power::case::Tgov1;
 
 /// Number of states.
@@ -24,6 +27,82 @@ pub fn evaluate(g: &Tgov1, x: &[f64], p_ref: f64, omega: f64) -> (f64, [f64; STA
     let d2 = (x[0] - x[1]) / g.t3;
     let pm = x[1] + (g.t2 / g.t3) * (x[0] - x[1]) - g.dt * dw;
     (pm, [d1, d2])
+}
+
+/// The TGOV1 as a plant device ([`Device`]): its constants and the power reference `Pref = Pm0`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Tgov1Governor {
+    /// Constants.
+    pub p: Tgov1,
+    /// Power reference Pref (pu).
+    pub p_ref: f64,
+}
+
+/// Why a governor cannot hold its operating point.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum GovernorError {
+    /// Pm0 must lie within the valve limits.
+    #[error("Pm0 = {pm0:.3} pu lies outside governor.v_min..v_max")]
+    OutsideLimits {
+        /// Mechanical power at the operating point (pu).
+        pm0: f64,
+    },
+}
+
+impl Tgov1Governor {
+    /// Mechanical power Pm (pu) of the states `x` at speed `omega` (pu).
+    #[inline]
+    pub fn output(&self, x: &[f64], omega: f64) -> f64 {
+        evaluate(&self.p, x, self.p_ref, omega).0
+    }
+}
+
+impl Device for Tgov1Governor {
+    type Params = Tgov1;
+    /// Mechanical power Pm0 (pu).
+    type OperatingPoint = f64;
+    /// Speed ω (pu).
+    type Inputs = f64;
+    type Error = GovernorError;
+
+    /// `x1 = x2 = Pref = Pm0`, which must lie within `[v_min, v_max]`.
+    fn initialise(p: Tgov1, pm0: &f64) -> Result<Initialised<Self>, GovernorError> {
+        let pm0 = *pm0;
+        if !(pm0 >= p.v_min && pm0 <= p.v_max) {
+            return Err(GovernorError::OutsideLimits { pm0 });
+        }
+        Ok(Initialised {
+            device: Self { p, p_ref: pm0 },
+            x0: vec![pm0, pm0],
+        })
+    }
+
+    fn state_names(&self) -> Vec<String> {
+        ["gov_1", "gov_2"].map(String::from).to_vec()
+    }
+
+    fn state_count(&self) -> usize {
+        STATES
+    }
+
+    #[inline]
+    fn derivatives(&self, x: &[f64], omega: &f64, dx: &mut [f64]) {
+        dx[..STATES].copy_from_slice(&evaluate(&self.p, x, self.p_ref, *omega).1);
+    }
+
+    /// Off the valve limits `[−1/T1, 0]`, `[1/T3, −1/T3]`; on a limit the first row is 0 while
+    /// the derivative points outwards.
+    fn jacobian(&self, x: &[f64], omega: &f64) -> Option<DMatrix<f64>> {
+        let held = evaluate(&self.p, x, self.p_ref, *omega).1[0] == 0.0
+            && (x[0] >= self.p.v_max || x[0] <= self.p.v_min);
+        let d11 = if held { 0.0 } else { -1.0 / self.p.t1 };
+        let t3 = self.p.t3;
+        Some(DMatrix::from_row_slice(
+            2,
+            2,
+            &[d11, 0.0, 1.0 / t3, -1.0 / t3],
+        ))
+    }
 }
 
 #[cfg(test)]
@@ -53,5 +132,22 @@ mod tests {
         // Non-windup at the upper limit.
         let (_, dx) = evaluate(&gov(), &[7.5, 7.0], 7.5, 0.99);
         assert_eq!(dx[0], 0.0);
+    }
+
+    #[test]
+    fn device_starts_at_pm0_within_the_limits_and_its_jacobian_matches() {
+        let init = Tgov1Governor::initialise(gov(), &5.0).expect("inside");
+        assert_eq!(init.x0, vec![5.0, 5.0]);
+        let mut dx = [1.0; 2];
+        init.device.derivatives(&init.x0, &1.0, &mut dx);
+        assert_eq!(dx, [0.0, 0.0]);
+        let x = [5.2, 4.9];
+        let j = init.device.jacobian(&x, &0.995).expect("analytic");
+        let fd = crate::power::devices::finite_difference_jacobian(&init.device, &x, &0.995);
+        assert!((j - fd).amax() < 1e-6);
+        assert_eq!(
+            Tgov1Governor::initialise(gov(), &8.0).err(),
+            Some(GovernorError::OutsideLimits { pm0: 8.0 })
+        );
     }
 }

@@ -27,6 +27,8 @@
 use nalgebra::Complex;
 use serde::{Deserialize, Serialize};
 
+use super::{Device, Initialised};
+
 /// Largest state count: a 4th-order filter, two lead-lags and the washout.
 pub const MAX_STATES: usize = 7;
 
@@ -288,6 +290,56 @@ pub fn transfer_function(p: &IeeestParams, s: Complex<f64>) -> Complex<f64> {
     num / den * ll(p.t1, p.t2) * ll(p.t3, p.t4) * p.ks * (s * p.t5) / (one + s * p.t6)
 }
 
+/// The IEEEST as a plant device ([`Device`]): validated parameters and its state count.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Ieeest {
+    /// Parameters (validated).
+    pub p: IeeestParams,
+    /// Number of states ([`state_count`]).
+    pub n: usize,
+}
+
+impl Ieeest {
+    /// The stabiliser output Vs (pu), clamped to [LSMIN, LSMAX], for the speed deviation `dw`.
+    #[inline]
+    pub fn output(&self, x: &[f64], dw: f64) -> f64 {
+        let mut work = [0.0; MAX_STATES];
+        derivatives_into(&self.p, x, dw, &mut work[..self.n]).clamp(self.p.ls_min, self.p.ls_max)
+    }
+}
+
+impl Device for Ieeest {
+    type Params = IeeestParams;
+    /// Nothing: at the operating point Δω = 0 and every state is 0.
+    type OperatingPoint = ();
+    /// Speed deviation Δω (pu).
+    type Inputs = f64;
+    type Error = IeeestError;
+
+    /// [`IeeestParams::validate`], then all states 0 ([`initial_state`]).
+    fn initialise(p: IeeestParams, _at: &()) -> Result<Initialised<Self>, IeeestError> {
+        p.validate()?;
+        let x0 = initial_state(&p);
+        Ok(Initialised {
+            device: Self { n: x0.len(), p },
+            x0,
+        })
+    }
+
+    fn state_names(&self) -> Vec<String> {
+        super::numbered_states("ieeest.x", self.n)
+    }
+
+    fn state_count(&self) -> usize {
+        self.n
+    }
+
+    #[inline]
+    fn derivatives(&self, x: &[f64], dw: &f64, dx: &mut [f64]) {
+        derivatives_into(&self.p, x, *dw, dx);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -312,5 +364,21 @@ mod tests {
             ..IeeestParams::default()
         };
         assert_eq!(state_count(&p), MAX_STATES);
+    }
+
+    #[test]
+    fn device_validates_and_names_its_states() {
+        let init = Ieeest::initialise(IeeestParams::default(), &()).expect("valid");
+        assert_eq!(init.x0, vec![0.0; 3]);
+        assert_eq!(
+            init.device.state_names(),
+            ["ieeest.x1", "ieeest.x2", "ieeest.x3"]
+        );
+        let bad = IeeestParams {
+            ls_min: 0.2,
+            ls_max: 0.1,
+            ..IeeestParams::default()
+        };
+        assert!(Ieeest::initialise(bad, &()).is_err());
     }
 }

@@ -30,6 +30,7 @@
 use nalgebra::Complex;
 use thiserror::Error;
 
+use super::{Device, Initialised};
 use crate::numeric::search::{Stop, bisect, golden_section_max};
 use crate::power::case::{LoadTorque, MotorParameters};
 
@@ -203,6 +204,12 @@ pub enum MotorError {
         /// Largest power on the stable branch (pu).
         p_max_pu: f64,
     },
+    /// The load torque's shape `a + b(1 − s0)²` must be positive at the operating slip.
+    #[error("motors.torque: a + b(1 − s0)² must be positive (is {shape})")]
+    TorqueShape {
+        /// The shape at the operating slip.
+        shape: f64,
+    },
 }
 
 /// Electrical power drawn at slip `s` in steady state (pu).
@@ -276,6 +283,94 @@ pub fn initialise(c: &MotorConstants, v: Complex64, p_pu: f64) -> Result<MotorIn
         torque: electrical_torque(e, current),
         slip_max_torque: s_max,
     })
+}
+
+/// The aggregate motor as a plant device ([`Device`]): its constants, its load torque and the
+/// operating point it starts from (all on the motor's own base).
+#[derive(Debug, Clone, PartialEq)]
+pub struct InductionMotor {
+    /// Constants.
+    pub c: MotorConstants,
+    /// Load-torque characteristic.
+    pub torque: LoadTorque,
+    /// T0 of the load torque, `Te0/(a + b(1 − s0)²)` (pu).
+    pub t0: f64,
+    /// Power drawn at the operating point P0 + jQ0 (pu).
+    pub power0: Complex64,
+}
+
+/// The motor's data: constants and load torque.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InductionMotorParams {
+    /// Constants.
+    pub c: MotorConstants,
+    /// Load-torque characteristic.
+    pub torque: LoadTorque,
+}
+
+/// The operating point a motor starts from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MotorOperatingPoint {
+    /// Terminal voltage phasor V (pu).
+    pub v: Complex64,
+    /// Electrical power it draws (pu, motor base: the loading factor).
+    pub p_pu: f64,
+}
+
+impl Device for InductionMotor {
+    type Params = InductionMotorParams;
+    type OperatingPoint = MotorOperatingPoint;
+    /// Terminal voltage phasor V (pu).
+    type Inputs = Complex64;
+    type Error = MotorError;
+
+    /// [`initialise`], then `T0 = Te0/(a + b(1 − s0)²)`, which needs a positive shape.
+    fn initialise(
+        params: InductionMotorParams,
+        at: &MotorOperatingPoint,
+    ) -> Result<Initialised<Self>, MotorError> {
+        let init = initialise(&params.c, at.v, at.p_pu)?;
+        let tq = &params.torque;
+        let shape = tq.a + tq.b * (1.0 - init.state.slip).powi(2);
+        if shape <= 0.0 {
+            return Err(MotorError::TorqueShape { shape });
+        }
+        let st = init.state;
+        Ok(Initialised {
+            device: Self {
+                c: params.c,
+                torque: params.torque,
+                t0: init.torque / shape,
+                power0: init.power,
+            },
+            x0: vec![st.e_d, st.e_q, st.slip],
+        })
+    }
+
+    fn state_names(&self) -> Vec<String> {
+        ["Edp", "Eqp", "slip"].map(String::from).to_vec()
+    }
+
+    fn state_count(&self) -> usize {
+        3
+    }
+
+    /// [`derivatives_dq`] with the load torque at the slip; a stalled rotor (s ≥ 1) stays at
+    /// standstill: the load cannot drive it backwards.
+    #[inline]
+    fn derivatives(&self, x: &[f64], v: &Complex64, dx: &mut [f64]) {
+        let st = MotorState {
+            e_d: x[0],
+            e_q: x[1],
+            slip: x[2],
+        };
+        let tm = load_torque(&self.torque, self.t0, st.slip);
+        let mut d = derivatives_dq(&self.c, &st, *v, tm);
+        if st.slip >= 1.0 && d[2] > 0.0 {
+            d[2] = 0.0;
+        }
+        dx[..3].copy_from_slice(&d);
+    }
 }
 
 #[cfg(test)]
@@ -450,5 +545,24 @@ mod tests {
         let quadratic = LoadTorque { a: 0.0, b: 1.0 };
         assert_eq!(load_torque(&constant, 0.6, 0.3), 0.6);
         assert!((load_torque(&quadratic, 0.6, 0.5) - 0.15).abs() < 1e-15);
+    }
+
+    #[test]
+    fn device_rests_at_its_operating_point_and_refuses_a_negative_torque_shape() {
+        let v = Complex64::from_polar(0.98, -0.2);
+        let at = MotorOperatingPoint { v, p_pu: 0.6 };
+        let params = |a: f64, b: f64| InductionMotorParams {
+            c: set_a(),
+            torque: LoadTorque { a, b },
+        };
+        let init = InductionMotor::initialise(params(0.5, 0.5), &at).expect("stable branch");
+        let mut dx = [1.0; 3];
+        init.device.derivatives(&init.x0, &v, &mut dx);
+        assert!(dx.iter().all(|d| d.abs() < 1e-9), "{dx:?}");
+        assert!((init.device.power0.re - 0.6).abs() < 1e-9);
+        assert!(matches!(
+            InductionMotor::initialise(params(-1.0, 0.0), &at),
+            Err(MotorError::TorqueShape { .. })
+        ));
     }
 }

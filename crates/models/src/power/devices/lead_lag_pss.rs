@@ -16,7 +16,10 @@
 //! symbols `Kstab`, `Tw`, …, `VsMax`, see `crate::control::pss::design_names`) and the
 //! controller FMU's parameters.
 
+use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
+
+use super::{Device, Initialised};
 
 /// PSS constants, in the paper's symbols. Defaults are the paper's §6 values (Tw = 5 s,
 /// Kstab = 0.43, T1 = 0.25 s, T2 = 0.02 s, T3 = 0.252 s — printed "0:0:252", read as 0.252 —
@@ -132,6 +135,56 @@ pub fn evaluate(p: &LeadLagPss, x: &[f64], d_omega: f64) -> (f64, [f64; STATES])
     (vs, [y1 / p.Tw, (y1 - x[1]) / p.T2, (y2 - x[2]) / p.T4])
 }
 
+impl LeadLagPss {
+    /// Output Vs (pu) of the states `x` for the speed deviation `d_omega` ([`evaluate`]).
+    #[inline]
+    pub fn output(&self, x: &[f64], d_omega: f64) -> f64 {
+        evaluate(self, x, d_omega).0
+    }
+}
+
+impl Device for LeadLagPss {
+    type Params = LeadLagPss;
+    /// Nothing: at the operating point Δω = 0 and every state is 0.
+    type OperatingPoint = ();
+    /// Speed deviation Δω (pu).
+    type Inputs = f64;
+    type Error = std::convert::Infallible;
+
+    fn initialise(params: LeadLagPss, _at: &()) -> Result<Initialised<Self>, Self::Error> {
+        Ok(Initialised {
+            device: params,
+            x0: vec![0.0; STATES],
+        })
+    }
+
+    fn state_names(&self) -> Vec<String> {
+        ["pss_w", "pss_1", "pss_2"].map(String::from).to_vec()
+    }
+
+    fn state_count(&self) -> usize {
+        STATES
+    }
+
+    #[inline]
+    fn derivatives(&self, x: &[f64], d_omega: &f64, dx: &mut [f64]) {
+        dx[..STATES].copy_from_slice(&evaluate(self, x, *d_omega).1);
+    }
+
+    /// Linear blocks: with `a = T1/T2`, the rows of `[xw, x1, x2]` are `[−1/Tw, 0, 0]`,
+    /// `[−1/T2, −1/T2, 0]` and `[−a/T4, (1 − a)/T4, −1/T4]`.
+    fn jacobian(&self, _x: &[f64], _d_omega: &f64) -> Option<DMatrix<f64>> {
+        let a = self.T1 / self.T2;
+        #[rustfmt::skip]
+        let j = DMatrix::from_row_slice(3, 3, &[
+            -1.0 / self.Tw, 0.0, 0.0,
+            -1.0 / self.T2, -1.0 / self.T2, 0.0,
+            -a / self.T4, (1.0 - a) / self.T4, -1.0 / self.T4,
+        ]);
+        Some(j)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -174,5 +227,15 @@ mod tests {
             }
         }
         assert!(evaluate(&p, &x, 1e-4).0.abs() < 1e-9);
+    }
+
+    #[test]
+    fn device_jacobian_matches_finite_differences() {
+        let Ok(init) = LeadLagPss::initialise(pss(), &());
+        assert_eq!(init.x0, vec![0.0; 3]);
+        let x = [0.01, -0.02, 0.005];
+        let j = init.device.jacobian(&x, &1e-3).expect("analytic");
+        let fd = crate::power::devices::finite_difference_jacobian(&init.device, &x, &1e-3);
+        assert!((&j - &fd).amax() < 1e-6, "{j} {fd}");
     }
 }

@@ -8,13 +8,103 @@
 //! - [`lead_lag_pss`]: the conventional lead-lag PSS on Δω;
 //! - [`governor`]: the optional TGOV1 governor;
 //! - [`esac1a`]: the IEEE Std 421.5 AC1A exciter (the baseline of the paper's Figs 11–12);
-//! - [`ieeest`]: the IEEE Std 421.5 IEEEST stabiliser.
+//! - [`ieeest`]: the IEEE Std 421.5 IEEEST stabiliser;
+//! - [`linear_vc`]: a linear voltage controller (a designed controller inside the plant).
+//!
+//! Every device with states implements [`Device`]; the plant places them in its state vector
+//! (`power::plant::initialisation`). Static loads have no state and no [`Device`] impl.
+
+use nalgebra::DMatrix;
 
 pub mod esac1a;
 pub mod governor;
 pub mod ieeest;
 pub mod induction_motor;
 pub mod lead_lag_pss;
+pub mod linear_vc;
 pub mod one_axis;
 pub mod static_exciter;
 pub mod static_load;
+
+/// The one shape of a dynamic device.
+///
+/// A device owns its parameters. [`Device::initialise`] takes them and the operating point the
+/// power flow gives the device, and returns the device (with whatever reference holds that point,
+/// e.g. the ESAC1A's Vref) and its initial states, at which every derivative is zero.
+/// [`Device::derivatives`] writes `dx/dt` of the device's own slice of the state vector from that
+/// slice and the signals it reads at the instant; [`Device::jacobian`] is the analytic block
+/// `∂(dx/dt)/∂x` for those signals held, where the device has one. Outputs (Efd, Vs, Pm, …) are each
+/// device's own `output` method: they differ in kind from device to device.
+pub trait Device: Sized {
+    /// Its parameters as a case or design file holds them.
+    type Params;
+    /// What the power flow gives it at t = 0.
+    type OperatingPoint;
+    /// The signals it reads at one instant.
+    type Inputs;
+    /// Why it cannot hold its operating point.
+    type Error;
+
+    /// The device at its operating point and its initial states.
+    fn initialise(
+        params: Self::Params,
+        at: &Self::OperatingPoint,
+    ) -> Result<Initialised<Self>, Self::Error>;
+
+    /// Names of its states in the order of its slice of the state vector (the plant prefixes the
+    /// owner, `G4.` or `IM12.`).
+    fn state_names(&self) -> Vec<String>;
+
+    /// Number of states.
+    fn state_count(&self) -> usize {
+        self.state_names().len()
+    }
+
+    /// `dx/dt` of its states `x` into `dx` (both of [`Device::state_count`] values).
+    fn derivatives(&self, x: &[f64], u: &Self::Inputs, dx: &mut [f64]);
+
+    /// The analytic Jacobian block `∂(dx/dt)/∂x` at `x` with the inputs `u` held, if it has one.
+    fn jacobian(&self, _x: &[f64], _u: &Self::Inputs) -> Option<DMatrix<f64>> {
+        None
+    }
+}
+
+/// A device at its operating point and its initial states.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Initialised<D> {
+    /// The device.
+    pub device: D,
+    /// Its states at t = 0 ([`Device::state_count`] values).
+    pub x0: Vec<f64>,
+}
+
+/// Names of `n` numbered states `prefix1`, `prefix2`, … (devices whose state count depends on
+/// their parameters).
+pub(crate) fn numbered_states(prefix: &str, n: usize) -> Vec<String> {
+    (1..=n).map(|j| format!("{prefix}{j}")).collect()
+}
+
+/// Central finite-difference Jacobian of a device (tests of the analytic blocks).
+#[cfg(test)]
+pub(crate) fn finite_difference_jacobian<D: Device>(
+    d: &D,
+    x: &[f64],
+    u: &D::Inputs,
+) -> DMatrix<f64> {
+    let n = x.len();
+    let mut j = DMatrix::zeros(n, n);
+    let (mut fp, mut fm) = (vec![0.0; n], vec![0.0; n]);
+    for c in 0..n {
+        let h = 1e-6 * x[c].abs().max(1.0);
+        let mut xp = x.to_vec();
+        xp[c] += h;
+        d.derivatives(&xp, u, &mut fp);
+        let mut xm = x.to_vec();
+        xm[c] -= h;
+        d.derivatives(&xm, u, &mut fm);
+        for r in 0..n {
+            j[(r, c)] = (fp[r] - fm[r]) / (2.0 * h);
+        }
+    }
+    j
+}

@@ -20,8 +20,9 @@
 //! `P = Vd·Id + Vq·Iq` and `Q = Vq·Id − Vd·Iq`. The field current in per unit of the air-gap line
 //! is `Ifd = E'q + (Xd − X'd)·Id` (docs/model.md §D2), equal to Efd in steady state.
 
-use nalgebra::Complex;
+use nalgebra::{Complex, DMatrix};
 
+use super::{Device, Initialised};
 use crate::power::case::{Machine, MachineModel};
 
 type Complex64 = Complex<f64>;
@@ -178,6 +179,89 @@ pub fn initialise(p: &GeneratorParams, v: Complex64, s: Complex64) -> GeneratorI
     }
 }
 
+/// The machine as a plant device ([`Device`]): its constants and the steady state it starts from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OneAxis {
+    /// Constants.
+    pub p: GeneratorParams,
+    /// The steady state behind the power flow (Efd0, Pm0, Id0, Iq0, Vt0).
+    pub steady: GeneratorInit,
+}
+
+/// The machine's terminal in the power flow (system per unit).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TerminalFlow {
+    /// Terminal voltage phasor V (pu).
+    pub v: Complex64,
+    /// Output S = P + jQ (pu).
+    pub s: Complex64,
+}
+
+/// What the machine reads at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MachineInputs {
+    /// Stator current, d axis (pu).
+    pub id: f64,
+    /// Stator current, q axis (pu).
+    pub iq: f64,
+    /// Mechanical power Pm (pu).
+    pub pm: f64,
+    /// Field voltage Efd (pu).
+    pub efd: f64,
+}
+
+impl Device for OneAxis {
+    type Params = GeneratorParams;
+    type OperatingPoint = TerminalFlow;
+    type Inputs = MachineInputs;
+    type Error = std::convert::Infallible;
+
+    /// [`initialise`]: δ0, ω0 = 1, E'q0.
+    fn initialise(p: GeneratorParams, at: &TerminalFlow) -> Result<Initialised<Self>, Self::Error> {
+        let steady = initialise(&p, at.v, at.s);
+        let st = steady.state;
+        Ok(Initialised {
+            device: Self { p, steady },
+            x0: vec![st.delta, st.omega, st.e_qp],
+        })
+    }
+
+    fn state_names(&self) -> Vec<String> {
+        ["delta", "omega", "Eqp"].map(String::from).to_vec()
+    }
+
+    fn state_count(&self) -> usize {
+        3
+    }
+
+    /// [`derivatives`] of `[δ, ω, E'q]`.
+    #[inline]
+    fn derivatives(&self, x: &[f64], u: &MachineInputs, dx: &mut [f64]) {
+        let state = GeneratorState {
+            delta: x[0],
+            omega: x[1],
+            e_qp: x[2],
+        };
+        dx[..3].copy_from_slice(&derivatives(&self.p, &state, u.id, u.iq, u.pm, u.efd));
+    }
+
+    /// With Id, Iq held: `Pe = E'q·Iq + (Xq_s − X'd)·Id·Iq` gives `∂Pe/∂E'q = Iq`.
+    fn jacobian(&self, _x: &[f64], u: &MachineInputs) -> Option<DMatrix<f64>> {
+        let p = &self.p;
+        let d_eqp = match p.model {
+            MachineModel::Classical => 0.0,
+            MachineModel::OneAxis | MachineModel::SalientOneAxis => -1.0 / p.td0_prime,
+        };
+        #[rustfmt::skip]
+        let j = DMatrix::from_row_slice(3, 3, &[
+            0.0, p.omega_s, 0.0,
+            0.0, -p.d / (2.0 * p.h), -u.iq / (2.0 * p.h),
+            0.0, 0.0, d_eqp,
+        ]);
+        Some(j)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -292,5 +376,32 @@ mod tests {
         };
         let dx = derivatives(&p, &fast, init.id, init.iq, init.pm, init.efd);
         assert!((dx[0] - 0.01 * 2.0 * std::f64::consts::PI * 60.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn device_starts_at_rest_and_its_jacobian_matches_finite_differences() {
+        use crate::power::devices::finite_difference_jacobian;
+        for model in MODELS {
+            let p = params(model);
+            let at = TerminalFlow {
+                v: Complex64::from_polar(1.02, 0.1),
+                s: Complex64::new(6.5, 1.2),
+            };
+            let Ok(init) = OneAxis::initialise(p, &at);
+            let s = init.device.steady;
+            let u = MachineInputs {
+                id: s.id,
+                iq: s.iq,
+                pm: s.pm,
+                efd: s.efd,
+            };
+            let mut dx = [1.0; 3];
+            init.device.derivatives(&init.x0, &u, &mut dx);
+            assert!(dx.iter().all(|d| d.abs() < 1e-12), "{model:?}: {dx:?}");
+            let x = [0.3, 1.01, 0.9];
+            let j = init.device.jacobian(&x, &u).expect("analytic");
+            let fd = finite_difference_jacobian(&init.device, &x, &u);
+            assert!((j - fd).amax() < 1e-6, "{model:?}");
+        }
     }
 }

@@ -18,6 +18,9 @@
 //! clamped here. Paper eq (4) writes Efd = Ka·(Vc + Vpss) for deviations; the plant keeps Efd0 so
 //! that its inputs are 0 at the operating point (docs/model.md §D2, coupling signals).
 
+use nalgebra::DMatrix;
+
+use super::{Device, Initialised};
 use crate::power::case::{ExcitationMode, Exciter};
 
 /// Operating-point values the exciter holds.
@@ -90,6 +93,92 @@ pub fn transducer_derivative(exciter: &Exciter, vt: f64, vtr: f64) -> f64 {
 /// Whether the operating point lies strictly inside the limits (a regulated machine needs it).
 pub fn operating_point_within_limits(exciter: &Exciter, efd0: f64) -> bool {
     efd0 > exciter.efd_min && efd0 < exciter.efd_max
+}
+
+/// The static exciter with its transducer as a plant device ([`Device`]): one state, Vtr.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StaticExciter {
+    /// Constants.
+    pub exciter: Exciter,
+    /// Excitation mode.
+    pub mode: ExcitationMode,
+    /// The operating point it holds.
+    pub op: ExciterOperatingPoint,
+}
+
+/// The static exciter's data: its constants and the mode it runs in.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StaticExciterParams {
+    /// Constants.
+    pub exciter: Exciter,
+    /// Excitation mode.
+    pub mode: ExcitationMode,
+}
+
+/// Why a static exciter cannot hold its operating point.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum StaticExciterError {
+    /// A regulated machine (modes `avr`, `external_vc`) needs Efd0 strictly inside the limits.
+    #[error("Efd0 = {efd0:.3} pu lies outside Efd_min..Efd_max")]
+    FieldVoltageOutsideLimits {
+        /// Field voltage at the operating point (pu).
+        efd0: f64,
+    },
+}
+
+impl StaticExciter {
+    /// Field voltage for the transducer output `u.vtr` and the other inputs ([`field_voltage`]).
+    #[inline]
+    pub fn output(&self, u: &ExciterInputs) -> f64 {
+        field_voltage(self.mode, &self.exciter, &self.op, u).0
+    }
+}
+
+impl Device for StaticExciter {
+    type Params = StaticExciterParams;
+    type OperatingPoint = ExciterOperatingPoint;
+    /// Terminal voltage magnitude Vt (pu).
+    type Inputs = f64;
+    type Error = StaticExciterError;
+
+    /// Vtr0 = Vt0; in modes `avr` and `external_vc` Efd0 must lie inside the limits.
+    fn initialise(
+        params: StaticExciterParams,
+        at: &ExciterOperatingPoint,
+    ) -> Result<Initialised<Self>, StaticExciterError> {
+        let regulated = matches!(
+            params.mode,
+            ExcitationMode::Avr | ExcitationMode::ExternalVc
+        );
+        if regulated && !operating_point_within_limits(&params.exciter, at.efd0) {
+            return Err(StaticExciterError::FieldVoltageOutsideLimits { efd0: at.efd0 });
+        }
+        Ok(Initialised {
+            device: Self {
+                exciter: params.exciter,
+                mode: params.mode,
+                op: *at,
+            },
+            x0: vec![at.vtr0],
+        })
+    }
+
+    fn state_names(&self) -> Vec<String> {
+        vec!["Vtr".to_string()]
+    }
+
+    fn state_count(&self) -> usize {
+        1
+    }
+
+    #[inline]
+    fn derivatives(&self, x: &[f64], vt: &f64, dx: &mut [f64]) {
+        dx[0] = transducer_derivative(&self.exciter, *vt, x[0]);
+    }
+
+    fn jacobian(&self, _x: &[f64], _vt: &f64) -> Option<DMatrix<f64>> {
+        Some(DMatrix::from_element(1, 1, -1.0 / self.exciter.tr))
+    }
 }
 
 #[cfg(test)]
@@ -196,5 +285,29 @@ mod tests {
     fn transducer_is_a_first_order_lag() {
         assert!((transducer_derivative(&exciter(), 1.0, 0.98) - 1.0).abs() < 1e-12);
         assert_eq!(transducer_derivative(&exciter(), 1.0, 1.0), 0.0);
+    }
+
+    #[test]
+    fn device_holds_vt0_and_refuses_an_efd0_beyond_the_limits_when_regulated() {
+        let params = |mode| StaticExciterParams {
+            exciter: exciter(),
+            mode,
+        };
+        let init = StaticExciter::initialise(params(ExcitationMode::Avr), &OP).expect("inside");
+        assert_eq!(init.x0, vec![1.0]);
+        let mut dx = [1.0];
+        init.device.derivatives(&init.x0, &OP.vtr0, &mut dx);
+        assert_eq!(dx, [0.0]);
+        let j = init.device.jacobian(&[0.9], &1.0).expect("analytic");
+        let fd = crate::power::devices::finite_difference_jacobian(&init.device, &[0.9], &1.0);
+        assert!((j - fd).amax() < 1e-6);
+        let beyond = ExciterOperatingPoint { efd0: 7.5, ..OP };
+        for mode in [ExcitationMode::Avr, ExcitationMode::ExternalVc] {
+            assert_eq!(
+                StaticExciter::initialise(params(mode), &beyond).err(),
+                Some(StaticExciterError::FieldVoltageOutsideLimits { efd0: 7.5 })
+            );
+        }
+        assert!(StaticExciter::initialise(params(ExcitationMode::Fixed), &beyond).is_ok());
     }
 }

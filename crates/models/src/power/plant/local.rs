@@ -94,11 +94,11 @@ fn local_unit(model: &Model, number: u32) -> Result<LocalUnit, PlantError> {
             what: format!("local unit: no generator G{number}"),
         })?
         .clone();
-    if g.p.model != MachineModel::OneAxis {
+    if g.p().model != MachineModel::OneAxis {
         return Err(PlantError::Unsupported {
             what: format!(
                 "local unit: G{number} must use the one-axis model (paper eqs 1–3), not {:?}",
-                g.p.model
+                g.p().model
             ),
         });
     }
@@ -107,23 +107,23 @@ fn local_unit(model: &Model, number: u32) -> Result<LocalUnit, PlantError> {
     let (delta0, e_qp0) = (x0[g.offset], x0[g.offset + 2]);
     // Machine current out of the machine: (E_g − V)/(jX'd), E_g = E'q·e^{jδ} (one_axis).
     let e_g = Complex64::from_polar(e_qp0, delta0);
-    let mut i_net = (e_g - v0) / Complex64::new(0.0, g.p.xd_prime);
+    let mut i_net = (e_g - v0) / Complex64::new(0.0, g.p().xd_prime);
     let mut y = super::model::augmented_admittance_of(&m);
     y[(k, k)] -= g.yg;
     let motor = match m.motors.iter().find(|mo| mo.node == k) {
         Some(mo) => {
             let st = MotorState {
-                e_d: x0[mo.offset],
-                e_q: x0[mo.offset + 1],
-                slip: x0[mo.offset + 2],
+                e_d: x0[mo.motor.offset],
+                e_q: x0[mo.motor.offset + 1],
+                slip: x0[mo.motor.offset + 2],
             };
             y[(k, k)] -= mo.y_motor * mo.base_pu;
             // Motor current into the motor on the system base.
             i_net -= mo.y_motor * mo.base_pu * (v0 - st.emf());
             Some(LocalMotor {
-                c: mo.c,
-                torque: mo.torque.clone(),
-                t0: mo.t0,
+                c: mo.motor.device.c,
+                torque: mo.motor.device.torque.clone(),
+                t0: mo.motor.device.t0,
                 base_pu: mo.base_pu,
                 state0: induction_motor::to_polar(&st),
             })
@@ -134,14 +134,14 @@ fn local_unit(model: &Model, number: u32) -> Result<LocalUnit, PlantError> {
     Ok(LocalUnit {
         generator: number,
         bus: g.bus,
-        machine: g.p,
-        exciter: g.exciter.clone(),
-        mode: g.mode,
+        machine: *g.p(),
+        exciter: g.exciter.device.exciter.clone(),
+        mode: g.exciter.device.mode,
         delta0,
         e_qp0,
-        efd0: g.op.efd0,
-        vtr0: g.op.vtr0,
-        pm0: g.pm0,
+        efd0: g.efd0(),
+        vtr0: g.vtr0(),
+        pm0: g.pm0(),
         v0,
         motor,
         thevenin: Thevenin {

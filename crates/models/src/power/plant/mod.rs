@@ -51,6 +51,7 @@
 
 pub mod config;
 mod feedthrough;
+mod initialisation;
 pub mod integrator;
 pub mod local;
 mod model;
@@ -445,7 +446,7 @@ impl Plant {
         let x = model.x0.clone();
         let n_gen = model.gens.len();
         let n_motor = model.motors.len();
-        let h_total: f64 = model.gens.iter().map(|g| g.p.h).sum();
+        let h_total: f64 = model.gens.iter().map(|g| g.p().h).sum();
         let mut plant = Self {
             los_rad: case.stability.loss_of_synchronism_deg.to_radians(),
             case,
@@ -503,9 +504,9 @@ impl Plant {
             .find(|g| g.number == number)
             .map(|g| GeneratorOperatingPoint {
                 generator: g.number,
-                vt0: g.op.vtr0,
-                ifd0: g.ifd0,
-                efd0: g.op.efd0,
+                vt0: g.vtr0(),
+                ifd0: g.ifd0(),
+                efd0: g.efd0(),
             })
     }
 
@@ -996,7 +997,7 @@ impl Plant {
         self.model
             .gens
             .iter()
-            .map(|g| g.p.h * self.x[g.offset])
+            .map(|g| g.p().h * self.x[g.offset])
             .sum::<f64>()
             / self.h_total
     }
@@ -1025,7 +1026,7 @@ impl Plant {
 
     fn check_stall(&mut self, newly: &mut Vec<u32>) {
         for (k, m) in self.model.motors.iter().enumerate() {
-            if !self.stalled[k] && self.x[m.offset + 2] > self.config.stall_slip {
+            if !self.stalled[k] && self.x[m.motor.offset + 2] > self.config.stall_slip {
                 self.stalled[k] = true;
                 newly.push(m.bus);
             }
@@ -1058,16 +1059,16 @@ impl Plant {
                     delta: self.x[o] - coi,
                     omega: self.x[o + 1],
                     vt: s.vt,
-                    vtr: self.x[o + 3],
+                    vtr: self.x[g.exciter.offset],
                     efd: s.efd,
                     ifd,
                     eqp: self.x[o + 2],
                     p_mw: s.p * base,
                     q_mvar: s.q * base,
-                    d_vtr: self.x[o + 3] - g.op.vtr0,
-                    d_vt: s.vt - g.op.vtr0,
+                    d_vtr: self.x[g.exciter.offset] - g.vtr0(),
+                    d_vt: s.vt - g.vtr0(),
                     d_omega: self.x[o + 1] - 1.0,
-                    d_ifd: ifd - g.ifd0,
+                    d_ifd: ifd - g.ifd0(),
                 }
             })
             .collect();
@@ -1077,11 +1078,12 @@ impl Plant {
             .iter()
             .map(|m| {
                 let v = self.model.v[m.node];
-                let e = Complex64::new(self.x[m.offset], self.x[m.offset + 1]);
+                let o = m.motor.offset;
+                let e = Complex64::new(self.x[o], self.x[o + 1]);
                 let i = (v - e) * m.y_motor;
                 MotorOutputs {
                     bus: m.bus,
-                    slip: self.x[m.offset + 2],
+                    slip: self.x[o + 2],
                     p_mw: (v * i.conj()).re * m.base_pu * base,
                 }
             })

@@ -1,0 +1,116 @@
+//! A linear supplementary voltage controller inside the plant (mode `external_vc` with the
+//! case's `voltage_controller`, [`crate::power::case::LinearVoltageController`]): the paper's
+//! controller form (Fig. 1) on the transducer's deviation,
+//!
+//! ```text
+//! dxc/dt = Ac·xc + Bc·(Vtr − Vtr0),   Vc = clamp(Cc·xc, vc_min, vc_max)
+//! ```
+//!
+//! with `xc = 0` at the operating point. Units: Vtr and Vc in pu, Ac in 1/s.
+
+use nalgebra::DMatrix;
+
+use super::{Device, Initialised};
+use crate::power::case::LinearVoltageController;
+
+/// The controller as a plant device ([`Device`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinearVc {
+    /// Ac (1/s).
+    pub ac: DMatrix<f64>,
+    /// Bc (1/s per pu of dVtr).
+    pub bc: Vec<f64>,
+    /// Cc (pu of Vc per unit state).
+    pub cc: Vec<f64>,
+    /// Output limits (pu).
+    pub vc_min: f64,
+    /// Output limits (pu).
+    pub vc_max: f64,
+    /// Transducer output at the operating point Vtr0 (pu).
+    pub vtr0: f64,
+}
+
+impl LinearVc {
+    /// Its output `clamp(Cc·xc, vc_min, vc_max)` (pu).
+    #[inline]
+    pub fn output(&self, x: &[f64]) -> f64 {
+        let y: f64 = self.cc.iter().zip(x).map(|(c, v)| c * v).sum();
+        y.clamp(self.vc_min, self.vc_max)
+    }
+}
+
+impl Device for LinearVc {
+    type Params = LinearVoltageController;
+    /// Vtr0 (pu).
+    type OperatingPoint = f64;
+    /// Transducer output Vtr (pu).
+    type Inputs = f64;
+    type Error = std::convert::Infallible;
+
+    fn initialise(
+        c: LinearVoltageController,
+        vtr0: &f64,
+    ) -> Result<Initialised<Self>, Self::Error> {
+        let k = c.ac.len();
+        Ok(Initialised {
+            device: Self {
+                ac: DMatrix::from_fn(k, k, |r, q| c.ac[r][q]),
+                bc: c.bc,
+                cc: c.cc,
+                vc_min: c.vc_min,
+                vc_max: c.vc_max,
+                vtr0: *vtr0,
+            },
+            x0: vec![0.0; k],
+        })
+    }
+
+    fn state_names(&self) -> Vec<String> {
+        super::numbered_states("vc.x", self.bc.len())
+    }
+
+    fn state_count(&self) -> usize {
+        self.bc.len()
+    }
+
+    #[inline]
+    fn derivatives(&self, x: &[f64], vtr: &f64, dx: &mut [f64]) {
+        let dvtr = vtr - self.vtr0;
+        for (r, d) in dx.iter_mut().enumerate().take(self.bc.len()) {
+            let mut acc = self.bc[r] * dvtr;
+            for (q, xq) in x.iter().enumerate() {
+                acc += self.ac[(r, q)] * xq;
+            }
+            *d = acc;
+        }
+    }
+
+    fn jacobian(&self, _x: &[f64], _vtr: &f64) -> Option<DMatrix<f64>> {
+        Some(self.ac.clone())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rests_at_zero_and_its_jacobian_is_ac() {
+        let c = LinearVoltageController {
+            ac: vec![vec![-2.0, 1.0], vec![0.5, -3.0]],
+            bc: vec![4.0, 0.0],
+            cc: vec![1.0, -1.0],
+            vc_min: -0.1,
+            vc_max: 0.1,
+        };
+        let Ok(init) = LinearVc::initialise(c, &1.02);
+        let mut dx = [1.0; 2];
+        init.device.derivatives(&init.x0, &1.02, &mut dx);
+        assert_eq!(dx, [0.0, 0.0]);
+        let x = [0.01, -0.03];
+        let fd = crate::power::devices::finite_difference_jacobian(&init.device, &x, &1.0);
+        assert!((init.device.jacobian(&x, &1.0).unwrap() - fd).amax() < 1e-8);
+        assert_eq!(init.device.output(&[1.0, 0.0]), 0.1);
+        assert_eq!(init.device.state_names(), ["vc.x1", "vc.x2"]);
+    }
+}
