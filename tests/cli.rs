@@ -1,6 +1,6 @@
 //! The command line, run as a user would: real processes, real files.
 
-mod common;
+use crate::common;
 
 use std::process::Command;
 

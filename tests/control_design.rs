@@ -2,7 +2,7 @@
 //! linearised plant; the design file carries the pipeline's record and rebuilds the same closed
 //! loop; infeasible and bad settings are reported with their reason.
 
-use std::sync::OnceLock;
+use crate::common;
 
 use gridfmu::control::design::{
     self, Design, DesignOrder, DesignSettings, PipelineError, ZERO_MODE_TOLERANCE,
@@ -17,14 +17,7 @@ fn case() -> Case {
 }
 
 fn designs() -> &'static (Design, Design) {
-    static D: OnceLock<(Design, Design)> = OnceLock::new();
-    D.get_or_init(|| {
-        let s = DesignSettings::default();
-        let vc = design::voltage_design(&case(), &s).expect("voltage design");
-        let a = design::finish(&case(), vc.clone(), DesignOrder::A, &s).expect("design A");
-        let b = design::finish(&case(), vc, DesignOrder::B, &s).expect("design B");
-        (a, b)
-    })
+    common::default_designs()
 }
 
 /// The settings with one description only (the structured gain reading), for tests about other

@@ -2,7 +2,7 @@
 //! 34 functions in every reachable state and with bad arguments gives the status of the
 //! docs/model.md §F table, logs every error, and leaves the instance usable.
 
-mod common;
+use crate::common;
 
 #[allow(dead_code)]
 #[path = "../examples/conformance.rs"]
@@ -18,7 +18,7 @@ const KNOWN_FINDINGS: &[&str] = &[];
 #[test]
 fn every_exported_fmu_passes_the_conformance_matrix() {
     let dir = common::temp_dir("conformance");
-    for cfg in fmus::default_configs().expect("default configs") {
+    for cfg in common::default_configs() {
         fmus::export(&cfg, &common::library(), &dir, "conformance test").expect("export");
     }
     let found = conformance::gridfmu_fmus(&dir).expect("list");

@@ -2,7 +2,7 @@
 //! and master: closed-form responses, step independence, switches and limits, FMU states (same
 //! process and another process), reset, and instances on several threads.
 
-mod common;
+use crate::common;
 
 use std::sync::Arc;
 
@@ -186,13 +186,13 @@ fn serialized_state_reproduces_the_trajectory_bit_for_bit() {
     let dir = common::temp_dir("state");
     std::fs::write(dir.join("state.bin"), &bytes).unwrap();
     std::fs::write(dir.join("t"), format!("{t_save}")).unwrap();
+    // The test's full name in this binary: `fmi_controller::child_restores_state`.
+    let name = format!(
+        "{}::child_restores_state",
+        module_path!().split_once("::").map_or("", |m| m.1)
+    );
     let out = std::process::Command::new(std::env::current_exe().unwrap())
-        .args([
-            "--exact",
-            "child_restores_state",
-            "--ignored",
-            "--nocapture",
-        ])
+        .args(["--exact", &name, "--ignored", "--nocapture"])
         .env("GRIDFMU_STATE_DIR", &dir)
         .output()
         .unwrap();

@@ -2,7 +2,7 @@
 //! gets a specific status and a message naming the problem, and the instance (and the host)
 //! survive.
 
-mod common;
+use crate::common;
 
 use std::ffi::CString;
 use std::ptr::{null, null_mut};

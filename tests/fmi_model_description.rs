@@ -1,7 +1,7 @@
 //! The checked-in modelDescription/ files are those the code generates, and they follow the
 //! rules of docs/model.md §F that fmpy's validator does not all check.
 
-mod common;
+use crate::common;
 
 use gridfmu::fmi::model_description::ModelDescription;
 use gridfmu::fmus;
@@ -25,7 +25,7 @@ fn checked_in_model_descriptions_are_up_to_date() {
 
 #[test]
 fn generated_xml_follows_the_structure_rules() {
-    for cfg in fmus::default_configs().unwrap() {
+    for cfg in common::default_configs() {
         let md = fmus::model_description(&cfg).unwrap();
         let xml = md.to_xml();
         assert!(

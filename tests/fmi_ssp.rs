@@ -2,7 +2,7 @@
 //! that does not match the FMUs gets (each names what is wrong). fmpy runs the packages in
 //! `validation/test_ssp.py`.
 
-mod common;
+use crate::common;
 
 use std::io::Read;
 

@@ -1,7 +1,7 @@
 //! gridfmu's importer and master run an FMU they did not make: a first-order lag written in C
 //! (tests/fixtures/c_fmu), compiled here with gcc and zipped into a real .fmu.
 
-mod common;
+use crate::common;
 
 use std::path::PathBuf;
 use std::process::Command;

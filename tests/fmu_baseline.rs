@@ -3,7 +3,7 @@
 //! devices inside (configuration `baseline`); and the baseline FMU on its own: at rest at zero
 //! inputs, NaN inputs refused.
 
-mod common;
+use crate::common;
 
 use std::path::PathBuf;
 

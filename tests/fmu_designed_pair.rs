@@ -3,9 +3,9 @@
 //! through run to the end, and the trajectories agree with the library plant running the same
 //! controllers inside (configuration `designed`).
 
-mod common;
+use crate::common;
 
-use gridfmu::control::design::{self, DesignOrder, DesignSettings, supplementary_from_file};
+use gridfmu::control::design::{self, supplementary_from_file};
 use gridfmu::fmi::import::InstantiateOptions;
 use gridfmu::fmi::master::{Experiment, Master, Ordering, RunEnd};
 use gridfmu::fmus::new_england39::PlantFmuConfig;
@@ -19,10 +19,7 @@ use gridfmu::studies::pairs::pairing_with;
 #[test]
 fn the_designed_pair_rides_through_and_matches_the_library() {
     let case = load_case("ne39-paper").unwrap();
-    let settings = DesignSettings::default();
-    let file = design::design(&case, &settings, DesignOrder::A)
-        .expect("design")
-        .to_file("ne39-paper", &settings);
+    let file = common::default_design_file();
     let dir = common::temp_dir("designed-pair");
     let ctrl = common::export_controller(&file, &dir);
     let (stop, step) = (10.0, 0.005);
@@ -106,9 +103,8 @@ fn the_pairs_pulse_response_carries_the_closed_loop_modes() {
     use gridfmu::control::identification::{PencilOptions, matrix_pencil};
     use gridfmu::fmi::master::InputSeries;
     let case = load_case("ne39-paper").unwrap();
-    let settings = DesignSettings::default();
-    let d = design::design(&case, &settings, DesignOrder::A).expect("design");
-    let file = d.to_file("ne39-paper", &settings);
+    let d = &common::default_designs().0;
+    let file = common::default_design_file();
     let ctrl = common::export_controller(&file, &common::temp_dir("pulse-pair-ctrl"));
     let pcfg =
         PlantFmuConfig::new(case.clone(), Configuration::Designed, Scenario::flat()).unwrap();

@@ -9,7 +9,7 @@
 //! child process: this test binary re-run with `--exact NAME --ignored` and
 //! `GRIDFMU_HARDENING_CHILD` set.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -130,10 +130,15 @@ fn rss_kib() -> u64 {
 
 /// Run an ignored test of this binary as a child process; its stdout on success.
 fn child(test: &str, envs: &[(&str, &Path)]) -> String {
+    // The test's full name in this binary: `fmu_hardening::<test>`.
+    let name = format!(
+        "{}::{test}",
+        module_path!().split_once("::").map_or("", |m| m.1)
+    );
     let mut c = Command::new(std::env::current_exe().unwrap());
     c.args([
         "--exact",
-        test,
+        &name,
         "--ignored",
         "--nocapture",
         "--test-threads=1",

@@ -1,7 +1,7 @@
 //! NewEngland39.fmu through the real importer and master: the same numbers as the plant library,
 //! truthful feedthrough, loss of synchronism as fmi2Discard with the terminated flag, FMU states.
 
-mod common;
+use crate::common;
 
 use std::path::PathBuf;
 use std::sync::OnceLock;

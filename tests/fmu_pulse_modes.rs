@@ -32,7 +32,7 @@
 //!   tolerance a 0.001 pulse agrees only to 1.5·10⁻², which is why the pulse is 0.01 (its
 //!   nonlinearity, the 2nd harmonic above, is smaller than that).
 
-mod common;
+use crate::common;
 
 use std::sync::OnceLock;
 

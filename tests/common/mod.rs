@@ -4,8 +4,10 @@
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
+use gridfmu::control::design::{self, Design, DesignOrder, DesignSettings};
 use gridfmu::control::design_file::DesignFile;
 use gridfmu::fmus::{self, FmuConfig, TEST_DESIGN};
+use gridfmu::power::case::{DEFAULT_CASE, load_case};
 
 /// The cdylib cargo built beside the test binaries (target/<profile>/libgridfmu_models.so).
 pub fn library() -> PathBuf {
@@ -64,4 +66,31 @@ pub fn first_order_design(a: f64, b: f64, c: f64) -> DesignFile {
     d.controller.Bc = gridfmu::control::design_file::VectorOrRows::Flat(vec![b]);
     d.controller.Cc = gridfmu::control::design_file::VectorOrRows::Flat(vec![c]);
     d
+}
+
+/// Designs A and B of the default case with default settings, both from one voltage design as
+/// `gridfmu design` computes them; computed once for the whole test binary (about 25 s each).
+pub fn default_designs() -> &'static (Design, Design) {
+    static D: OnceLock<(Design, Design)> = OnceLock::new();
+    D.get_or_init(|| {
+        let case = load_case(DEFAULT_CASE).expect("default case");
+        let s = DesignSettings::default();
+        let vc = design::voltage_design(&case, &s).expect("voltage design");
+        let a = design::finish(&case, vc.clone(), DesignOrder::A, &s).expect("design A");
+        let b = design::finish(&case, vc, DesignOrder::B, &s).expect("design B");
+        (a, b)
+    })
+}
+
+/// Design A of [`default_designs`] as a design file: what `fmus::default_design` returns.
+pub fn default_design_file() -> DesignFile {
+    let case = load_case(DEFAULT_CASE).expect("default case");
+    default_designs()
+        .0
+        .to_file(&case.name, &DesignSettings::default())
+}
+
+/// The default export's configurations around [`default_design_file`].
+pub fn default_configs() -> Vec<FmuConfig> {
+    fmus::default_configs_for(default_design_file()).expect("default configs")
 }

@@ -85,7 +85,12 @@ pub fn default_design() -> Result<DesignFile, String> {
 /// outside), so that the two connect as they are; and the baseline of the default case
 /// (connects to the plant side `baseline-fmu`).
 pub fn default_configs() -> Result<Vec<FmuConfig>, String> {
-    let design = default_design()?;
+    default_configs_for(default_design()?)
+}
+
+/// [`default_configs`] around a design already computed (it must be [`default_design`]'s for the
+/// checked-in model descriptions).
+pub fn default_configs_for(design: DesignFile) -> Result<Vec<FmuConfig>, String> {
     let case = crate::power::case::load_case(crate::power::case::DEFAULT_CASE)
         .map_err(|e| format!("default case: {e}"))?;
     let baseline = ieee421_baseline::BaselineConfig::new(&case)?;
