@@ -45,7 +45,10 @@ cargo run --release --quiet --example conformance -- "$fmus" | tail -n 3
 step "soak: plant + controller coupled for 1 hour of simulated time with four faults"
 cargo run --release --quiet --example soak -- --hours 1
 
-step "leak check: instantiate/run/free churn under valgrind (10 000 controller, 50 plant cycles)"
+# Valgrind reports any block definitely lost at exit; each cycle takes every instantiate, step,
+# state and free path (logging on in every other one), so 1 000 and 10 cycles cover them; memory
+# growth over 10 000 cycles is the churn test of tests/fmu_hardening.rs (without valgrind).
+step "leak check: instantiate/run/free churn under valgrind (1 000 controller, 10 plant cycles)"
 if ! command -v valgrind >/dev/null; then
     if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
         (apt-get update -qq && apt-get install -y -qq valgrind) >/dev/null || true
@@ -53,7 +56,7 @@ if ! command -v valgrind >/dev/null; then
 fi
 if command -v valgrind >/dev/null; then
     cargo build --release --example instance_churn
-    for spec in RobustExcitation:10000 NewEngland39:50; do
+    for spec in RobustExcitation:1000 NewEngland39:10; do
         valgrind --quiet --leak-check=full --errors-for-leak-kinds=definite,indirect \
             --error-exitcode=97 ./target/release/examples/instance_churn "$fmus/${spec%%:*}.fmu" "${spec##*:}"
     done
