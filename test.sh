@@ -8,6 +8,12 @@ set -euo pipefail
 cd "$(dirname "$0")"
 root=$(pwd)
 
+# What `git status` says now: the tests must leave it so (a clean clone stays clean).
+git_before=""
+if git -C "$root" rev-parse --is-inside-work-tree >/dev/null 2>&1; then
+    git_before=$(git -C "$root" status --porcelain; echo end)
+fi
+
 t_start=$(date +%s)
 t_step=$t_start
 # Each step's header also says how long the previous one took (where CI time goes).
@@ -78,4 +84,14 @@ fi
 "$venv/bin/pip" install -q --disable-pip-version-check -r validation/requirements.txt
 GRIDFMU_BIN="$root/target/release/gridfmu" GRIDFMU_FMU_DIR="$fmus" \
     "$venv/bin/python" -m pytest validation -q -p no:cacheprovider
+step "the work tree is as the tests found it"
+if [ -n "$git_before" ]; then
+    git_after=$(git -C "$root" status --porcelain; echo end)
+    if [ "$git_after" != "$git_before" ]; then
+        echo "the tests changed the work tree (git status before, then after):" >&2
+        printf '%s\n---\n%s\n' "$git_before" "$git_after" >&2
+        exit 1
+    fi
+    echo "git status: as before the tests"
+fi
 step "done"

@@ -49,7 +49,10 @@ fn export_computes_the_design_or_takes_a_valid_design_file() {
         "--design",
         "/nonexistent/design.json",
     ]);
-    assert!(!ok && err.contains("cannot read design file"), "{err}");
+    assert!(
+        !ok && err.contains("--design /nonexistent/design.json: cannot read the file"),
+        "{err}"
+    );
     let bad = dir.join("bad.json");
     let mut d: serde_json::Value = serde_json::from_str(gridfmu::fmus::TEST_DESIGN).unwrap();
     d["controller"]["Bc"] = serde_json::json!([1.0, 2.0]);

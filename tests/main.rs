@@ -7,6 +7,7 @@ mod common;
 
 mod cli;
 mod cli_cct;
+mod cli_input;
 mod control_design;
 mod control_minimax;
 mod fmi_conformance;

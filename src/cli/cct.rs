@@ -63,6 +63,7 @@ fn parse_bracket(s: &str) -> anyhow::Result<(f64, f64)> {
 /// Run `gridfmu cct`.
 pub fn run(a: &CctArgs) -> anyhow::Result<()> {
     let started = Instant::now();
+    super::output_folder("--out", &a.out)?;
     let bracket = parse_bracket(&a.bracket)?;
     let mut configs = Vec::new();
     for c in &a.configs {
@@ -95,7 +96,6 @@ pub fn run(a: &CctArgs) -> anyhow::Result<()> {
     );
     let out = cct::run(&req, &|| bar.inc(1))?;
     bar.finish_and_clear();
-    std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
     let csv = a.out.join("cct.csv");
     cct::write_csv(&csv, &out)?;
     let png = a.out.join("cct.png");

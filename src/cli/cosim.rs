@@ -49,6 +49,7 @@ pub struct CosimArgs {
 
 /// Run `gridfmu cosim`.
 pub fn run(a: &CosimArgs) -> anyhow::Result<()> {
+    super::output_file("--out", &a.out)?;
     let mut m = Master::new();
     let opts = InstantiateOptions {
         logging_on: a.verbose,

@@ -29,6 +29,7 @@ pub use gridfmu::studies::designs::{compute, load_settings, plant_config};
 
 /// Run `gridfmu design`.
 pub fn run(a: &DesignArgs) -> anyhow::Result<()> {
+    super::output_file("--out", &a.out)?;
     let case = load_case(&a.case).with_context(|| format!("loading case `{}`", a.case))?;
     let settings = load_settings(a.settings.as_deref())?;
     let started = Instant::now();

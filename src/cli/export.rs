@@ -51,27 +51,38 @@ pub struct ExportArgs {
 
 /// Run `gridfmu export`.
 pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
+    // Every input is read and checked, and the design is ready, before the first file is written.
     let lib = super::library_path(args.library.as_ref())?;
     let case = load_case(&args.case)?;
     let scenario = Scenario::named(&args.scenario)?;
+    super::output_folder("--out", &args.out)?;
+    let (design, computed) = match &args.design {
+        Some(design_path) => (
+            gridfmu::control::design_file::DesignFile::load(design_path)
+                .with_context(|| format!("--design {}", design_path.display()))?,
+            false,
+        ),
+        None => {
+            let settings = designs::load_settings(args.settings.as_deref())?;
+            let d = designs::compute(&case, &settings, args.order)?;
+            (d.to_file(&case.name, &settings), true)
+        }
+    };
+    let warning = pairs::controller_warning(&design).with_context(|| match &args.design {
+        Some(p) => format!("--design {}", p.display()),
+        None => "the computed design".to_string(),
+    })?;
     let plant = pairs::export_plant_as(&case, args.plant_config, &scenario, &lib, &args.out)?;
     println!("wrote {}", plant.display());
     let baseline = pairs::export_baseline(&args.case, &lib, &args.out)?;
     println!("wrote {}", baseline.display());
-    let design = match &args.design {
-        Some(design_path) => designs::load_design_file(design_path)?,
-        None => {
-            let settings = designs::load_settings(args.settings.as_deref())?;
-            let d = designs::compute(&case, &settings, args.order)?;
-            let file = d.to_file(&case.name, &settings);
-            let p = args.out.join("design.json");
-            std::fs::write(&p, format!("{}\n", file.to_json()))
-                .with_context(|| format!("writing {}", p.display()))?;
-            println!("wrote {} (computed: order {:?})", p.display(), args.order);
-            file
-        }
-    };
-    if let Some(w) = pairs::controller_warning(&design)? {
+    if computed {
+        let p = args.out.join("design.json");
+        std::fs::write(&p, format!("{}\n", design.to_json()))
+            .with_context(|| format!("writing {}", p.display()))?;
+        println!("wrote {} (computed: order {:?})", p.display(), args.order);
+    }
+    if let Some(w) = warning {
         eprintln!("warning: {w}");
     }
     let ctrl = pairs::export_controller(&design, &lib, &args.out)?;

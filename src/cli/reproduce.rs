@@ -39,7 +39,8 @@ fn progress(k: usize, what: &str) {
 /// Run `gridfmu reproduce`.
 pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
     let t0 = Instant::now();
-    std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
+    super::output_folder("--out", &a.out)?;
+    super::library_path(a.library.as_ref())?;
     let mut report = String::new();
     writeln!(report, "# gridfmu reproduce — report\n")?;
     writeln!(

@@ -19,9 +19,11 @@ pub struct SimulateArgs {
     /// Built-in case name (ne39-paper, ne39-paper-a, ne39-paper-cgmes, ne39-pai) or a case file.
     #[arg(long, default_value = "ne39-paper")]
     pub case: String,
-    /// Configuration: none, avr, manual, baseline (G4 ESAC1A, G2 AVR + IEEEST, inside the plant),
-    /// vc, designed, design-b (the designed controllers inside the plant), or case (the modes as the
-    /// case file has them).
+    /// Configuration: none (the paper's open loop), avr (G2, G4 on their AVRs), manual (fixed
+    /// field everywhere), baseline (G4 ESAC1A, G2 AVR + IEEEST, inside the plant), vc, designed,
+    /// design-b (the designed controllers inside the plant), or case (the modes as the case file
+    /// has them). baseline-fmu, the plant side of the Ieee421Baseline.fmu pair, is refused here: its
+    /// exciter and PSS are outside the plant (run the pair with `gridfmu cosim`, or use baseline).
     #[arg(long, default_value = "none")]
     pub config: Configuration,
     /// Design file for the designed configurations (vc, designed, design-b); default: computed by
@@ -45,6 +47,11 @@ pub struct SimulateArgs {
     pub out: PathBuf,
 }
 
+/// Help after the options: the exit status.
+pub const AFTER_HELP: &str = "Exit status: 0 when the run reached its stop time; 3 when it ended \
+early (loss of synchronism, a network that no longer solves), with the CSV written up to the end \
+and the reason printed; 1 on an error (nothing written); 2 on a usage error.";
+
 fn load_scenario(s: &str) -> anyhow::Result<Scenario> {
     let p = std::path::Path::new(s);
     if p.extension().is_some() && p.is_file() {
@@ -59,21 +66,49 @@ fn load_scenario(s: &str) -> anyhow::Result<Scenario> {
     Ok(Scenario::named(s)?)
 }
 
-/// Run `gridfmu simulate`.
-pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
+/// Run `gridfmu simulate`: every option checked before the run, the CSV written, and
+/// [`super::Outcome::EndedEarly`] for a run that ended before its stop time.
+pub fn run(a: &SimulateArgs) -> anyhow::Result<super::Outcome> {
+    if a.config == Configuration::BaselineFmu {
+        bail!(
+            "--config baseline-fmu is the plant side of the Ieee421Baseline.fmu pair: its G4 \
+             exciter and G2 PSS are outside the plant, so alone it would run with their inputs at \
+             0; run the pair with `gridfmu cosim` (see `gridfmu export --plant-config \
+             baseline-fmu`), or use --config baseline (the same devices inside the plant)"
+        );
+    }
+    super::output_file("--out", &a.out)?;
+    let step = super::positive_seconds("--step", a.step)?;
+    if let Some(t) = a.stop_time {
+        super::positive_seconds("--stop-time", t)?;
+    }
     let case = load_case(&a.case).with_context(|| format!("loading case `{}`", a.case))?;
     let scenario = load_scenario(&a.scenario)?;
     let stop = a.stop_time.unwrap_or(scenario.default_stop);
     let mut cfg = super::design::plant_config(&case, a.config, a.design.as_deref())?;
     if let Some(h) = a.integrator_step {
-        if !(h.is_finite() && h > 0.0 && h <= a.step + 1e-12) {
+        if !(h.is_finite() && h > 0.0 && h <= step + 1e-12) {
             bail!(
-                "--integrator-step {h} s must be > 0 and not longer than the sampling step {} s",
-                a.step
+                "--integrator-step {h} s must be > 0 and not longer than the sampling step {step} s"
             );
         }
         cfg.integrator.step = h;
     }
+    let cols = |names: &[String]| -> anyhow::Result<Vec<usize>> {
+        if a.outputs.is_empty() {
+            return Ok((0..names.len()).collect());
+        }
+        a.outputs
+            .iter()
+            .map(|o| {
+                names.iter().position(|n| n == o).with_context(|| {
+                    format!("--outputs: no output `{o}` (outputs look like G4.Vt, IM33.slip, Bus20.Vm, lossOfSynchronism)")
+                })
+            })
+            .collect()
+    };
+    // The output names before the run, so that a wrong one costs nothing.
+    cols(&gridfmu::power::plant::Plant::new(&case, &cfg)?.output_names())?;
     let started = Instant::now();
     let ts = simulate(&case, &cfg, &scenario, stop, a.step).with_context(|| {
         format!(
@@ -82,18 +117,7 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
         )
     })?;
     let wall = started.elapsed().as_secs_f64();
-    let cols: Vec<usize> = if a.outputs.is_empty() {
-        (0..ts.names.len()).collect()
-    } else {
-        a.outputs
-            .iter()
-            .map(|o| {
-                ts.names.iter().position(|n| n == o).with_context(|| {
-                    format!("no output `{o}` (outputs look like G4.Vt, IM33.slip, Bus20.Vm, lossOfSynchronism)")
-                })
-            })
-            .collect::<anyhow::Result<_>>()?
-    };
+    let cols = cols(&ts.names)?;
     let mut w =
         csv::Writer::from_path(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
     w.write_record(std::iter::once("time").chain(cols.iter().map(|&k| ts.names[k].as_str())))?;
@@ -120,9 +144,10 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     }
     if let Some(term) = &ts.termination {
         println!(
-            "the run ended early at t = {:.3} s: {:?}",
+            "the run ended early at t = {:.3} s: {}",
             term.time, term.reason
         );
+        return Ok(super::Outcome::EndedEarly);
     }
-    Ok(())
+    Ok(super::Outcome::Completed)
 }

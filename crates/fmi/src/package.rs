@@ -27,9 +27,12 @@ pub enum PackageError {
     /// File-system error.
     #[error("{0}: {1}")]
     Io(String, std::io::Error),
-    /// Zip error.
+    /// Zip error while writing an archive.
     #[error("writing zip {0}: {1}")]
     Zip(String, zip::result::ZipError),
+    /// An archive that cannot be read: not a zip file (an FMU is one), or a damaged one.
+    #[error("{0} is not a readable zip archive (an FMU must be one): {1}")]
+    Unzip(String, zip::result::ZipError),
     /// The model could not be built.
     #[error("cannot build the FMU's model: {0}")]
     Model(String),
@@ -77,6 +80,6 @@ pub fn write_fmu(path: &Path, c: &FmuContents) -> Result<(), PackageError> {
 pub fn extract_zip(archive: &Path, dir: &Path) -> Result<(), PackageError> {
     let p = archive.display().to_string();
     let f = std::fs::File::open(archive).map_err(|e| PackageError::Io(p.clone(), e))?;
-    let mut z = zip::ZipArchive::new(f).map_err(|e| PackageError::Zip(p.clone(), e))?;
-    z.extract(dir).map_err(|e| PackageError::Zip(p, e))
+    let mut z = zip::ZipArchive::new(f).map_err(|e| PackageError::Unzip(p.clone(), e))?;
+    z.extract(dir).map_err(|e| PackageError::Unzip(p, e))
 }

@@ -220,10 +220,8 @@ impl Fmu {
             .map_err(|e| ImportError::Archive(format!("{}: {e}", dir.display())))?;
         if let Err(e) = extract_zip(path, &dir) {
             let _ = std::fs::remove_dir_all(&dir);
-            return Err(ImportError::Archive(format!(
-                "{} is not a valid FMU archive: {e}",
-                path.display()
-            )));
+            // The package error names the archive and says what is wrong with it.
+            return Err(ImportError::Archive(e.to_string()));
         }
         let r = Self::load_dir(&dir, path);
         match r {

@@ -84,7 +84,7 @@ pub struct DesignFile {
 #[derive(Debug, thiserror::Error)]
 pub enum DesignError {
     /// Cannot be read.
-    #[error("cannot read design file {path}: {source}")]
+    #[error("cannot read the file: {source}")]
     Io {
         /// Path.
         path: String,

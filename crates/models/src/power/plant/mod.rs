@@ -284,6 +284,26 @@ pub enum TerminationReason {
     Restored,
 }
 
+impl std::fmt::Display for TerminationReason {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::LossOfSynchronism {
+                generator,
+                angle_deg,
+            } => write!(
+                f,
+                "G{generator} lost synchronism (rotor angle {angle_deg:.1}° from the centre of inertia)"
+            ),
+            Self::NetworkUnsolvable(why) => write!(f, "the network no longer solves: {why}"),
+            Self::IntegratorFailed { residual } => write!(
+                f,
+                "the integration did not converge (residual {residual:.3e}; the system is collapsing)"
+            ),
+            Self::Restored => write!(f, "restored from the state of a run that had already ended"),
+        }
+    }
+}
+
 /// The end of a run.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Termination {
