@@ -28,11 +28,12 @@ out="$CARGO_TARGET_DIR/$TRIPLE/release"
 fmus="$CARGO_TARGET_DIR/fuzz-fmus"
 
 t0=$(date +%s)
-# The export binary, built normally in gridfmu's own workspace and target dir (a no-op when
-# test.sh has built it).
+# The export binary, built normally in gridfmu's own workspace and target dir, by the very command
+# test.sh uses, so that it is a no-op there (`-p gridfmu --bin gridfmu` resolves the dependencies'
+# features for that package alone, and rebuilt the tree).
 echo "fuzz: building the gridfmu export binary (normal build)"
 (unset RUSTFLAGS RUSTC_BOOTSTRAP CARGO_TARGET_DIR
- cargo build --release --quiet --manifest-path "$root/Cargo.toml" -p gridfmu --bin gridfmu)
+ cargo build --release --quiet --manifest-path "$root/Cargo.toml")
 exporter="$root/target/release/gridfmu"
 # One ASan build, in the fuzz workspace: the cdylib and fuzz-calls. (Building gridfmu-models from
 # its own workspace into the same target dir as well makes the two workspaces rebuild each
