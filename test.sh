@@ -35,7 +35,11 @@ fi
 echo "gridfmu-models: none of clap, anyhow, plotters, dejavu, indicatif, rayon, libloading"
 
 step "Rust tests"
-cargo test --release
+# The tests compute designs A and B of the default case once (tests/common) and write their files
+# here for the Python validation at the end, which would otherwise compute both again.
+designs="$root/target/test-designs"
+rm -rf "$designs"
+GRIDFMU_DESIGN_DIR="$designs" cargo test --release
 cargo build --release   # puts the binary and libgridfmu_models.so in target/release
 
 step "exporting the FMUs for the Python validation"
@@ -82,7 +86,7 @@ if [ ! -x "$venv/bin/python" ]; then
     python3 -m venv "$venv"
 fi
 "$venv/bin/pip" install -q --disable-pip-version-check -r validation/requirements.txt
-GRIDFMU_BIN="$root/target/release/gridfmu" GRIDFMU_FMU_DIR="$fmus" \
+GRIDFMU_BIN="$root/target/release/gridfmu" GRIDFMU_FMU_DIR="$fmus" GRIDFMU_DESIGN_DIR="$designs" \
     "$venv/bin/python" -m pytest validation -q -p no:cacheprovider
 step "the work tree is as the tests found it"
 if [ -n "$git_before" ]; then

@@ -4,11 +4,12 @@
 #
 #   bash fuzz/run.sh [EXECS]        (default 1500; FUZZ_SEED=S picks another seed)
 #
-# Steps: (1) build the FMUs' cdylib (gridfmu-models) and fuzz-calls with ASan for
-# x86_64-unknown-linux-gnu (--target keeps build scripts and proc-macros unsanitized); the CLI
-# crates (clap, plotters, fonts) are not in this build; (2) export RobustExcitation.fmu and
-# NewEngland39.fmu around the ASan library with the normal `gridfmu` binary (export only packages
-# the library, it never loads it); (3) run fuzz-calls with detect_leaks=1.
+# Steps: (1) build the FMUs' cdylib (gridfmu-models without its `design` feature) and fuzz-calls
+# with ASan for x86_64-unknown-linux-gnu (--target keeps build scripts and proc-macros
+# unsanitized); the CLI crates (clap, plotters, fonts) and faer are not in this build; (2) export
+# RobustExcitation.fmu and NewEngland39.fmu around the ASan library with the normal `gridfmu`
+# binary (export only packages the library, it never loads it); (3) run fuzz-calls with
+# detect_leaks=1.
 #
 # Runtime linking: rustc links the ASan runtime statically into *executables* only; the cdylib
 # keeps its __asan_* references undefined. They resolve at dlopen time against the runtime inside

@@ -37,6 +37,14 @@ fn export_computes_the_design_or_takes_a_valid_design_file() {
     let computed = gridfmu::control::design_file::DesignFile::load(&dir.join("design.json"))
         .expect("the written design file is valid");
     assert!(computed.extra.contains_key("alpha") && computed.extra.contains_key("tau"));
+    // The design the other tests take from the in-process cache (common::default_design_file) is
+    // the one the binary computes.
+    let written = std::fs::read_to_string(dir.join("design.json")).unwrap();
+    assert_eq!(
+        written.trim_end(),
+        common::default_design_file().to_json(),
+        "export's design differs from the library's design A"
+    );
     std::fs::remove_file(dir.join("RobustExcitation.fmu")).unwrap();
     let (ok, _, err) = run(&["export", "--out", out, "--order", "C"]);
     assert!(!ok && err.contains("design order"), "{err}");

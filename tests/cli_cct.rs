@@ -2,6 +2,8 @@
 //! the library, and bad input.
 
 use std::path::PathBuf;
+
+use crate::common;
 use std::process::Command;
 
 use gridfmu::power::case::load_case;
@@ -240,6 +242,7 @@ fn bus_faults_are_rows_beside_the_lines() {
 /// the whole bracket: on 5-6 both searches end at the same bounds, the warm one with fewer runs.
 #[test]
 fn warm_start_gives_the_bounds_of_the_cold_bisection() {
+    let design = common::default_design_path().to_str().unwrap();
     let table = |name: &str, extra: &[&str]| -> (String, String) {
         let dir = temp_dir(name);
         let mut args = vec![
@@ -252,6 +255,9 @@ fn warm_start_gives_the_bounds_of_the_cold_bisection() {
             "baseline,designed",
             "--window",
             "2",
+            // Design A as `cct` computes it by default (the design is not what this tests).
+            "--design",
+            design,
         ];
         args.extend(extra);
         let (ok, stdout, err) = run(&args);

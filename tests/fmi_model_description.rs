@@ -9,7 +9,9 @@ use gridfmu::fmus;
 #[test]
 fn checked_in_model_descriptions_are_up_to_date() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription");
-    for cfg in fmus::default_configs().unwrap() {
+    // `fmus::default_configs()` is `default_configs_for(default_design())`; the cached design is
+    // that one (computed in the same way), and the export test runs the uncached path.
+    for cfg in common::default_configs() {
         let md = fmus::model_description(&cfg).unwrap();
         let id = md.co_simulation.as_ref().unwrap().model_identifier.clone();
         let path = dir.join(format!("{id}.xml"));

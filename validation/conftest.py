@@ -7,6 +7,7 @@ under test.
 Environment:
   GRIDFMU_BIN      path to the gridfmu binary (for `gridfmu cosim`)
   GRIDFMU_FMU_DIR  folder with RobustExcitation.fmu and FirstOrderLag.fmu
+  GRIDFMU_DESIGN_DIR  optional: folder with design-A.json / design-B.json of this build
 """
 
 from __future__ import annotations
@@ -108,10 +109,17 @@ def gridfmu_bin() -> Path:
 @pytest.fixture(scope="session")
 def design_file(gridfmu_bin, tmp_path_factory):
     """order ("A" or "B") -> the default design of that order (`gridfmu design`), computed once
-    per session: every export of the suite passes it with --design instead of designing again."""
+    per session: every export of the suite passes it with --design instead of designing again.
+
+    With GRIDFMU_DESIGN_DIR set, design-A.json / design-B.json there are taken where they exist:
+    test.sh points it to the files the Rust tests of the same run wrote from the same pipeline
+    (tests/common/mod.rs, default_designs), so that each design is computed once per run."""
     cache = {}
+    shared = os.environ.get("GRIDFMU_DESIGN_DIR")
 
     def get(order: str = "A") -> Path:
+        if order not in cache and shared and (Path(shared) / f"design-{order}.json").is_file():
+            cache[order] = Path(shared) / f"design-{order}.json"
         if order not in cache:
             out = tmp_path_factory.mktemp("designs") / f"design-{order}.json"
             p = subprocess.run([str(gridfmu_bin), "design", "--order", order, "--out", str(out)],

@@ -70,6 +70,10 @@ pub fn first_order_design(a: f64, b: f64, c: f64) -> DesignFile {
 
 /// Designs A and B of the default case with default settings, both from one voltage design as
 /// `gridfmu design` computes them; computed once for the whole test binary (about 25 s each).
+///
+/// With `GRIDFMU_DESIGN_DIR` set (test.sh sets it), their design files are also written there as
+/// `design-A.json` and `design-B.json`, in `gridfmu design`'s format, so that the Python
+/// validation of the same run reads them instead of computing both again.
 pub fn default_designs() -> &'static (Design, Design) {
     static D: OnceLock<(Design, Design)> = OnceLock::new();
     D.get_or_init(|| {
@@ -78,6 +82,15 @@ pub fn default_designs() -> &'static (Design, Design) {
         let vc = design::voltage_design(&case, &s).expect("voltage design");
         let a = design::finish(&case, vc.clone(), DesignOrder::A, &s).expect("design A");
         let b = design::finish(&case, vc, DesignOrder::B, &s).expect("design B");
+        if let Some(dir) = std::env::var_os("GRIDFMU_DESIGN_DIR") {
+            let dir = PathBuf::from(dir);
+            std::fs::create_dir_all(&dir).expect("GRIDFMU_DESIGN_DIR");
+            for (name, d) in [("A", &a), ("B", &b)] {
+                let json = d.to_file(&case.name, &s).to_json();
+                std::fs::write(dir.join(format!("design-{name}.json")), format!("{json}\n"))
+                    .expect("design file in GRIDFMU_DESIGN_DIR");
+            }
+        }
         (a, b)
     })
 }
@@ -88,6 +101,18 @@ pub fn default_design_file() -> DesignFile {
     default_designs()
         .0
         .to_file(&case.name, &DesignSettings::default())
+}
+
+/// [`default_design_file`] written to a file (once per test binary), for the command-line tests
+/// of commands that take `--design` where the design is not what they test.
+pub fn default_design_path() -> &'static Path {
+    static P: OnceLock<PathBuf> = OnceLock::new();
+    P.get_or_init(|| {
+        let path = temp_dir("default-design").join("design-A.json");
+        std::fs::write(&path, format!("{}\n", default_design_file().to_json()))
+            .expect("default design file");
+        path
+    })
 }
 
 /// The default export's configurations around [`default_design_file`].

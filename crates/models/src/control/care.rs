@@ -844,6 +844,7 @@ mod tests {
     /// faer as an independent oracle, on general matrices and on Hamiltonians as [`care`] builds
     /// them (whose ± pairs are what made nalgebra's QR stagnate).
     #[test]
+    #[cfg(feature = "design")]
     fn eigenvalues_agree_with_faer() {
         let mut g = Lcg(17);
         let sorted = |mut v: Vec<Complex<f64>>| {

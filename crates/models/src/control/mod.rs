@@ -1,15 +1,18 @@
 //! Control design and linear-system tools, FMI-free.
 
 pub mod care;
+#[cfg(feature = "design")]
 pub mod design;
 pub mod design_file;
 pub mod feasibility;
+#[cfg(feature = "design")]
 pub mod identification;
 pub mod iqc;
 pub mod lti;
 pub mod metrics;
 pub mod minimax_lqg;
 pub mod pss;
+#[cfg(feature = "design")]
 pub mod pss_tuning;
 pub mod remainder;
 pub mod uncertainty;

@@ -65,12 +65,14 @@ impl FmuConfig {
     }
 }
 
-/// The design the checked-in modelDescription/ files and the interim runs use until the design
-/// pipeline exists: a test design with a closed-form response (see its `note`).
+/// A test design with a closed-form response (see its `note`), not the paper's controller: the
+/// report's sections 1–2, the fuzz harness and the Python validation check the controller FMU
+/// against it.
 pub const TEST_DESIGN: &str = include_str!("../../../../data/designs/test-diagonal-7.json");
 
 /// The design of the default export: `gridfmu design` with default settings, order A, on the
 /// default case (deterministic).
+#[cfg(feature = "design")]
 pub fn default_design() -> Result<DesignFile, String> {
     use crate::control::design::{self, DesignOrder, DesignSettings};
     let case = crate::power::case::load_case(crate::power::case::DEFAULT_CASE)
@@ -84,6 +86,7 @@ pub fn default_design() -> Result<DesignFile, String> {
 /// and the plant side of configuration `designed` (G4 `external_vc`, G2 `avr` with its PSS
 /// outside), so that the two connect as they are; and the baseline of the default case
 /// (connects to the plant side `baseline-fmu`).
+#[cfg(feature = "design")]
 pub fn default_configs() -> Result<Vec<FmuConfig>, String> {
     default_configs_for(default_design()?)
 }

@@ -17,6 +17,7 @@ pub struct Dual<T, const N: usize> {
 
 impl<T: Real, const N: usize> Dual<T, N> {
     /// A constant (zero gradient).
+    #[inline]
     pub fn constant(v: T) -> Self {
         Self {
             v,
@@ -25,12 +26,14 @@ impl<T: Real, const N: usize> Dual<T, N> {
     }
 
     /// The seed variable `k` with value `v` (gradient e_k).
+    #[inline]
     pub fn variable(v: T, k: usize) -> Self {
         let mut d = [T::cst(0.0); N];
         d[k] = T::cst(1.0);
         Self { v, d }
     }
 
+    #[inline]
     fn map_d(self, f: impl Fn(T) -> T) -> [T; N] {
         let mut d = self.d;
         d.iter_mut().for_each(|x| *x = f(*x));
@@ -40,6 +43,7 @@ impl<T: Real, const N: usize> Dual<T, N> {
 
 impl<T: Real, const N: usize> Add for Dual<T, N> {
     type Output = Self;
+    #[inline]
     fn add(self, o: Self) -> Self {
         let mut d = self.d;
         for (a, b) in d.iter_mut().zip(o.d) {
@@ -51,6 +55,7 @@ impl<T: Real, const N: usize> Add for Dual<T, N> {
 
 impl<T: Real, const N: usize> Sub for Dual<T, N> {
     type Output = Self;
+    #[inline]
     fn sub(self, o: Self) -> Self {
         let mut d = self.d;
         for (a, b) in d.iter_mut().zip(o.d) {
@@ -62,6 +67,7 @@ impl<T: Real, const N: usize> Sub for Dual<T, N> {
 
 impl<T: Real, const N: usize> Neg for Dual<T, N> {
     type Output = Self;
+    #[inline]
     fn neg(self) -> Self {
         Self {
             v: -self.v,
@@ -72,6 +78,7 @@ impl<T: Real, const N: usize> Neg for Dual<T, N> {
 
 impl<T: Real, const N: usize> Mul for Dual<T, N> {
     type Output = Self;
+    #[inline]
     fn mul(self, o: Self) -> Self {
         let mut d = self.d;
         for (a, b) in d.iter_mut().zip(o.d) {
@@ -83,6 +90,7 @@ impl<T: Real, const N: usize> Mul for Dual<T, N> {
 
 impl<T: Real, const N: usize> Div for Dual<T, N> {
     type Output = Self;
+    #[inline]
     fn div(self, o: Self) -> Self {
         let q = self.v / o.v;
         let mut d = self.d;
@@ -94,9 +102,11 @@ impl<T: Real, const N: usize> Div for Dual<T, N> {
 }
 
 impl<T: Real, const N: usize> Real for Dual<T, N> {
+    #[inline]
     fn cst(v: f64) -> Self {
         Self::constant(T::cst(v))
     }
+    #[inline]
     fn sin(self) -> Self {
         let c = self.v.cos();
         Self {
@@ -104,6 +114,7 @@ impl<T: Real, const N: usize> Real for Dual<T, N> {
             d: self.map_d(|x| x * c),
         }
     }
+    #[inline]
     fn cos(self) -> Self {
         let s = self.v.sin();
         Self {
@@ -111,6 +122,7 @@ impl<T: Real, const N: usize> Real for Dual<T, N> {
             d: self.map_d(|x| -(x * s)),
         }
     }
+    #[inline]
     fn sqrt(self) -> Self {
         let r = self.v.sqrt();
         let half_inv = T::cst(0.5) / r;
@@ -119,6 +131,7 @@ impl<T: Real, const N: usize> Real for Dual<T, N> {
             d: self.map_d(|x| x * half_inv),
         }
     }
+    #[inline]
     fn sqr(self) -> Self {
         let two_v = self.v.scale(2.0);
         Self {
@@ -126,6 +139,7 @@ impl<T: Real, const N: usize> Real for Dual<T, N> {
             d: self.map_d(|x| x * two_v),
         }
     }
+    #[inline]
     fn scale(self, k: f64) -> Self {
         Self {
             v: self.v.scale(k),

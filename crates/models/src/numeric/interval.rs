@@ -23,6 +23,7 @@ pub struct Interval {
 
 impl Interval {
     /// `[lo, hi]`; ends in the wrong order are swapped, a NaN end makes the whole line.
+    #[inline]
     pub fn new(lo: f64, hi: f64) -> Self {
         if lo.is_nan() || hi.is_nan() {
             return Self::entire();
@@ -34,16 +35,19 @@ impl Interval {
     }
 
     /// The degenerate interval `[v, v]`.
+    #[inline]
     pub fn point(v: f64) -> Self {
         Self::new(v, v)
     }
 
     /// `[c − r, c + r]`, widened so that it holds the exact ends.
+    #[inline]
     pub fn around(c: f64, r: f64) -> Self {
         Self::new(c - r, c + r).widened()
     }
 
     /// `(−∞, ∞)`.
+    #[inline]
     pub fn entire() -> Self {
         Self {
             lo: f64::NEG_INFINITY,
@@ -52,31 +56,37 @@ impl Interval {
     }
 
     /// Lower end.
+    #[inline]
     pub fn lo(self) -> f64 {
         self.lo
     }
 
     /// Upper end.
+    #[inline]
     pub fn hi(self) -> f64 {
         self.hi
     }
 
     /// Midpoint.
+    #[inline]
     pub fn mid(self) -> f64 {
         0.5 * self.lo + 0.5 * self.hi
     }
 
     /// Width `hi − lo`.
+    #[inline]
     pub fn width(self) -> f64 {
         self.hi - self.lo
     }
 
     /// Magnitude: the largest |x| in the interval.
+    #[inline]
     pub fn mag(self) -> f64 {
         self.lo.abs().max(self.hi.abs())
     }
 
     /// Mignitude: the least |x| in the interval (0 if it holds 0).
+    #[inline]
     pub fn mig(self) -> f64 {
         if self.lo > 0.0 {
             self.lo
@@ -88,11 +98,13 @@ impl Interval {
     }
 
     /// Whether `v` lies in the interval.
+    #[inline]
     pub fn contains(self, v: f64) -> bool {
         self.lo <= v && v <= self.hi
     }
 
     /// The smallest interval holding both.
+    #[inline]
     pub fn hull(self, o: Self) -> Self {
         Self {
             lo: self.lo.min(o.lo),
@@ -102,6 +114,7 @@ impl Interval {
 
     /// The intersection of two enclosures of the same quantity (both hold it, so it is not
     /// empty in exact arithmetic; if rounding made it so, the hull is returned).
+    #[inline]
     pub fn intersect(self, o: Self) -> Self {
         let (lo, hi) = (self.lo.max(o.lo), self.hi.min(o.hi));
         if lo <= hi {
@@ -112,6 +125,7 @@ impl Interval {
     }
 
     /// The interval moved one ulp outwards at each end.
+    #[inline]
     fn widened(self) -> Self {
         Self {
             lo: self.lo.next_down(),
@@ -120,6 +134,7 @@ impl Interval {
     }
 
     /// From two candidate ends computed in round-to-nearest, widened.
+    #[inline]
     fn from_ends(a: f64, b: f64) -> Self {
         Self::new(a, b).widened()
     }
@@ -127,12 +142,14 @@ impl Interval {
 
 /// Product of two ends, with 0·∞ = 0 (the convention that keeps products of intervals holding 0
 /// and an infinite end enclosing).
+#[inline]
 fn end_mul(a: f64, b: f64) -> f64 {
     if a == 0.0 || b == 0.0 { 0.0 } else { a * b }
 }
 
 impl Add for Interval {
     type Output = Self;
+    #[inline]
     fn add(self, o: Self) -> Self {
         Self::from_ends(self.lo + o.lo, self.hi + o.hi)
     }
@@ -140,6 +157,7 @@ impl Add for Interval {
 
 impl Sub for Interval {
     type Output = Self;
+    #[inline]
     fn sub(self, o: Self) -> Self {
         Self::from_ends(self.lo - o.hi, self.hi - o.lo)
     }
@@ -147,6 +165,7 @@ impl Sub for Interval {
 
 impl Neg for Interval {
     type Output = Self;
+    #[inline]
     fn neg(self) -> Self {
         Self {
             lo: -self.hi,
@@ -157,6 +176,7 @@ impl Neg for Interval {
 
 impl Mul for Interval {
     type Output = Self;
+    #[inline]
     fn mul(self, o: Self) -> Self {
         // A product with an exact zero is exact (and stays 0, not a denormal after widening).
         let zero = Self::point(0.0);
@@ -177,6 +197,7 @@ impl Mul for Interval {
 
 impl Div for Interval {
     type Output = Self;
+    #[inline]
     fn div(self, o: Self) -> Self {
         if o.contains(0.0) {
             return Self::entire();
@@ -194,6 +215,7 @@ impl Div for Interval {
 }
 
 /// `[f(a), f(b)]` of a libm function, two ulps outwards and clamped to [−1, 1].
+#[inline]
 fn trig_ends(a: f64, b: f64) -> (f64, f64) {
     let lo = a.min(b).next_down().next_down().max(-1.0);
     let hi = a.max(b).next_up().next_up().min(1.0);
@@ -203,6 +225,7 @@ fn trig_ends(a: f64, b: f64) -> (f64, f64) {
 /// Whether `c + 2kπ` lies in `[lo, hi]` for some integer k (tested with a margin of a few ulps of
 /// the ends, so that a critical point at an end is never missed: a wider result is still an
 /// enclosure).
+#[inline]
 fn holds_critical(lo: f64, hi: f64, c: f64) -> bool {
     let margin = 8.0 * f64::EPSILON * lo.abs().max(hi.abs()).max(1.0);
     let k = ((lo - margin - c) / TAU).ceil();
@@ -210,10 +233,12 @@ fn holds_critical(lo: f64, hi: f64, c: f64) -> bool {
 }
 
 impl Real for Interval {
+    #[inline]
     fn cst(v: f64) -> Self {
         Self::point(v)
     }
 
+    #[inline]
     fn sin(self) -> Self {
         if self.width().is_nan() || self.width() >= TAU {
             return Self::new(-1.0, 1.0);
@@ -228,6 +253,7 @@ impl Real for Interval {
         Self { lo, hi }
     }
 
+    #[inline]
     fn cos(self) -> Self {
         if self.width().is_nan() || self.width() >= TAU {
             return Self::new(-1.0, 1.0);
@@ -242,6 +268,7 @@ impl Real for Interval {
         Self { lo, hi }
     }
 
+    #[inline]
     fn sqrt(self) -> Self {
         // The quantity is ≥ 0 in exact arithmetic; a negative lower end is overestimation.
         let lo = self.lo.max(0.0).sqrt().next_down().max(0.0);
@@ -249,6 +276,7 @@ impl Real for Interval {
         Self { lo, hi }
     }
 
+    #[inline]
     fn sqr(self) -> Self {
         let (a, b) = (self.lo * self.lo, self.hi * self.hi);
         let hi = a.max(b).next_up();
@@ -260,6 +288,7 @@ impl Real for Interval {
         Self { lo, hi }
     }
 
+    #[inline]
     fn scale(self, k: f64) -> Self {
         self * Self::point(k)
     }

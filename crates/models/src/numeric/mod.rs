@@ -38,27 +38,34 @@ pub trait Real:
     /// x² (for intervals tighter than x·x, which does not know both factors are the same).
     fn sqr(self) -> Self;
     /// x·k for a constant k.
+    #[inline]
     fn scale(self, k: f64) -> Self {
         self * Self::cst(k)
     }
 }
 
 impl Real for f64 {
+    #[inline]
     fn cst(v: f64) -> Self {
         v
     }
+    #[inline]
     fn sin(self) -> Self {
         f64::sin(self)
     }
+    #[inline]
     fn cos(self) -> Self {
         f64::cos(self)
     }
+    #[inline]
     fn sqrt(self) -> Self {
         f64::sqrt(self)
     }
+    #[inline]
     fn sqr(self) -> Self {
         self * self
     }
+    #[inline]
     fn scale(self, k: f64) -> Self {
         self * k
     }
@@ -75,21 +82,25 @@ pub struct Cx<T> {
 
 impl<T: Real> Cx<T> {
     /// `re + j·im`.
+    #[inline]
     pub fn new(re: T, im: T) -> Self {
         Self { re, im }
     }
 
     /// A constant.
+    #[inline]
     pub fn cst(c: nalgebra::Complex<f64>) -> Self {
         Self::new(T::cst(c.re), T::cst(c.im))
     }
 
     /// `r·e^{jθ}`.
+    #[inline]
     pub fn from_polar(r: T, theta: T) -> Self {
         Self::new(r * theta.cos(), r * theta.sin())
     }
 
     /// `self·c` for a constant c.
+    #[inline]
     pub fn scale(self, c: nalgebra::Complex<f64>) -> Self {
         Self::new(
             self.re.scale(c.re) - self.im.scale(c.im),
@@ -98,6 +109,7 @@ impl<T: Real> Cx<T> {
     }
 
     /// |z|.
+    #[inline]
     pub fn norm(self) -> T {
         (self.re.sqr() + self.im.sqr()).sqrt()
     }
@@ -105,6 +117,7 @@ impl<T: Real> Cx<T> {
 
 impl<T: Real> Add for Cx<T> {
     type Output = Self;
+    #[inline]
     fn add(self, o: Self) -> Self {
         Self::new(self.re + o.re, self.im + o.im)
     }
@@ -112,6 +125,7 @@ impl<T: Real> Add for Cx<T> {
 
 impl<T: Real> Sub for Cx<T> {
     type Output = Self;
+    #[inline]
     fn sub(self, o: Self) -> Self {
         Self::new(self.re - o.re, self.im - o.im)
     }
@@ -119,6 +133,7 @@ impl<T: Real> Sub for Cx<T> {
 
 impl<T: Real> Mul for Cx<T> {
     type Output = Self;
+    #[inline]
     fn mul(self, o: Self) -> Self {
         Self::new(
             self.re * o.re - self.im * o.im,

@@ -12,6 +12,7 @@ pub mod case;
 mod dense;
 pub mod devices;
 pub mod disturbance;
+#[cfg(feature = "design")]
 pub mod modal;
 pub mod network;
 pub mod plant;
