@@ -316,6 +316,24 @@ fn reproduce_runs_the_design_and_the_experiments_through_the_fmus() {
             );
         }
     }
+    // The report leads with the verdicts: a table before section 1, one row per experiment (and
+    // per supplementary run), each row a verdict.
+    let table_at = report.find("## Verdicts").expect("verdict table");
+    let first_section = report.find("## 1.").unwrap();
+    assert!(table_at < first_section, "the verdicts come first");
+    let rows: Vec<&str> = report[table_at..first_section]
+        .lines()
+        .filter(|l| l.starts_with("| ") && !l.starts_with("| § "))
+        .collect();
+    assert!(
+        rows.iter().all(|r| r.contains("| **holds** |")
+            || r.contains("| **does not hold** |")
+            || r.contains("| **cannot be judged** |")),
+        "{rows:?}"
+    );
+    let experiment_rows = rows.iter().filter(|r| r.starts_with("| 6 |")).count();
+    let supplementary = report.matches("Fault duration ").count();
+    assert_eq!(experiment_rows, 4 + supplementary, "{rows:?}");
     // One verdict per experiment in section 6 proper (the supplementary runs come after).
     let start = report.find("## 6.").unwrap();
     let end = report[start..]

@@ -7,7 +7,8 @@ use std::path::Path;
 
 use gridfmu::fmi::master::{Ordering, RunEnd};
 use gridfmu::studies::experiments::{
-    Comparison, ExperimentRuns, PaperExperiment, StepRun, Verdict, VersusExperiment,
+    Comparison, ExperimentRuns, PAPER_DESIGN_B_DIP, PaperExperiment, StepRun, Verdict,
+    VersusExperiment,
 };
 use gridfmu::studies::pairs::RunResult;
 
@@ -156,6 +157,67 @@ pub fn experiment_section(
 }
 
 /// The verdict in words.
+/// An experiment's row of the report's verdict table: "holds" / "does not hold" / "cannot be
+/// judged", and the numbers that decide it (each criterion's, designed configuration first).
+pub fn verdict_cells(x: &ExperimentRuns) -> (&'static str, String) {
+    let (a, b) = (&x.results[0], &x.results[1]);
+    match &x.verdict {
+        Verdict::CannotJudge => {
+            let lost: Vec<String> = [a, b]
+                .iter()
+                .filter_map(|r| match &r.end {
+                    RunEnd::Terminated { time, .. } => {
+                        Some(format!("{} lost synchronism at t = {time:.2} s", r.config))
+                    }
+                    RunEnd::Completed => None,
+                })
+                .collect();
+            ("cannot be judged", lost.join("; "))
+        }
+        Verdict::NoFigures => ("cannot be judged", "record too short for figures".into()),
+        Verdict::Judged {
+            criteria,
+            damping,
+            settling,
+            min_voltage,
+        } => {
+            let numbers: Vec<String> = criteria
+                .iter()
+                .map(|(what, ok)| {
+                    let mark = if *ok { "✓" } else { "✗" };
+                    if what.starts_with("Design B's voltage dips") {
+                        format!(
+                            "{mark} {} min voltage {:.3} pu (paper: about {PAPER_DESIGN_B_DIP})",
+                            b.config, min_voltage[1]
+                        )
+                    } else if what.contains("damping") {
+                        format!("{mark} ζ {:.3} vs {:.3}", damping[0], damping[1])
+                    } else if what.contains("settl") {
+                        format!(
+                            "{mark} settling {:.2} s vs {:.2} s",
+                            settling[0], settling[1]
+                        )
+                    } else {
+                        format!(
+                            "{mark} min voltage {:.3} vs {:.3} pu",
+                            min_voltage[0], min_voltage[1]
+                        )
+                    }
+                })
+                .collect();
+            let verdict = if x.verdict.holds() {
+                "holds"
+            } else {
+                "does not hold"
+            };
+            (
+                verdict,
+                format!("{} ({} vs {})", numbers.join("; "), a.config, b.config),
+            )
+        }
+    }
+}
+
 fn verdict_text(v: &Verdict, r: &[RunResult]) -> String {
     let (a, b) = (&r[0], &r[1]);
     match v {

@@ -1,6 +1,7 @@
-//! `gridfmu reproduce`: the main job. It grows with the project; today it exports the FMUs that
-//! exist, runs them in gridfmu's own master, checks them against closed-form answers, solves the
-//! power flows of the shipped cases, and writes `report.md` saying plainly what is not built yet.
+//! `gridfmu reproduce`: the main job. It exports the FMUs, checks the controller FMU against
+//! closed forms, solves the shipped cases' power flows, runs the plant FMU, computes Designs A and
+//! B, runs the paper's four experiments and the communication-step study through the exported
+//! FMUs, and writes `report.md`, which opens with the table of verdicts on the paper's claims.
 //! The steps compute in `gridfmu::studies::reproduce` (and `studies::experiments`); here are the
 //! progress lines, the report's text and the files written from the steps' data.
 
@@ -17,7 +18,9 @@ use gridfmu::studies::experiments::{self as exps, EXPERIMENTS, RunContext};
 use gridfmu::studies::pairs::Controllers;
 use gridfmu::studies::reproduce as steps;
 
-use super::experiments::{ending, experiment_section, step_table, versus_section};
+use gridfmu::control::design::{DesignOrder, dominant};
+
+use super::experiments::{ending, experiment_section, step_table, verdict_cells, versus_section};
 
 /// Arguments of `gridfmu reproduce`.
 #[derive(Debug, Clone, clap::Args)]
@@ -41,18 +44,10 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
     let t0 = Instant::now();
     super::output_folder("--out", &a.out)?;
     super::library_path(a.library.as_ref())?;
+    // The report's body; its head (title, what it holds, the verdicts) is written at the end,
+    // from the claims the steps judged on the way.
     let mut report = String::new();
-    writeln!(report, "# gridfmu reproduce — report\n")?;
-    writeln!(
-        report,
-        "What exists so far: the FMI 2.0 machinery, `RobustExcitation.fmu`, gridfmu's own master, \
-         the power flow of the shipped cases, the plant FMU `NewEngland39.fmu` and the design \
-         pipeline (section 5: Design A and B computed from the plant, beside the paper's numbers), \
-         and the paper's four experiments through the exported FMUs with their figures and the \
-         comparison with conventional excitation (sections 6–7). Sections 1–2 exercise the \
-         controller FMU with the closed-form test design. The same experiments run in fmpy and as \
-         SSP packages (section 6, \"in other tools\"); critical clearing times: `gridfmu cct`.\n"
-    )?;
+    let mut claims: Vec<Claim> = Vec::new();
     let lib = super::library_path(a.library.as_ref())?;
     let fmu_dir = a.out.join("fmus");
 
@@ -87,6 +82,18 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
         )?;
     }
     power_flow_section(&mut report, &flows)?;
+    if let Some((_, r)) = flows.iter().find(|(name, _)| *name == "ne39-pai") {
+        let d = r.total_generation_mw - PAPER_GENERATION_MW;
+        claims.push(Claim {
+            section: "3",
+            claim: "the published system's generation is 6193.41 MW".into(),
+            verdict: if d.abs() <= 1.0 { HOLDS } else { DOES_NOT_HOLD },
+            deciding: format!(
+                "{:.2} MW on `ne39-pai` ({d:+.2} MW; holds within ±1 MW)",
+                r.total_generation_mw
+            ),
+        });
+    }
 
     progress(
         4,
@@ -110,6 +117,7 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
         write!(report, "{}", super::design::summary(d, &ds.settings))?;
         writeln!(report, "```\n")?;
     }
+    design_claims(&mut claims, &ds);
     let case = ds.case;
     let (file_a, file_b) = (&ds.designs[0].2, &ds.designs[1].2);
 
@@ -133,7 +141,7 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
         out: &exp_dir,
         step: 0.005,
     };
-    experiments_section(&mut report, &cx, &a.out)?;
+    experiments_section(&mut report, &mut claims, &cx, &a.out)?;
 
     progress(
         7,
@@ -154,7 +162,7 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
     progress(8, "writing report.md");
     writeln!(report, "Total time: {:.2} s.", t0.elapsed().as_secs_f64())?;
     let path = a.out.join("report.md");
-    std::fs::write(&path, report)?;
+    std::fs::write(&path, format!("{}{report}", report_head(&claims)?))?;
     println!(
         "wrote {} ({:.2} s)",
         path.display(),
@@ -162,6 +170,139 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
     );
     Ok(())
 }
+
+/// The paper's generation of the published 39-bus system (MW; docs/model.md §P3).
+const PAPER_GENERATION_MW: f64 = 6193.41;
+
+const HOLDS: &str = "holds";
+const DOES_NOT_HOLD: &str = "does not hold";
+
+/// A claim of the paper as the report's verdict table states it.
+struct Claim {
+    /// The report's section with the details.
+    section: &'static str,
+    /// The claim, in short.
+    claim: String,
+    /// "holds", "does not hold" or "cannot be judged".
+    verdict: &'static str,
+    /// The numbers that decide it.
+    deciding: String,
+}
+
+/// The report's title, what it holds, and the verdict table.
+fn report_head(claims: &[Claim]) -> anyhow::Result<String> {
+    let mut h = String::new();
+    writeln!(h, "# gridfmu reproduce — report\n")?;
+    writeln!(
+        h,
+        "The paper: J. Hossain, A. Mahmud, N. K. Roy and H. R. Pota, \"Enhancement of Transient \
+         Stability Limit and Voltage Regulation with Dynamic Loads Using Robust Excitation \
+         Control\", *International Journal of Emerging Electric Power Systems* 14(6), 561–570, \
+         2013, doi:10.1515/ijeeps-2013-0037.\n"
+    )?;
+    writeln!(h, "## Verdicts\n")?;
+    writeln!(
+        h,
+        "Each claim of the paper this run can test, and the numbers that decide it (✓/✗ per \
+         criterion; in the experiments the designed configuration comes first). A claim that \
+         needs both configurations to ride through cannot be judged where one loses synchronism; \
+         such an experiment is judged again, as a labelled supplement, at the longest fault \
+         duration both survive.\n"
+    )?;
+    writeln!(h, "| § | the paper's claim | here | deciding numbers |")?;
+    writeln!(h, "|---|---|---|---|")?;
+    for c in claims {
+        writeln!(
+            h,
+            "| {} | {} | **{}** | {} |",
+            c.section, c.claim, c.verdict, c.deciding
+        )?;
+    }
+    writeln!(
+        h,
+        "\nThe sections: 1–2 the controller FMU against closed forms (with the closed-form **test \
+         design**, not the paper's controller), 3 the power flows, 4 the plant FMU against the \
+         plant library, 5 the design pipeline (Designs A and B computed from the plant, beside \
+         the paper's numbers), 6 the paper's four experiments through the exported FMUs, the \
+         comparison with conventional excitation and the same runs in fmpy and SSP tools, 7 the \
+         communication-step study. Critical clearing times: `gridfmu cct`.\n"
+    )?;
+    Ok(h)
+}
+
+/// The design pipeline's claims: the paper's uncertainty bound, the existence of its controller,
+/// and the dominant closed-loop modes of Designs A and B.
+fn design_claims(claims: &mut Vec<Claim>, ds: &steps::Designs) {
+    let vc = &ds.designs[0].1.vc;
+    if let Some(paper) = vc.descriptions.iter().find(|r| r.spec.name == "paper") {
+        let sampled = paper
+            .at_full
+            .iter()
+            .find(|e| !e.certified)
+            .and_then(|e| e.channels.first())
+            .map(|c| c.alpha);
+        if let Some(alpha) = sampled {
+            claims.push(Claim {
+                section: "5",
+                claim: "α = 0.925 bounds the nonlinearity over the paper's Ω (one IQC)".into(),
+                verdict: if alpha <= 0.925 { HOLDS } else { DOES_NOT_HOLD },
+                deciding: format!("sampled α = {alpha:.1} at the paper's Ω (a lower bound)"),
+            });
+        }
+    }
+    let pc = &vc.paper_conditions;
+    claims.push(Claim {
+        section: "5",
+        claim: "a minimax LQG controller exists at the paper's Ω and α".into(),
+        verdict: if pc.feasible_points > 0 {
+            HOLDS
+        } else {
+            DOES_NOT_HOLD
+        },
+        deciding: pc.summary.clone(),
+    });
+    for (order, d, _) in &ds.designs {
+        // The paper's dominant closed-loop modes (docs/model.md §P7).
+        let (paper, (p_re, p_im)) = match order {
+            DesignOrder::A => ("−0.51 ± j0.326", (-0.51, 0.326)),
+            DesignOrder::B => ("−0.0091 ± j3.04", (-0.0091, 3.04)),
+        };
+        let (right, osc) = dominant(&d.closed_loop);
+        let (verdict, deciding) = match osc {
+            Some(m) => {
+                let near = |x: f64, p: f64| (x - p).abs() <= MODE_TOLERANCE * p.abs();
+                let stable = right.is_some_and(|r| r.re < 0.0);
+                (
+                    if near(m.re, p_re) && near(m.im, p_im) {
+                        HOLDS
+                    } else {
+                        DOES_NOT_HOLD
+                    },
+                    format!(
+                        "{:+.4} ± j{:.4} 1/s (within 20 % of both parts to hold); {}",
+                        m.re,
+                        m.im,
+                        if stable {
+                            "every mode of the full plant is stable"
+                        } else {
+                            "**a mode of the full plant is unstable**"
+                        }
+                    ),
+                )
+            }
+            None => ("cannot be judged", "no oscillatory mode".into()),
+        };
+        claims.push(Claim {
+            section: "5",
+            claim: format!("Design {order:?}'s dominant closed-loop mode is {paper} 1/s"),
+            verdict,
+            deciding,
+        });
+    }
+}
+
+/// Relative tolerance on each part of a dominant mode for the paper's value to hold.
+const MODE_TOLERANCE: f64 = 0.2;
 
 /// Section 1: the controller FMU.
 fn controller_section(report: &mut String, c: &steps::ControllerFmu) -> anyhow::Result<()> {
@@ -293,6 +434,7 @@ fn plant_section(
 /// supplementary runs, the files for other tools, the uncontrolled configurations and their modes.
 fn experiments_section(
     report: &mut String,
+    claims: &mut Vec<Claim>,
     cx: &RunContext,
     root: &std::path::Path,
 ) -> anyhow::Result<()> {
@@ -312,6 +454,13 @@ fn experiments_section(
     for e in &EXPERIMENTS {
         let x = exps::experiment(e, cx).with_context(|| format!("experiment `{}`", e.scenario))?;
         report.push_str(&experiment_section(e, &x, out)?);
+        let (verdict, deciding) = verdict_cells(&x);
+        claims.push(Claim {
+            section: "6",
+            claim: format!("{} (`{}`): {}", e.figures, e.scenario, e.claim),
+            verdict,
+            deciding,
+        });
         if x.results.iter().any(|r| !r.completed()) {
             lost.push(e);
         }
@@ -336,6 +485,17 @@ fn experiments_section(
                 let sc = exps::with_clearing(&Scenario::named(e.scenario)?, d);
                 let x = exps::experiment_with(e, &sc, &sc.name, cx)?;
                 let section = experiment_section(e, &x, out)?;
+                let (verdict, deciding) = verdict_cells(&x);
+                claims.push(Claim {
+                    section: "6",
+                    claim: format!(
+                        "{} at a {:.0} ms fault (supplementary; the paper: 150 ms)",
+                        e.figures,
+                        d * 1e3
+                    ),
+                    verdict,
+                    deciding,
+                });
                 writeln!(
                     report,
                     "Fault duration {:.0} ms (paper: 150 ms).\n",

@@ -79,6 +79,9 @@ pub const EXPERIMENTS: [PaperExperiment; 4] = [
     },
 ];
 
+/// Design B's voltage minimum in the paper's load step (pu; docs/model.md §P7, Figs. 9–10).
+pub const PAPER_DESIGN_B_DIP: f64 = 0.75;
+
 /// The disturbance time of every experiment (s).
 const T0: f64 = 1.0;
 /// Settling band (±2 %).
@@ -277,6 +280,10 @@ pub fn verdict(e: &PaperExperiment, r: &[RunResult], f: &[Option<RunFigures>]) -
         "bus20-load-step" => vec![
             damping,
             ("minimum voltage no lower", fa.voltage.min >= fb.voltage.min),
+            (
+                "Design B's voltage dips to about 0.75 pu (within 0.05 pu)",
+                (fb.voltage.min - PAPER_DESIGN_B_DIP).abs() <= 0.05,
+            ),
         ],
         _ => vec![damping, ("faster voltage settling", sa < sb)],
     };
