@@ -331,7 +331,7 @@ fn reproduce_runs_the_design_and_the_experiments_through_the_fmus() {
             || r.contains("| **cannot be judged** |")),
         "{rows:?}"
     );
-    let experiment_rows = rows.iter().filter(|r| r.starts_with("| 6 |")).count();
+    let experiment_rows = rows.iter().filter(|r| r.starts_with("| 6 | Figs.")).count();
     let supplementary = report.matches("Fault duration ").count();
     assert_eq!(experiment_rows, 4 + supplementary, "{rows:?}");
     // One verdict per experiment in section 6 proper (the supplementary runs come after).

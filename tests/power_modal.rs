@@ -272,3 +272,59 @@ fn the_report_of_the_paper_case() {
     }
     assert!(m0.get("right").is_none(), "eigenvectors are not serialised");
 }
+
+/// The structural zero pair (common angle and speed) is labelled from its right eigenvector:
+/// every rotor angle shifted together. No mode away from zero has that shape; a zero mode of
+/// another kind (ESAC1A's lead-lag state with TB = TC = 0 in `baseline`) is not taken for it.
+#[test]
+fn the_zero_pair_is_the_common_angle_shift_by_its_eigenvector() {
+    for (case, config, pair) in [
+        ("ne39-paper", Configuration::None, 2),
+        ("ne39-pai", Configuration::None, 1), // a complex pair, listed once
+        ("ne39-paper", Configuration::Baseline, 2),
+    ] {
+        let case = load_case(case).unwrap();
+        let opts = ModalOptions::default();
+        let r = modal::analyse(&case, config, &opts).unwrap();
+        let names = &r.state_names;
+        assert_eq!(names.len(), r.states);
+        let (zeros, others): (Vec<_>, Vec<_>) = r
+            .modes
+            .iter()
+            .partition(|m| m.magnitude() < opts.zero_tolerance);
+        let shifts: Vec<_> = zeros
+            .iter()
+            .filter(|m| m.is_common_angle_shift(names))
+            .collect();
+        assert_eq!(
+            shifts.len(),
+            pair,
+            "{} {config}: zero modes {:?}",
+            case.name,
+            zeros
+                .iter()
+                .map(|m| (m.re, m.im, m.shape(names, 3)))
+                .collect::<Vec<_>>()
+        );
+        // Its shape is led by the rotor angles, all equal.
+        for m in &shifts {
+            let top = m.shape(names, 1);
+            assert!(top[0].state.ends_with(".delta"), "{top:?}");
+        }
+        // A zero mode of another kind is led by a state that is not a rotor angle.
+        for m in zeros.iter().filter(|m| !m.is_common_angle_shift(names)) {
+            let top = m.shape(names, 1);
+            assert!(!top[0].state.ends_with(".delta"), "{top:?}");
+        }
+        let lookalikes: Vec<_> = others
+            .iter()
+            .filter(|m| m.is_common_angle_shift(names))
+            .map(|m| (m.re, m.im, m.shape(names, 4)))
+            .collect();
+        assert!(
+            lookalikes.is_empty(),
+            "{} {config}: a non-zero mode with the zero pair's shape: {lookalikes:?}",
+            case.name
+        );
+    }
+}

@@ -24,10 +24,27 @@ pub fn ending(end: &RunEnd) -> String {
             // The FMU's message after its "terminated at t = … s: " prefix.
             let why = reason.rsplit_once(" s: ").map_or(reason.as_str(), |x| x.1);
             let short: String = why.chars().take(100).collect();
-            format!("**unstable** at t = {time:.2} s ({short})")
+            if why.contains("lost synchronism") {
+                format!("**lost synchronism** at t = {time:.2} s ({short})")
+            } else {
+                format!("**ended early** at t = {time:.2} s ({short})")
+            }
         }
     }
 }
+
+/// The unit of an experiment's power (or angle) signal in the report's tables and figures.
+fn power_unit(signal: &str) -> &'static str {
+    match signal.rsplit('.').next() {
+        Some("P") => "MW",
+        Some("Q") => "Mvar",
+        _ => "°",
+    }
+}
+
+/// Two traces whose largest difference is at most this fraction of the first one's range are
+/// drawn as they are (both visible) and said to coincide.
+const COINCIDENT: f64 = 0.01;
 
 /// Write an experiment's files into `out`: the SSP packages (`ssp/<tag>-<configuration>.ssp`),
 /// one CSV per run (`<tag>_<configuration>.csv`) and the two figures; returns the figures' names.
@@ -61,36 +78,53 @@ pub fn write_files(
                 }
             })
             .collect();
-        let labels: Vec<String> = results
-            .iter()
-            .map(|r| {
-                if r.completed() {
-                    r.config.to_string()
-                } else {
-                    format!("{} (unstable)", r.config)
-                }
-            })
-            .collect();
+        let labels: Vec<String> = results.iter().map(|r| r.config.to_string()).collect();
         let curves: Vec<super::figures::Curve> = (0..results.len())
             .map(|i| super::figures::Curve {
                 label: &labels[i],
                 x: &t[i],
                 y: &ys[i],
+                ended: match &results[i].end {
+                    RunEnd::Completed => None,
+                    RunEnd::Terminated { time, .. } => Some(format!(
+                        "lost synchronism at t\u{a0}=\u{a0}{time:.2}\u{a0}s"
+                    )),
+                },
             })
             .collect();
         let name = format!("fig{:02}_{tag}_{sig}.png", e.figure_numbers[k]);
-        let unit = match sig.rsplit('.').next() {
-            Some("Vt") => "pu",
-            Some("P") => "MW",
-            Some("Q") => "Mvar",
-            _ => "degrees from the centre of inertia",
+        let (unit, short) = match sig.rsplit('.').next() {
+            Some("Vt") => ("pu", "pu"),
+            Some("P") => ("MW", "MW"),
+            Some("Q") => ("Mvar", "Mvar"),
+            _ => ("degrees from the centre of inertia", "°"),
         };
+        // Traces that lie on top of each other are said to, with by how much they differ.
+        let mut notes = Vec::new();
+        if let [a, b] = &ys[..]
+            && a.len() == b.len()
+        {
+            let diff = a
+                .iter()
+                .zip(b)
+                .map(|(p, q)| (p - q).abs())
+                .fold(0.0, f64::max);
+            let range = a.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+                - a.iter().copied().fold(f64::INFINITY, f64::min);
+            if diff <= COINCIDENT * range {
+                notes.push(format!(
+                    "{} and {} coincide: they differ by at most {diff:.1e} {short}",
+                    labels[0], labels[1]
+                ));
+            }
+        }
         super::figures::line_figure(
             &out.join(&name),
             &format!("Fig. {}: {sig}, {tag} ({})", e.figure_numbers[k], e.figures),
             "time (s)",
             &format!("{sig} ({unit})"),
             &curves,
+            &notes,
         )?;
         figure_files.push(name);
     }
@@ -113,23 +147,34 @@ pub fn experiment_section(
     )?;
     writeln!(
         s,
-        "| configuration | run | {v} min (pu) | {v} final (pu) | {v} settling ±2 % (s) | {p} peak deviation | {p} settling (s) | damping ratio (f, Hz) | G2 first swing (°) |",
+        "| configuration | run | {v} min (pu) | {v} final (pu) | {v} settling ±2 % (s) | {p} peak deviation ({unit}) | {p} settling (s) | damping ratio (f, Hz) | G2 first swing (°) |",
         v = e.voltage,
-        p = e.power
+        p = e.power,
+        unit = power_unit(e.power)
     )?;
     writeln!(s, "|---|---|---|---|---|---|---|---|---|")?;
+    // Angles are tabled in degrees, as the figures show them.
+    let to_unit = |v: f64| {
+        if e.power.ends_with("delta") {
+            v.to_degrees()
+        } else {
+            v
+        }
+    };
     for (r, f) in x.results.iter().zip(&x.figures) {
+        // A run that did not finish has no final value and no settling time.
+        let done = |v: String| if r.completed() { v } else { "—".into() };
         match f {
             Some(f) => writeln!(
                 s,
-                "| {} | {} | {:.4} | {:.4} | {} | {:.3} | {} | {} ({}) | {:.1} |",
+                "| {} | {} | {:.4} | {} | {} | {:.3} | {} | {} ({}) | {:.1} |",
                 r.config,
                 ending(&r.end),
                 f.voltage.min,
-                f.voltage.last,
-                fmt_opt(f.voltage.settling_time, 2),
-                f.power.peak_deviation,
-                fmt_opt(f.power.settling_time, 2),
+                done(format!("{:.4}", f.voltage.last)),
+                done(fmt_opt(f.voltage.settling_time, 2)),
+                to_unit(f.power.peak_deviation),
+                done(fmt_opt(f.power.settling_time, 2)),
                 fmt_opt(f.power.damping, 3),
                 fmt_opt(f.power.frequency_hz, 2),
                 f.first_swing_deg
@@ -156,7 +201,6 @@ pub fn experiment_section(
     Ok(s)
 }
 
-/// The verdict in words.
 /// An experiment's row of the report's verdict table: "holds" / "does not hold" / "cannot be
 /// judged", and the numbers that decide it (each criterion's, designed configuration first).
 pub fn verdict_cells(x: &ExperimentRuns) -> (&'static str, String) {
@@ -218,6 +262,7 @@ pub fn verdict_cells(x: &ExperimentRuns) -> (&'static str, String) {
     }
 }
 
+/// The verdict in words.
 fn verdict_text(v: &Verdict, r: &[RunResult]) -> String {
     let (a, b) = (&r[0], &r[1]);
     match v {
@@ -284,6 +329,47 @@ pub fn step_table(e: &PaperExperiment, runs: &[StepRun]) -> anyhow::Result<Strin
     Ok(s)
 }
 
+/// The communication-step study as one figure, `step_study.png` in `out`: per experiment and
+/// ordering, max |ΔV| against the 1 ms Gauss–Seidel run over the step (the reference itself, 0,
+/// is left out of the log axis). Returns the file's name.
+pub fn step_figure(
+    studies: &[(&PaperExperiment, Vec<StepRun>)],
+    out: &Path,
+) -> anyhow::Result<String> {
+    let labels: Vec<String> = studies
+        .iter()
+        .flat_map(|(e, _)| {
+            [
+                format!("{} GS", e.scenario),
+                format!("{} Jacobi", e.scenario),
+            ]
+        })
+        .collect();
+    let mut series = Vec::new();
+    for (i, (_, runs)) in studies.iter().enumerate() {
+        for (j, ordering) in [Ordering::GaussSeidel, Ordering::Jacobi].iter().enumerate() {
+            series.push(super::figures::Points {
+                label: &labels[2 * i + j],
+                points: runs
+                    .iter()
+                    .filter(|r| r.ordering == *ordering)
+                    .map(|r| (r.step * 1e3, r.max_voltage_difference))
+                    .collect(),
+            });
+        }
+    }
+    let name = "step_study.png".to_string();
+    super::figures::log_figure(
+        &out.join(&name),
+        "The communication step: designed runs against 1 ms Gauss–Seidel (10 s)",
+        "communication step (ms)",
+        "max |ΔV| of the experiment's voltage (pu)",
+        &series,
+        &["GS: Gauss–Seidel (solid, circles); Jacobi: dashed, triangles".to_string()],
+    )?;
+    Ok(name)
+}
+
 /// The section "Does the designed pair beat conventional excitation?".
 pub fn versus_section(experiments: &[VersusExperiment]) -> anyhow::Result<String> {
     let mut s = String::new();
@@ -307,15 +393,25 @@ pub fn versus_section(experiments: &[VersusExperiment]) -> anyhow::Result<String
     let mut verdicts = Vec::new();
     for x in experiments {
         for v in &x.rows {
+            // A run that did not finish has no settling time and no final error.
+            let done = matches!(v.end, RunEnd::Completed);
             writeln!(
                 s,
-                "| `{}` | {} | {} | {:.4} | {} | {:.4} | {} | {} |",
+                "| `{}` | {} | {} | {:.4} | {} | {} | {} | {} |",
                 x.scenario,
                 v.config,
                 ending(&v.end),
                 v.vt_min,
-                fmt_opt(v.vt_settling, 2),
-                v.vt_error,
+                if done {
+                    fmt_opt(v.vt_settling, 2)
+                } else {
+                    "—".into()
+                },
+                if done {
+                    format!("{:.4}", v.vt_error)
+                } else {
+                    "—".into()
+                },
                 fmt_opt(v.zeta_p4, 3),
                 fmt_opt(v.zeta_d2, 3)
             )?;

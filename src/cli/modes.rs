@@ -144,26 +144,40 @@ pub fn text(r: &ModalReport) -> String {
         "#", "re (1/s)", "im (rad/s)", "f (Hz)", "ζ"
     );
     for (k, m) in r.modes.iter().enumerate() {
-        let zero = if m.magnitude() < r.paper_comparison.zero_tolerance {
-            "  [≈ 0: the common angle and speed]"
+        // The zero pair is near-defective: its participation factors mean nothing, so it is
+        // labelled from its right eigenvector, which is listed instead.
+        let described = if m.magnitude() < r.paper_comparison.zero_tolerance {
+            let shape: Vec<String> = m
+                .shape(&r.state_names, 4)
+                .iter()
+                .map(|p| format!("{} {:.2}", p.state, p.factor))
+                .collect();
+            format!(
+                "[≈ 0{}; right eigenvector: {}]",
+                if m.is_common_angle_shift(&r.state_names) {
+                    ", structural: every rotor angle shifted together"
+                } else {
+                    ""
+                },
+                shape.join(", ")
+            )
         } else {
-            ""
+            participants(m)
         };
         let _ = writeln!(
             out,
-            "{:>4}  {:>11.5}  {:>11.5}  {:>8.4}  {:>8.4}  {}{zero}",
+            "{:>4}  {:>11.5}  {:>11.5}  {:>8.4}  {:>8.4}  {described}",
             k + 1,
             m.re,
             m.im,
             m.freq_hz,
-            m.damping,
-            participants(m)
+            m.damping
         );
     }
     let pc = &r.paper_comparison;
     let _ = writeln!(
         out,
-        "\nThe paper's critical modes (docs/model.md §P3, Table 1) beside the project's (|λ| < {} left out: the zero pair of the common angle and speed):",
+        "\nThe paper's critical modes (docs/model.md §P3, Table 1) beside the project's (|λ| < {} left out: the structural zeros, labelled above from their eigenvectors):",
         pc.zero_tolerance
     );
     if let Some(p) = pc.real.paper_participation.get(1) {

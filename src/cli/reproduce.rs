@@ -20,7 +20,9 @@ use gridfmu::studies::reproduce as steps;
 
 use gridfmu::control::design::{DesignOrder, dominant};
 
-use super::experiments::{ending, experiment_section, step_table, verdict_cells, versus_section};
+use super::experiments::{
+    ending, experiment_section, step_figure, step_table, verdict_cells, versus_section,
+};
 
 /// Arguments of `gridfmu reproduce`.
 #[derive(Debug, Clone, clap::Args)]
@@ -152,12 +154,19 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
         "## 7. The communication step is part of the loop\n\nThe designed run of each experiment at \
          every step and ordering, against the same run at 1 ms Gauss–Seidel (10 s).\n"
     )?;
+    let mut studies = Vec::new();
     for e in &EXPERIMENTS {
         writeln!(report, "### `{}` ({})\n", e.scenario, e.configs[0])?;
         let runs = exps::step_study(e, &case, &ctrls, &lib, &exp_dir)?;
         report.push_str(&step_table(e, &runs)?);
         writeln!(report)?;
+        studies.push((e, runs));
     }
+    let figure = step_figure(&studies, &exp_dir)?;
+    writeln!(
+        report,
+        "All four in one figure: `experiments/{figure}` (max |ΔV| over the step, log scale).\n"
+    )?;
 
     progress(8, "writing report.md");
     writeln!(report, "Total time: {:.2} s.", t0.elapsed().as_secs_f64())?;
@@ -567,12 +576,16 @@ fn experiments_section(
         )?;
     }
     writeln!(report)?;
-    modes_section(report, &steps::linearised_modes(cx.case)?)
+    modes_section(report, claims, &steps::linearised_modes(cx.case)?)
 }
 
 /// The uncontrolled configurations linearised: the paper's claims about them (Table 1: `none` has
 /// a real mode at +0.45 1/s; the AVR adds negative damping to the electromechanical mode).
-fn modes_section(report: &mut String, modes: &[steps::LinearisedModes]) -> anyhow::Result<()> {
+fn modes_section(
+    report: &mut String,
+    claims: &mut Vec<Claim>,
+    modes: &[steps::LinearisedModes],
+) -> anyhow::Result<()> {
     writeln!(
         report,
         "Linearised (ne39-paper, `gridfmu modes`): the paper's critical modes beside the \
@@ -613,6 +626,30 @@ fn modes_section(report: &mut String, modes: &[steps::LinearisedModes]) -> anyho
         ),
         _ => "cannot be judged: G2's mode was not found".to_string(),
     };
+    claims.push(Claim {
+        section: "6",
+        claim: "without the designed controllers (`none`) the plant is unstable: a real mode at \
+                +0.45 1/s"
+            .into(),
+        verdict: if unstable_none { HOLDS } else { DOES_NOT_HOLD },
+        deciding: match modes[0].real.as_ref() {
+            Some(m) => format!("rightmost real mode {:+.4} 1/s", m.re),
+            None => "no real mode".into(),
+        },
+    });
+    claims.push(Claim {
+        section: "6",
+        claim: "the AVR lowers the damping of G2's mode".into(),
+        verdict: match (g2_damping[0], g2_damping[1]) {
+            (Some(n), Some(a)) if a < n => HOLDS,
+            (Some(_), Some(_)) => DOES_NOT_HOLD,
+            _ => "cannot be judged",
+        },
+        deciding: match (g2_damping[0], g2_damping[1]) {
+            (Some(n), Some(a)) => format!("ζ {n:.4} (`none`) → {a:.4} (`avr`)"),
+            _ => "G2's mode not found".into(),
+        },
+    });
     writeln!(
         report,
         "\nThe paper's `none` is unstable (+0.45): {}. The AVR's negative damping: {avr_verdict}.\n",

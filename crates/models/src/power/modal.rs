@@ -87,6 +87,11 @@ pub struct Participant {
     pub factor: f64,
 }
 
+/// How far each rotor angle of a common angle shift may be from the angles' mean, relative to it
+/// (the zero pair's agree to 10⁻⁹; a slow real mode of `baseline` on `ne39-paper` at −0.43 1/s
+/// moves them together to within 2 %, and is not it).
+pub const COMMON_SHIFT: f64 = 1e-3;
+
 /// One mode of the state matrix.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Mode {
@@ -122,6 +127,50 @@ impl Mode {
     /// Whether the mode is oscillatory (a complex pair).
     pub fn is_oscillatory(&self) -> bool {
         self.im != 0.0
+    }
+
+    /// The right eigenvector's largest entries, normalised to the largest (magnitude 1), largest
+    /// first: what a mode's shape is where its participation factors mean nothing (the
+    /// near-defective zero pair, module doc).
+    pub fn shape(&self, names: &[String], top: usize) -> Vec<Participant> {
+        let big = self.right.iter().map(|v| v.norm()).fold(0.0, f64::max);
+        if big == 0.0 {
+            return Vec::new();
+        }
+        let mut entries: Vec<Participant> = self
+            .right
+            .iter()
+            .zip(names)
+            .map(|(v, n)| Participant {
+                state: n.clone(),
+                factor: v.norm() / big,
+            })
+            .collect();
+        entries.sort_by(|a, b| b.factor.total_cmp(&a.factor));
+        entries.truncate(top);
+        entries
+    }
+
+    /// Whether the right eigenvector is the common angle shift of the structural zero pair: every
+    /// generator's rotor angle moves by the same amount, in phase (within `COMMON_SHIFT` of their
+    /// mean), and the angles carry at least a tenth of the largest entry.
+    pub fn is_common_angle_shift(&self, names: &[String]) -> bool {
+        let deltas: Vec<C64> = self
+            .right
+            .iter()
+            .zip(names)
+            .filter(|(_, n)| n.starts_with('G') && n.ends_with(".delta"))
+            .map(|(v, _)| *v)
+            .collect();
+        if deltas.len() < 2 {
+            return false;
+        }
+        let mean = deltas.iter().sum::<C64>() / deltas.len() as f64;
+        let big = self.right.iter().map(|v| v.norm()).fold(0.0, f64::max);
+        mean.norm() >= 0.1 * big
+            && deltas
+                .iter()
+                .all(|d| (d - mean).norm() <= COMMON_SHIFT * mean.norm())
     }
 
     /// The normalised participation factor of state `k` (from the eigenvectors; None if out of
@@ -594,6 +643,8 @@ pub struct ModalReport {
     pub modes: Vec<Mode>,
     /// The paper's critical modes beside the project's.
     pub paper_comparison: PaperComparison,
+    /// The state names, in the order of the eigenvectors' entries.
+    pub state_names: Vec<String>,
 }
 
 /// Build the plant of `case` in `configuration` (as `gridfmu simulate` does:
@@ -629,6 +680,7 @@ pub fn analyse_plant(plant: &mut Plant, options: &ModalOptions) -> Result<ModalR
         jacobian_error,
         modes,
         paper_comparison,
+        state_names: names,
     })
 }
 
