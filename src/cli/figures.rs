@@ -2,8 +2,8 @@
 //! (the `dejavu` crate), so that no system font library is needed.
 //!
 //! Every figure keeps its legend in a panel right of the plot, so that no trace is covered; the
-//! first curve is drawn solid and wide, the next dashed on top of it, so that two curves that
-//! coincide both stay visible; a run that ended early is marked by a cross and its label.
+//! first curve is drawn solid, the next dashed on top of it, so that two curves that coincide both
+//! stay visible; a run that ended early is marked by a cross and its label.
 
 use std::path::Path;
 use std::sync::Once;
@@ -43,14 +43,11 @@ const SIZE: (u32, u32) = (1100, 560);
 const LEGEND_WIDTH: u32 = 230;
 const COLOURS: [RGBColor; 5] = [BLUE, RED, BLACK, GREEN, MAGENTA];
 
-/// The style of curve `k`: solid and wide for the first, dashed and narrower above it.
+/// The style of curve `k`: solid for the first, dashed above it for the others, so that the first
+/// shows through the gaps where they coincide. (Strokes wider than 2 px come out hollow on
+/// plotters' bitmap backend where a trace zigzags.)
 fn stroke(k: usize) -> (ShapeStyle, bool) {
-    let colour = COLOURS[k % COLOURS.len()];
-    if k == 0 {
-        (colour.stroke_width(4), false)
-    } else {
-        (colour.stroke_width(2), true)
-    }
+    (COLOURS[k % COLOURS.len()].stroke_width(2), k > 0)
 }
 
 /// The plot's frame: title, margins (room on the right for the last tick label), label areas.
