@@ -21,6 +21,7 @@ mod fmu_designed_pair;
 mod fmu_hardening;
 mod fmu_plant;
 mod fmu_pulse_modes;
+mod host_hostile_archives;
 mod power_case_extends;
 mod power_case_reference;
 mod power_case_validation;

@@ -392,6 +392,37 @@ pub enum ModelDescriptionError {
     /// Wrong version.
     #[error("fmiVersion is `{0}`, only 2.0 is supported")]
     Version(String),
+    /// Elements nested deeper than [`MAX_XML_DEPTH`] (a model description needs 5 or so; a
+    /// recursive parser can overflow its stack on more).
+    #[error("modelDescription.xml has elements nested deeper than {MAX_XML_DEPTH}")]
+    TooDeep,
+    /// Two variables of one name (names are unique in FMI 2.0, §2.2.7).
+    #[error("modelDescription.xml: the variable `{0}` is declared twice")]
+    DuplicateName(String),
+}
+
+/// How deep a model description's elements may nest.
+pub const MAX_XML_DEPTH: usize = 64;
+
+/// Whether the elements of `xml` nest deeper than [`MAX_XML_DEPTH`] (an iterative scan, before
+/// any parser that could recurse sees the text; malformed XML is left to the parser's message).
+fn too_deep(xml: &str) -> bool {
+    use quick_xml::events::Event;
+    let mut reader = quick_xml::Reader::from_str(xml);
+    let mut depth = 0usize;
+    loop {
+        match reader.read_event() {
+            Ok(Event::Start(_)) => {
+                depth += 1;
+                if depth > MAX_XML_DEPTH {
+                    return true;
+                }
+            }
+            Ok(Event::End(_)) => depth = depth.saturating_sub(1),
+            Ok(Event::Eof) | Err(_) => return false,
+            Ok(_) => {}
+        }
+    }
 }
 
 impl ModelDescription {
@@ -544,10 +575,19 @@ impl ModelDescription {
 
     /// Parse an XML text.
     pub fn from_xml(xml: &str) -> Result<Self, ModelDescriptionError> {
+        if too_deep(xml) {
+            return Err(ModelDescriptionError::TooDeep);
+        }
         let md: ModelDescription = quick_xml::de::from_str(xml)
             .map_err(|e| ModelDescriptionError::Parse(e.to_string()))?;
         if md.fmi_version != "2.0" {
             return Err(ModelDescriptionError::Version(md.fmi_version));
+        }
+        let mut names = std::collections::HashSet::new();
+        for v in &md.model_variables.variables {
+            if !names.insert(v.name.as_str()) {
+                return Err(ModelDescriptionError::DuplicateName(v.name.clone()));
+            }
         }
         Ok(md)
     }

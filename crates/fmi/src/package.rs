@@ -1,7 +1,7 @@
 //! Packaging: `.fmu` archives (zip: `modelDescription.xml`, `binaries/linux64/<id>.so`,
 //! `resources/`, `documentation/`) and `.ssp` archives.
 
-use std::io::Write;
+use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
 use zip::write::SimpleFileOptions;
@@ -36,6 +36,39 @@ pub enum PackageError {
     /// The model could not be built.
     #[error("cannot build the FMU's model: {0}")]
     Model(String),
+    /// An archive entry that unpacking refuses (it would leave the folder, is a link, appears
+    /// twice, or the archive inflates beyond the limits); nothing is written for it.
+    #[error("{archive}: entry `{entry}` {why}")]
+    Refused {
+        /// The archive.
+        archive: String,
+        /// The entry's name as the archive stores it.
+        entry: String,
+        /// Why it is refused.
+        why: String,
+    },
+}
+
+/// What unpacking an archive may produce: a small archive can inflate to gigabytes (a zip bomb),
+/// so the total size and the number of entries are capped, counting the bytes actually inflated
+/// (the sizes an archive declares are not trusted).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ExtractLimits {
+    /// Largest total of inflated bytes.
+    pub max_total_bytes: u64,
+    /// Largest number of entries.
+    pub max_entries: usize,
+}
+
+impl Default for ExtractLimits {
+    /// 2 GiB and 65 536 entries: an FMU with large resources stays well inside (gridfmu's are
+    /// under 5 MB), a zip bomb does not.
+    fn default() -> Self {
+        Self {
+            max_total_bytes: 2 << 30,
+            max_entries: 65_536,
+        }
+    }
 }
 
 /// Write files into a zip at `path`.
@@ -76,10 +109,103 @@ pub fn write_fmu(path: &Path, c: &FmuContents) -> Result<(), PackageError> {
     write_zip(path, &files)
 }
 
-/// Extract a zip into `dir` (which must exist), refusing entries that escape it.
+/// Extract a zip into `dir` (which must exist) within the default [`ExtractLimits`].
 pub fn extract_zip(archive: &Path, dir: &Path) -> Result<(), PackageError> {
+    extract_zip_within(archive, dir, ExtractLimits::default())
+}
+
+/// Extract a zip into `dir` (which must exist and should be empty). Refused, before anything
+/// is written for them: an entry whose path leaves `dir` (absolute, or through `..`), a symbolic
+/// link, a name that appears twice, more entries or more inflated bytes than `limits` allow.
+/// On a refusal the files already written stay in `dir` for the caller to remove (the importer
+/// unpacks into a fresh temporary folder and removes it); nothing is ever written outside `dir`.
+pub fn extract_zip_within(
+    archive: &Path,
+    dir: &Path,
+    limits: ExtractLimits,
+) -> Result<(), PackageError> {
     let p = archive.display().to_string();
     let f = std::fs::File::open(archive).map_err(|e| PackageError::Io(p.clone(), e))?;
     let mut z = zip::ZipArchive::new(f).map_err(|e| PackageError::Unzip(p.clone(), e))?;
-    z.extract(dir).map_err(|e| PackageError::Unzip(p, e))
+    let refuse = |entry: &str, why: String| PackageError::Refused {
+        archive: p.clone(),
+        entry: entry.to_string(),
+        why,
+    };
+    if z.len() > limits.max_entries {
+        return Err(refuse(
+            "*",
+            format!(
+                "(one of {} entries): more than the limit of {}",
+                z.len(),
+                limits.max_entries
+            ),
+        ));
+    }
+    let mut inflated = 0u64;
+    for i in 0..z.len() {
+        let mut entry = z
+            .by_index(i)
+            .map_err(|e| PackageError::Unzip(p.clone(), e))?;
+        let name = entry
+            .name()
+            .map_err(|e| PackageError::Unzip(p.clone(), e))?
+            .to_string();
+        // zip's enclosed_name reads "/x" as "x"; an absolute name (or a Windows drive or UNC
+        // one) is refused outright, as an archive that carries one was not made to be unpacked.
+        let bytes = name.as_bytes();
+        let absolute = name.starts_with(['/', '\\'])
+            || (bytes.len() >= 2 && bytes[0].is_ascii_alphabetic() && bytes[1] == b':');
+        let relative = if absolute {
+            None
+        } else {
+            entry.enclosed_name()
+        };
+        let Some(relative) = relative else {
+            return Err(refuse(
+                &name,
+                "leaves the extraction folder (an absolute path or `..`)".into(),
+            ));
+        };
+        if entry.is_symlink() {
+            return Err(refuse(&name, "is a symbolic link".into()));
+        }
+        let target = dir.join(&relative);
+        let io = |e: std::io::Error| PackageError::Io(target.display().to_string(), e);
+        if entry.is_dir() {
+            std::fs::create_dir_all(&target).map_err(io)?;
+            continue;
+        }
+        if let Some(parent) = target.parent() {
+            std::fs::create_dir_all(parent).map_err(io)?;
+        }
+        // create_new: a second entry of the same name does not overwrite the first.
+        let mut out = match std::fs::OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(&target)
+        {
+            Ok(f) => f,
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
+                return Err(refuse(&name, "appears twice in the archive".into()));
+            }
+            Err(e) => return Err(io(e)),
+        };
+        let room = limits.max_total_bytes - inflated;
+        let n = std::io::copy(&mut (&mut entry).take(room + 1), &mut out)
+            .map_err(|e| PackageError::Unzip(p.clone(), zip::result::ZipError::Io(e)))?;
+        if n > room {
+            drop(out);
+            let _ = std::fs::remove_file(&target);
+            return Err(refuse(
+                &name,
+                format!(
+                    "inflates the archive beyond the limit of {} bytes",
+                    limits.max_total_bytes
+                ),
+            ));
+        }
+        inflated += n;
+    }
+    Ok(())
 }

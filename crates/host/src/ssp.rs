@@ -107,9 +107,16 @@ pub fn read_model_description(fmu: &Path) -> Result<ModelDescription, SspError> 
         .by_name("modelDescription.xml")
         .map_err(|e| err(format!("no modelDescription.xml: {e}")))?;
     let mut xml = String::new();
-    entry
+    let limit = crate::import::MAX_DESCRIPTION_BYTES;
+    (&mut entry)
+        .take(limit + 1)
         .read_to_string(&mut xml)
         .map_err(|e| err(format!("unreadable modelDescription.xml: {e}")))?;
+    if xml.len() as u64 > limit {
+        return Err(err(format!(
+            "modelDescription.xml inflates beyond the limit of {limit} bytes"
+        )));
+    }
     ModelDescription::from_xml(&xml).map_err(|e| err(e.to_string()))
 }
 

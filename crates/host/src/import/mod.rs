@@ -202,8 +202,13 @@ impl Drop for Fmu {
     }
 }
 
+/// The largest modelDescription.xml the importer reads (64 MiB; one of a large model with
+/// thousands of variables is a few MB).
+pub const MAX_DESCRIPTION_BYTES: u64 = 64 << 20;
+
 impl Fmu {
-    /// Unpack and load an `.fmu` archive.
+    /// Unpack and load an `.fmu` archive (within [`gridfmu_fmi::package::ExtractLimits`]'s
+    /// defaults; hostile entries are refused, see [`gridfmu_fmi::package::extract_zip_within`]).
     pub fn load(path: &Path) -> Result<Arc<Self>, ImportError> {
         if !path.is_file() {
             return Err(ImportError::Archive(format!(
@@ -246,7 +251,16 @@ impl Fmu {
             path: origin.display().to_string(),
             msg,
         };
-        let xml = std::fs::read_to_string(dir.join("modelDescription.xml"))
+        let md_path = dir.join("modelDescription.xml");
+        let size = std::fs::metadata(&md_path)
+            .map_err(|e| desc_err(format!("no readable modelDescription.xml ({e})")))?
+            .len();
+        if size > MAX_DESCRIPTION_BYTES {
+            return Err(desc_err(format!(
+                "modelDescription.xml is {size} bytes, beyond the limit of {MAX_DESCRIPTION_BYTES}"
+            )));
+        }
+        let xml = std::fs::read_to_string(&md_path)
             .map_err(|e| desc_err(format!("no readable modelDescription.xml ({e})")))?;
         let description = ModelDescription::from_xml(&xml).map_err(|e| desc_err(e.to_string()))?;
         let Some(cs) = &description.co_simulation else {
