@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Runs every test of gridfmu: formatting and lints, the Rust unit and integration tests, the
 # conformance matrix, a one-hour soak, a leak check of the FMUs under valgrind, a bounded fuzz run
-# under AddressSanitizer, the fmi crate as a third importer, and the Python validation with fmpy (in
-# its own virtual environment, created on first use). Needs Rust, Python 3 and gcc; installs the
-# rest itself (valgrind, libclang for the fmi crate, fmpy) where it can.
+# under AddressSanitizer, the fmi crate as a third importer, and the Python validation with fmpy,
+# libcosim and fmu-manipulation-toolbox (in its own virtual environment, created on first use).
+# Needs Rust, Python 3 and gcc; installs the rest itself (valgrind, libclang for the fmi crate,
+# the Python wheels) where it can.
 set -euo pipefail
 cd "$(dirname "$0")"
 root=$(pwd)
