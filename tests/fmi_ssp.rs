@@ -29,6 +29,7 @@ fn system() -> SspSystem {
         )],
         parameters: vec![("ctrl".into(), "enablePss".into(), 0.0)],
         default_experiment: Some((0.0, 2.5)),
+        communication_step: Some(0.001),
         description: "test".into(),
     }
 }
@@ -58,7 +59,11 @@ fn a_package_holds_the_ssd_and_the_fmus() {
         r#"<ssd:Connector name="enablePss" kind="parameter"><ssc:Boolean/></ssd:Connector>"#,
         r#"<ssv:Parameter name="enablePss"><ssv:Boolean value="false"/></ssv:Parameter>"#,
         r#"startElement="ctrl" startConnector="G4.Vc" endElement="ctrl" endConnector="G4.dVtr""#,
-        r#"<ssd:DefaultExperiment startTime="0.0" stopTime="2.5"/>"#,
+        r#"<ssd:DefaultExperiment startTime="0.0" stopTime="2.5">"#,
+        // The step as the Open Simulation Platform's annotation (what libcosim reads).
+        r#"xmlns:osp="http://opensimulationplatform.com/SSP/OSPAnnotations""#,
+        r#"<ssc:Annotation type="com.opensimulationplatform">"#,
+        r#"<osp:FixedStepAlgorithm baseStepSize="0.001"/>"#,
     ] {
         assert!(ssd.contains(needle), "missing {needle} in\n{ssd}");
     }

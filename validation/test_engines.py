@@ -1,6 +1,7 @@
 """Other co-simulation engines run gridfmu's FMUs (issue 14, part 3, begun): DNV's libcosim
-(PyPI `libcosimpy`, the Open Simulation Platform's engine) runs the designed pair as exported and
-wired by its SSP package, and fmu-manipulation-toolbox's checker passes every FMU of the export.
+(PyPI `libcosimpy`, the Open Simulation Platform's engine) runs the designed pair wired by hand
+from its SSP package's connections, and both SSP packages as they are (their step from the SSD's
+OSP annotation); fmu-manipulation-toolbox's checker passes every FMU of the export.
 
 libcosim's fixed-step algorithm is a Jacobi scheme: at each point every slave's inputs are set from
 the outputs of the previous point, then all step. Its time-series sample k is the value at t_k = k·h,
@@ -97,6 +98,59 @@ def test_libcosim_runs_the_designed_pair_as_gridfmu_does(pair, gridfmu_bin, tmp_
     vs = float(np.max(np.abs(theirs["ctrl.G2.Vs"] - ours["ctrl.G2.Vs"][:n])))
     figures("libcosim: max |G2.Vs - gridfmu's| (feedthrough output, sampled before the inputs are "
             "set, pu)", vs)
+
+
+@pytest.fixture(scope="module", params=["designed", "baseline-fmu"])
+def package(request, gridfmu_bin, design_file, tmp_path_factory):
+    """(plant-config, folder) of `gridfmu export --plant-config K`: the FMUs and the SSP package."""
+    out = tmp_path_factory.mktemp(f"engines-ssp-{request.param}")
+    p = subprocess.run([str(gridfmu_bin), "export", "--out", str(out), "--scenario", SCENARIO,
+                        "--plant-config", request.param, "--design", str(design_file("A"))],
+                       capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    return request.param, out
+
+
+def test_libcosim_runs_the_ssp_packages_from_their_own_step(package, gridfmu_bin, tmp_path,
+                                                            figures):
+    """The package alone: libcosim reads the communication step from the SSD's OSP annotation
+    (without it libcosim 0.0.6 has no algorithm and crashes), the FMUs and the wiring from the
+    package; the run agrees with gridfmu's Jacobi run of the same FMUs and wiring."""
+    from libcosimpy.CosimEnums import CosimVariableType
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+
+    pc, out = package
+    partner, partner_fmu = (("base", "Ieee421Baseline.fmu") if pc == "baseline-fmu"
+                            else ("ctrl", "RobustExcitation.fmu"))
+    ssp = out / f"NewEngland39_{'Ieee421Baseline' if pc == 'baseline-fmu' else 'RobustExcitation'}.ssp"
+    wires, _ = pair_wiring(ssp)
+    ex = CosimExecution.from_ssp_file(str(ssp))  # no step given: the package's own
+    index = {s.name.decode(): s.index for s in ex.slave_infos()}
+    assert set(index) == {"plant", partner}, index
+    refs = {"plant": {v.name: v.valueReference for v in
+                      fmpy.read_model_description(str(out / "NewEngland39.fmu")).modelVariables}}
+    plant_signals = ["G4.Vt", "G4.P", "G2.Vt", "G2.delta"]
+    n = int(round(STOP / H))
+    observer = CosimObserver.create_time_series(buffer_size=n + 10)
+    ex.add_observer(observer)
+    for v in plant_signals:
+        observer.start_time_series(index["plant"], refs["plant"][v], CosimVariableType.REAL)
+    assert ex.simulate_until(target_time=int(round(STOP * 1e9)))
+    fmus = {"plant": out / "NewEngland39.fmu", partner: out / partner_fmu}
+    ours = run_cosim(gridfmu_bin, fmus, STOP, H, tmp_path, connect=wires,
+                     record=[f"plant.{v}" for v in plant_signals], ordering="jacobi")
+    worst = 0.0
+    for v in plant_signals:
+        times, _steps, values = observer.time_series_real_samples(
+            index["plant"], refs["plant"][v], from_step=0, sample_count=n + 1)
+        assert len(values) >= n, (v, len(values))
+        assert abs(times[1] - H * 1e9) < 1, "the package's step is 5 ms"
+        a, b = np.array(values), ours[f"plant.{v}"][:len(values)]
+        worst = max(worst, float(np.max(np.abs(a - b) / np.maximum(1.0, np.abs(b)))))
+    figures(f"libcosim, SSP package {pc} ({SCENARIO}, its own 5 ms step): max relative "
+            "difference from gridfmu (Jacobi), plant signals", worst)
+    assert worst <= 1e-12, worst
 
 
 def fmutool(*args):

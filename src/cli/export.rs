@@ -107,7 +107,14 @@ pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
         };
         let name = format!("NewEngland39_{partner}");
         let stop = scenario.default_stop;
-        let sys = pairs::ssp_system(&name, &plant, config, &ctrls, stop);
+        let sys = pairs::ssp_system(
+            &name,
+            &plant,
+            config,
+            &ctrls,
+            stop,
+            pairs::DEFAULT_COMMUNICATION_STEP,
+        );
         let path = gridfmu::fmi::ssp::write_ssp(&sys, &args.out.join(format!("{name}.ssp")))?;
         println!("wrote {} (configuration {config})", path.display());
     }

@@ -62,6 +62,10 @@ pub struct SspSystem {
     pub parameters: Vec<(String, String, f64)>,
     /// Default experiment `(start, stop)` (s).
     pub default_experiment: Option<(f64, f64)>,
+    /// The communication step the package is meant for (s), written into the default experiment
+    /// as the Open Simulation Platform's fixed-step annotation: libcosim takes its algorithm from
+    /// it (and crashes without one); tools that take the step elsewhere ignore it.
+    pub communication_step: Option<f64>,
     /// Free text for the SSD's `description` attribute.
     pub description: String,
 }
@@ -191,7 +195,7 @@ pub fn system_structure(sys: &SspSystem) -> Result<String, SspError> {
     let _ = writeln!(s, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
     let _ = writeln!(
         s,
-        r#"<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="{name}" description="{}" generationTool="gridfmu {}">"#,
+        r#"<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" xmlns:osp="http://opensimulationplatform.com/SSP/OSPAnnotations" version="1.0" name="{name}" description="{}" generationTool="gridfmu {}">"#,
         escape(sys.description.as_str()),
         env!("CARGO_PKG_VERSION")
     );
@@ -271,10 +275,27 @@ pub fn system_structure(sys: &SspSystem) -> Result<String, SspError> {
     }
     let _ = writeln!(s, "  </ssd:System>");
     if let Some((start, stop)) = sys.default_experiment {
-        let _ = writeln!(
-            s,
-            r#"  <ssd:DefaultExperiment startTime="{start:?}" stopTime="{stop:?}"/>"#
-        );
+        let open = format!(r#"  <ssd:DefaultExperiment startTime="{start:?}" stopTime="{stop:?}""#);
+        match sys.communication_step {
+            None => {
+                let _ = writeln!(s, "{open}/>");
+            }
+            Some(h) => {
+                let _ = writeln!(s, "{open}>");
+                let _ = writeln!(s, "    <ssd:Annotations>");
+                let _ = writeln!(
+                    s,
+                    r#"      <ssc:Annotation type="com.opensimulationplatform">"#
+                );
+                let _ = writeln!(
+                    s,
+                    r#"        <osp:Algorithm><osp:FixedStepAlgorithm baseStepSize="{h:?}"/></osp:Algorithm>"#
+                );
+                let _ = writeln!(s, "      </ssc:Annotation>");
+                let _ = writeln!(s, "    </ssd:Annotations>");
+                let _ = writeln!(s, "  </ssd:DefaultExperiment>");
+            }
+        }
     }
     let _ = writeln!(s, "</ssd:SystemStructureDescription>");
     Ok(s)

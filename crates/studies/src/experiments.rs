@@ -336,6 +336,7 @@ pub fn experiment_with(
             c,
             cx.ctrls,
             scenario.default_stop,
+            cx.step,
         ));
         results.push(run(
             &plant,

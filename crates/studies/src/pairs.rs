@@ -259,13 +259,15 @@ pub fn run(
 }
 
 /// The SSP 1.0 system of one run: the plant FMU and its controller, wired as [`pairing`] says,
-/// with the plant's [`signals`] as extra output connectors (so that SSP tools record them).
+/// with the plant's [`signals`] as extra output connectors (so that SSP tools record them), the
+/// default experiment 0 … `stop` and the communication step `step` (s).
 pub fn ssp_system(
     name: &str,
     plant: &Path,
     config: Configuration,
     ctrls: &Controllers,
     stop: f64,
+    step: f64,
 ) -> SspSystem {
     let p = pairing(config, ctrls);
     let split = |sig: &str| {
@@ -326,11 +328,16 @@ pub fn ssp_system(
             })
             .collect(),
         default_experiment: Some((0.0, stop)),
+        communication_step: Some(step),
         description: format!(
             "gridfmu: NewEngland39.fmu in configuration `{config}` with its controller"
         ),
     }
 }
+
+/// The communication step an exported SSP package carries when nothing else sets it (s): the
+/// step of the paper's experiments here (docs/experiments.md, chosen from the step study).
+pub const DEFAULT_COMMUNICATION_STEP: f64 = 0.005;
 
 /// A design held in memory that does not describe a controller.
 fn in_memory(source: gridfmu_models::control::design_file::DesignError) -> StudyError {
