@@ -4,7 +4,7 @@
 # under AddressSanitizer, the fmi crate as a third importer, and the Python validation with fmpy,
 # libcosim and fmu-manipulation-toolbox (in its own virtual environment, created on first use).
 # Needs Rust, Python 3 and gcc; installs the rest itself (valgrind, libclang for the fmi crate,
-# the Python wheels) where it can.
+# libtbb12 for ecos, the Python wheels) where it can.
 set -euo pipefail
 cd "$(dirname "$0")"
 root=$(pwd)
@@ -81,7 +81,14 @@ bash fuzz/run.sh 1500
 step "third importer: the fmi crate (own workspace; needs libclang, installed if missing)"
 bash tests/fmi_crate_importer/run.sh "$fmus/RobustExcitation.fmu"
 
-step "Python validation (fmpy)"
+step "Python validation (fmpy, libcosim, ecos, fmu-manipulation-toolbox)"
+# ecospy's engine links Debian's libtbb12 (oneTBB); without it validation/test_engines.py fails.
+if ! ldconfig -p 2>/dev/null | grep -q 'libtbb\.so\.12'; then
+    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
+        (apt-get install -y -qq libtbb12 || (apt-get update -qq && apt-get install -y -qq libtbb12)) \
+            >/dev/null 2>&1 || true
+    fi
+fi
 venv="$root/.venv"
 if [ ! -x "$venv/bin/python" ]; then
     python3 -m venv "$venv"

@@ -1,7 +1,8 @@
 """Other co-simulation engines run gridfmu's FMUs (issue 14, part 3, begun): DNV's libcosim
 (PyPI `libcosimpy`, the Open Simulation Platform's engine) runs the designed pair wired by hand
 from its SSP package's connections, and both SSP packages as they are (their step from the SSD's
-OSP annotation); fmu-manipulation-toolbox's checker passes every FMU of the export.
+OSP annotation); Vico/ecos runs both SSP packages; fmu-manipulation-toolbox's checker passes
+every FMU of the export.
 
 libcosim's fixed-step algorithm is a Jacobi scheme: at each point every slave's inputs are set from
 the outputs of the previous point, then all step. Its time-series sample k is the value at t_k = k·h,
@@ -150,6 +151,40 @@ def test_libcosim_runs_the_ssp_packages_from_their_own_step(package, gridfmu_bin
         worst = max(worst, float(np.max(np.abs(a - b) / np.maximum(1.0, np.abs(b)))))
     figures(f"libcosim, SSP package {pc} ({SCENARIO}, its own 5 ms step): max relative "
             "difference from gridfmu (Jacobi), plant signals", worst)
+    assert worst <= 1e-12, worst
+
+
+def test_ecos_runs_the_ssp_packages_as_gridfmu_does(package, gridfmu_bin, tmp_path, figures):
+    """Vico/ecos (PyPI `ecospy`, needs Debian's libtbb12, which test.sh installs) loads each
+    package and steps it at 5 ms; its fixed-step scheme is Jacobi, so it is compared with
+    gridfmu's Jacobi run, sample k against row k (bound 1e-12 relative)."""
+    from ecospy import EcosSimulation
+
+    pc, out = package
+    partner, partner_fmu = (("base", "Ieee421Baseline.fmu") if pc == "baseline-fmu"
+                            else ("ctrl", "RobustExcitation.fmu"))
+    ssp = out / f"NewEngland39_{'Ieee421Baseline' if pc == 'baseline-fmu' else 'RobustExcitation'}.ssp"
+    wires, _ = pair_wiring(ssp)
+    signals = ["G4.Vt", "G4.P", "G2.Vt", "G2.delta"]
+    rows = []
+    with EcosSimulation(ssp_path=str(ssp), step_size=H) as sim:
+        sim.init()
+        rows.append([sim.get_real(f"plant::{v}") for v in signals])
+        for _ in range(int(round(STOP / H))):
+            sim.step()
+            rows.append([sim.get_real(f"plant::{v}") for v in signals])
+        assert abs(sim.get_time() - STOP) < 1e-9
+    theirs = np.array(rows)
+    fmus = {"plant": out / "NewEngland39.fmu", partner: out / partner_fmu}
+    ours = run_cosim(gridfmu_bin, fmus, STOP, H, tmp_path, connect=wires,
+                     record=[f"plant.{v}" for v in signals], ordering="jacobi")
+    worst = 0.0
+    for k, v in enumerate(signals):
+        b = ours[f"plant.{v}"]
+        assert len(b) == len(theirs)
+        worst = max(worst, float(np.max(np.abs(theirs[:, k] - b) / np.maximum(1.0, np.abs(b)))))
+    figures(f"ecos, SSP package {pc} ({SCENARIO}, 5 ms): max relative difference from gridfmu "
+            "(Jacobi), plant signals", worst)
     assert worst <= 1e-12, worst
 
 
