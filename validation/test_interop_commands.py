@@ -1,0 +1,54 @@
+"""docs/interop.md, "Which tool, which command", run as a user pastes it: every ```sh and
+```python block in order, in one fresh folder, with the gridfmu binary's folder (and this
+interpreter's, for fmutool) on the PATH. Each block must succeed and print G4.Vt at the end of the
+run; the Jacobi engines (gridfmu's Jacobi, fmpy's SSP runner, libcosim, ecos) must agree to 1e-12
+relative, gridfmu's Gauss-Seidel run must differ from them by the ordering only (< 1e-2 pu), and
+fmutool must find the three FMUs compliant.
+"""
+
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+DOC = Path(__file__).resolve().parent.parent / "docs" / "interop.md"
+
+
+def section_blocks():
+    text = DOC.read_text()
+    start = text.index("\n## Which tool, which command\n")
+    end = text.index("\n## ", start + 1)
+    return re.findall(r"```(sh|python)\n(.*?)```", text[start:end], flags=re.S)
+
+
+def test_every_command_runs_and_the_engines_agree(gridfmu_bin, tmp_path, figures):
+    blocks = section_blocks()
+    assert [k for k, _ in blocks] == ["sh", "python", "python", "python"]
+    env = dict(os.environ)
+    env["PATH"] = os.pathsep.join([str(gridfmu_bin.parent), str(Path(sys.executable).parent),
+                                   env.get("PATH", "")])
+    out = ""
+    for i, (kind, code) in enumerate(blocks):
+        if kind == "sh":
+            cmd = ["bash", "-euo", "pipefail", "-c", code]
+        else:
+            script = tmp_path / f"block{i}.py"
+            script.write_text(code)
+            cmd = [sys.executable, str(script)]
+        p = subprocess.run(cmd, cwd=tmp_path, env=env, capture_output=True, text=True,
+                           timeout=600)
+        assert p.returncode == 0, f"block {i} ({kind}) failed:\n{code}\n{p.stdout}\n{p.stderr}"
+        out += p.stdout
+    finals = {m.group(1): float(m.group(2))
+              for m in re.finditer(r"^(.+): G4\.Vt final ([-0-9.e+]+) pu$", out, flags=re.M)}
+    assert set(finals) == {"gridfmu jacobi", "gridfmu gauss-seidel", "fmpy", "libcosim", "ecos"}, out
+    ref = finals["gridfmu jacobi"]
+    for tool in ("fmpy", "libcosim", "ecos"):
+        assert abs(finals[tool] - ref) <= 1e-12 * max(1.0, abs(ref)), (tool, finals)
+    gs = abs(finals["gridfmu gauss-seidel"] - ref)
+    assert 0 < gs < 1e-2, finals
+    figures("interop commands: G4.Vt at 10 s, Jacobi engines' spread",
+            max(abs(finals[t] - ref) for t in ("fmpy", "libcosim", "ecos")))
+    assert out.count("seems to be compliant with FMI-2.0") == 3, out
+    assert out.count("No semantic error") == 3, out
