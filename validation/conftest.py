@@ -436,6 +436,39 @@ def ssp_stop_time(ssp):
     return float(root.find("ssd:DefaultExperiment", ns).get("stopTime"))
 
 
+def doc_blocks(doc: Path, heading: str):
+    """The ```sh and ```python blocks of the section `## heading` of `doc`, as (kind, code)."""
+    import re
+
+    text = doc.read_text()
+    start = text.index(f"\n## {heading}\n")
+    end = text.index("\n## ", start + 1)
+    return re.findall(r"```(sh|python)\n(.*?)```", text[start:end], flags=re.S)
+
+
+def run_doc_blocks(blocks, gridfmu_bin: Path, cwd: Path):
+    """Run `blocks` in order in `cwd` as a user pastes them (sh under bash -euo pipefail, python
+    with this interpreter), with the gridfmu binary's folder and this interpreter's (its console
+    scripts, e.g. fmutool) first on the PATH; each must exit 0. Returns their stdouts."""
+    import sys
+
+    env = dict(os.environ)
+    env["PATH"] = os.pathsep.join([str(gridfmu_bin.parent), str(Path(sys.executable).parent),
+                                   env.get("PATH", "")])
+    printed = []
+    for i, (kind, code) in enumerate(blocks):
+        if kind == "sh":
+            cmd = ["bash", "-euo", "pipefail", "-c", code]
+        else:
+            script = cwd / f"block{i}.py"
+            script.write_text(code)
+            cmd = [sys.executable, str(script)]
+        p = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True, timeout=600)
+        assert p.returncode == 0, f"block {i} ({kind}) failed:\n{code}\n{p.stdout}\n{p.stderr}"
+        printed.append(p.stdout)
+    return printed
+
+
 def read_csv(path: Path):
     """-> (header, float64 array of rows). Uses float(), which round-trips shortest decimals."""
     with open(path, newline="") as f:

@@ -103,13 +103,16 @@ def test_libcosim_runs_the_designed_pair_as_gridfmu_does(pair, gridfmu_bin, tmp_
 
 @pytest.fixture(scope="module", params=["designed", "baseline-fmu"])
 def package(request, gridfmu_bin, design_file, tmp_path_factory):
-    """(plant-config, folder) of `gridfmu export --plant-config K`: the FMUs and the SSP package."""
-    out = tmp_path_factory.mktemp(f"engines-ssp-{request.param}")
+    """`gridfmu export --plant-config K`: (K, folder, partner instance, partner FMU, SSP package)."""
+    pc = request.param
+    out = tmp_path_factory.mktemp(f"engines-ssp-{pc}")
     p = subprocess.run([str(gridfmu_bin), "export", "--out", str(out), "--scenario", SCENARIO,
-                        "--plant-config", request.param, "--design", str(design_file("A"))],
+                        "--plant-config", pc, "--design", str(design_file("A"))],
                        capture_output=True, text=True, timeout=300)
     assert p.returncode == 0, p.stderr
-    return request.param, out
+    model = "Ieee421Baseline" if pc == "baseline-fmu" else "RobustExcitation"
+    partner = "base" if pc == "baseline-fmu" else "ctrl"
+    return pc, out, partner, f"{model}.fmu", out / f"NewEngland39_{model}.ssp"
 
 
 def test_libcosim_runs_the_ssp_packages_from_their_own_step(package, gridfmu_bin, tmp_path,
@@ -121,10 +124,7 @@ def test_libcosim_runs_the_ssp_packages_from_their_own_step(package, gridfmu_bin
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
 
-    pc, out = package
-    partner, partner_fmu = (("base", "Ieee421Baseline.fmu") if pc == "baseline-fmu"
-                            else ("ctrl", "RobustExcitation.fmu"))
-    ssp = out / f"NewEngland39_{'Ieee421Baseline' if pc == 'baseline-fmu' else 'RobustExcitation'}.ssp"
+    pc, out, partner, partner_fmu, ssp = package
     wires, _ = pair_wiring(ssp)
     ex = CosimExecution.from_ssp_file(str(ssp))  # no step given: the package's own
     index = {s.name.decode(): s.index for s in ex.slave_infos()}
@@ -160,10 +160,7 @@ def test_ecos_runs_the_ssp_packages_as_gridfmu_does(package, gridfmu_bin, tmp_pa
     gridfmu's Jacobi run, sample k against row k (bound 1e-12 relative)."""
     from ecospy import EcosSimulation
 
-    pc, out = package
-    partner, partner_fmu = (("base", "Ieee421Baseline.fmu") if pc == "baseline-fmu"
-                            else ("ctrl", "RobustExcitation.fmu"))
-    ssp = out / f"NewEngland39_{'Ieee421Baseline' if pc == 'baseline-fmu' else 'RobustExcitation'}.ssp"
+    pc, out, partner, partner_fmu, ssp = package
     wires, _ = pair_wiring(ssp)
     signals = ["G4.Vt", "G4.P", "G2.Vt", "G2.delta"]
     rows = []

@@ -6,40 +6,18 @@ relative, gridfmu's Gauss-Seidel run must differ from them by the ordering only 
 fmutool must find the three FMUs compliant.
 """
 
-import os
 import re
-import subprocess
-import sys
 from pathlib import Path
+
+from conftest import doc_blocks, run_doc_blocks
 
 DOC = Path(__file__).resolve().parent.parent / "docs" / "interop.md"
 
 
-def section_blocks():
-    text = DOC.read_text()
-    start = text.index("\n## Which tool, which command\n")
-    end = text.index("\n## ", start + 1)
-    return re.findall(r"```(sh|python)\n(.*?)```", text[start:end], flags=re.S)
-
-
 def test_every_command_runs_and_the_engines_agree(gridfmu_bin, tmp_path, figures):
-    blocks = section_blocks()
+    blocks = doc_blocks(DOC, "Which tool, which command")
     assert [k for k, _ in blocks] == ["sh", "python", "python", "python"]
-    env = dict(os.environ)
-    env["PATH"] = os.pathsep.join([str(gridfmu_bin.parent), str(Path(sys.executable).parent),
-                                   env.get("PATH", "")])
-    out = ""
-    for i, (kind, code) in enumerate(blocks):
-        if kind == "sh":
-            cmd = ["bash", "-euo", "pipefail", "-c", code]
-        else:
-            script = tmp_path / f"block{i}.py"
-            script.write_text(code)
-            cmd = [sys.executable, str(script)]
-        p = subprocess.run(cmd, cwd=tmp_path, env=env, capture_output=True, text=True,
-                           timeout=600)
-        assert p.returncode == 0, f"block {i} ({kind}) failed:\n{code}\n{p.stdout}\n{p.stderr}"
-        out += p.stdout
+    out = "".join(run_doc_blocks(blocks, gridfmu_bin, tmp_path))
     finals = {m.group(1): float(m.group(2))
               for m in re.finditer(r"^(.+): G4\.Vt final ([-0-9.e+]+) pu$", out, flags=re.M)}
     assert set(finals) == {"gridfmu jacobi", "gridfmu gauss-seidel", "fmpy", "libcosim", "ecos"}, out

@@ -6,22 +6,18 @@ through the same fault.
 """
 
 import csv
-import os
 import re
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
+
+from conftest import doc_blocks, run_doc_blocks
 
 README = Path(__file__).resolve().parent.parent / "README.md"
 
 
 def section_blocks():
-    text = README.read_text()
-    start = text.index("\n## Use the FMUs\n")
-    end = text.index("\n## ", start + 1)
-    return re.findall(r"```(sh|python)\n(.*?)```", text[start:end], flags=re.S)
+    return doc_blocks(README, "Use the FMUs")
 
 
 def test_the_section_has_the_snippets_the_readme_promises():
@@ -35,20 +31,7 @@ def test_the_section_has_the_snippets_the_readme_promises():
 
 
 def test_every_snippet_runs_as_written(gridfmu_bin, tmp_path):
-    env = dict(os.environ)
-    env["PATH"] = f"{gridfmu_bin.parent}{os.pathsep}{env.get('PATH', '')}"
-    printed = []
-    for i, (kind, code) in enumerate(section_blocks()):
-        if kind == "sh":
-            cmd = ["bash", "-euo", "pipefail", "-c", code]
-        else:
-            script = tmp_path / f"snippet{i}.py"
-            script.write_text(code)
-            cmd = [sys.executable, str(script)]
-        p = subprocess.run(cmd, cwd=tmp_path, env=env, capture_output=True, text=True,
-                           timeout=600)
-        assert p.returncode == 0, f"block {i} ({kind}) failed:\n{code}\n{p.stdout}\n{p.stderr}"
-        printed.append(p.stdout)
+    printed = run_doc_blocks(section_blocks(), gridfmu_bin, tmp_path)
 
     with open(tmp_path / "pair.csv", newline="") as f:
         rows = list(csv.reader(f))

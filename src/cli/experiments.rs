@@ -7,7 +7,7 @@ use std::path::Path;
 
 use gridfmu::fmi::master::{Ordering, RunEnd};
 use gridfmu::studies::experiments::{
-    Comparison, ExperimentRuns, PAPER_DESIGN_B_DIP, PaperExperiment, StepRun, Verdict,
+    Comparison, ExperimentRuns, Measure, PAPER_DESIGN_B_DIP, PaperExperiment, StepRun, Verdict,
     VersusExperiment,
 };
 use gridfmu::studies::pairs::RunResult;
@@ -227,25 +227,24 @@ pub fn verdict_cells(x: &ExperimentRuns) -> (&'static str, String) {
         } => {
             let numbers: Vec<String> = criteria
                 .iter()
-                .map(|(what, ok)| {
-                    let mark = if *ok { "✓" } else { "✗" };
-                    if what.starts_with("Design B's voltage dips") {
-                        format!(
+                .map(|c| {
+                    let mark = if c.holds { "✓" } else { "✗" };
+                    match c.measure {
+                        Measure::PaperDip => format!(
                             "{mark} {} min voltage {:.3} pu (paper: about {PAPER_DESIGN_B_DIP})",
                             b.config, min_voltage[1]
-                        )
-                    } else if what.contains("damping") {
-                        format!("{mark} ζ {:.3} vs {:.3}", damping[0], damping[1])
-                    } else if what.contains("settl") {
-                        format!(
+                        ),
+                        Measure::Damping => {
+                            format!("{mark} ζ {:.3} vs {:.3}", damping[0], damping[1])
+                        }
+                        Measure::Settling => format!(
                             "{mark} settling {:.2} s vs {:.2} s",
                             settling[0], settling[1]
-                        )
-                    } else {
-                        format!(
+                        ),
+                        Measure::MinVoltage => format!(
                             "{mark} min voltage {:.3} vs {:.3} pu",
                             min_voltage[0], min_voltage[1]
-                        )
+                        ),
                     }
                 })
                 .collect();
@@ -283,7 +282,7 @@ fn verdict_text(v: &Verdict, r: &[RunResult]) -> String {
         } => {
             let list: Vec<String> = criteria
                 .iter()
-                .map(|(what, ok)| format!("{what}: {}", if *ok { "yes" } else { "no" }))
+                .map(|c| format!("{}: {}", c.what, if c.holds { "yes" } else { "no" }))
                 .collect();
             format!(
                 "**{}** ({}): damping ratio {} {:.4} vs {} {:.4}; voltage settling {:.2} s vs {:.2} s; minimum voltage {:.4} vs {:.4} pu.",

@@ -95,6 +95,15 @@ fn draw_legend(
         area.draw(&Text::new(label.clone(), (58, y), font.clone()))?;
         y += 26;
     }
+    draw_notes(area, y, notes)
+}
+
+/// The notes of a legend panel, wrapped, from height `y` (px) down.
+fn draw_notes(
+    area: &DrawingArea<BitMapBackend<'_>, Shift>,
+    mut y: i32,
+    notes: &[String],
+) -> Result<(), Box<dyn std::error::Error>> {
     let small = ("sans-serif", 14).into_font();
     for note in notes {
         y += 8;
@@ -309,7 +318,7 @@ pub fn log_figure(
             legend.draw(&Text::new(s.label.to_string(), (58, y), font.clone()))?;
             y += 24;
         }
-        draw_legend(&legend.shrink((0, y - 50), (LEGEND_WIDTH, 300)), &[], notes)?;
+        draw_notes(&legend, y, notes)?;
         root.present()?;
         Ok(())
     };

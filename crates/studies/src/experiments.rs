@@ -226,8 +226,37 @@ pub fn survivable_clearing(
     Ok(None)
 }
 
-/// One criterion of a claim: what it says and whether it holds.
-pub type Criterion = (&'static str, bool);
+/// The figure a criterion compares (its numbers are in [`Verdict::Judged`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Measure {
+    /// The power damping ratios ζ of both configurations.
+    Damping,
+    /// The voltage settling times of both.
+    Settling,
+    /// The minimum voltages of both.
+    MinVoltage,
+    /// The second configuration's minimum voltage against the paper's value.
+    PaperDip,
+}
+
+/// One criterion of a claim: what it says, whether it holds, and the figure it compares.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Criterion {
+    /// What it says.
+    pub what: &'static str,
+    /// Whether it holds.
+    pub holds: bool,
+    /// The figure it compares.
+    pub measure: Measure,
+}
+
+const fn criterion(what: &'static str, holds: bool, measure: Measure) -> Criterion {
+    Criterion {
+        what,
+        holds,
+        measure,
+    }
+}
 
 /// Whether the paper's claim holds on an experiment, by the numbers.
 #[derive(Debug, Clone)]
@@ -254,7 +283,7 @@ pub enum Verdict {
 impl Verdict {
     /// Whether every criterion holds (false if the claim could not be judged).
     pub fn holds(&self) -> bool {
-        matches!(self, Verdict::Judged { criteria, .. } if criteria.iter().all(|c| c.1))
+        matches!(self, Verdict::Judged { criteria, .. } if criteria.iter().all(|c| c.holds))
     }
 }
 
@@ -270,22 +299,34 @@ pub fn verdict(e: &PaperExperiment, r: &[RunResult], f: &[Option<RunFigures>]) -
     let zb = fb.power.damping.unwrap_or(f64::NAN);
     let sa = fa.voltage.settling_time.unwrap_or(f64::INFINITY);
     let sb = fb.voltage.settling_time.unwrap_or(f64::INFINITY);
-    let damping = ("better damping", za > zb);
+    let damping = criterion("better damping", za > zb, Measure::Damping);
     let criteria: Vec<Criterion> = match e.scenario {
-        "line16-19-3ph" => vec![damping, ("voltage settles no later", sa <= sb)],
-        "line5-6-2lg" => vec![(
+        "line16-19-3ph" => vec![
+            damping,
+            criterion("voltage settles no later", sa <= sb, Measure::Settling),
+        ],
+        "line5-6-2lg" => vec![criterion(
             "minimum voltage within 0.02 pu (the PSS hardly affects the voltage controller)",
             (fa.voltage.min - fb.voltage.min).abs() < 0.02,
+            Measure::MinVoltage,
         )],
         "bus20-load-step" => vec![
             damping,
-            ("minimum voltage no lower", fa.voltage.min >= fb.voltage.min),
-            (
+            criterion(
+                "minimum voltage no lower",
+                fa.voltage.min >= fb.voltage.min,
+                Measure::MinVoltage,
+            ),
+            criterion(
                 "Design B's voltage dips to about 0.75 pu (within 0.05 pu)",
                 (fb.voltage.min - PAPER_DESIGN_B_DIP).abs() <= 0.05,
+                Measure::PaperDip,
             ),
         ],
-        _ => vec![damping, ("faster voltage settling", sa < sb)],
+        _ => vec![
+            damping,
+            criterion("faster voltage settling", sa < sb, Measure::Settling),
+        ],
     };
     Verdict::Judged {
         criteria,
