@@ -66,7 +66,7 @@ fn ne39_pai_is_small_signal_stable_in_every_configuration() {
 }
 
 #[test]
-fn ne39_pai_manual_matches_the_independent_model_of_reconstruction_md() {
+fn ne39_pai_manual_matches_the_independent_model_of_docs_model_md() {
     // docs/model.md §D2: every machine at fixed field, least damped −0.026 ± j9.63 (ζ ≈ 0.0027).
     let ev = nonzero(&modes("ne39-pai", Configuration::Manual));
     let (re, im) = ev[0];
