@@ -2,9 +2,10 @@
 # Runs every test of gridfmu: formatting and lints, the Rust unit and integration tests, the
 # conformance matrix, a one-hour soak, a leak check of the FMUs under valgrind, a bounded fuzz run
 # under AddressSanitizer, the fmi crate as a third importer, and the Python validation with fmpy,
-# libcosim and fmu-manipulation-toolbox (in its own virtual environment, created on first use).
-# Needs Rust, Python 3 and gcc; installs the rest itself (valgrind, libclang for the fmi crate,
-# libtbb12 for ecos, the Python wheels) where it can.
+# libcosim and fmu-manipulation-toolbox (in its own virtual environment, created on first use),
+# and the FMUs' win64 binaries under Wine. Needs Rust, Python 3 and gcc; installs the rest itself
+# (valgrind, libclang for the fmi crate, libtbb12 for ecos, mingw-w64 and Wine, the Rust target
+# x86_64-pc-windows-gnu, the Python wheels) where it can.
 set -euo pipefail
 cd "$(dirname "$0")"
 root=$(pwd)
@@ -43,10 +44,29 @@ rm -rf "$designs"
 GRIDFMU_DESIGN_DIR="$designs" cargo test --release
 cargo build --release   # puts the binary and libgridfmu_models.so in target/release
 
+step "win64: the FMUs' DLL and gridfmu's tools cross-built for x86_64-pc-windows-gnu"
+# Debian's mingw-w64 links them; Wine runs them in validation/test_win64.py.
+if ! command -v x86_64-w64-mingw32-gcc >/dev/null || ! command -v wine >/dev/null; then
+    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
+        (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+            gcc-mingw-w64-x86-64 wine64) >/dev/null
+    else
+        echo "needs gcc-mingw-w64-x86-64 and wine64 (Debian packages)" >&2
+        exit 1
+    fi
+fi
+rustup target list --installed | grep -qx x86_64-pc-windows-gnu || rustup target add x86_64-pc-windows-gnu
+win64="$root/target/x86_64-pc-windows-gnu/release"
+cargo build --release --locked --target x86_64-pc-windows-gnu -p gridfmu-models --no-default-features --lib
+cargo build --release --locked --target x86_64-pc-windows-gnu --bin gridfmu --example conformance --example state_transfer
+cargo build --release --example state_transfer
+ls -l "$win64/gridfmu_models.dll" "$root/target/release/libgridfmu_models.so"
+
 step "exporting the FMUs for the Python validation"
 fmus="$root/target/validation-fmus"
 rm -rf "$fmus" && mkdir -p "$fmus"
-./target/release/gridfmu export --design data/designs/test-diagonal-7.json --out "$fmus"
+./target/release/gridfmu export --design data/designs/test-diagonal-7.json --out "$fmus" \
+    --platforms linux64,win64 --library "win64=$win64/gridfmu_models.dll"
 bash tests/fixtures/c_fmu/build_fmu.sh "$fmus" >/dev/null
 ls "$fmus"
 
@@ -95,7 +115,7 @@ if [ ! -x "$venv/bin/python" ]; then
 fi
 "$venv/bin/pip" install -q --disable-pip-version-check -r validation/requirements.txt
 GRIDFMU_BIN="$root/target/release/gridfmu" GRIDFMU_FMU_DIR="$fmus" GRIDFMU_DESIGN_DIR="$designs" \
-    "$venv/bin/python" -m pytest validation -q -p no:cacheprovider
+    GRIDFMU_WIN64_DIR="$win64" "$venv/bin/python" -m pytest validation -q -p no:cacheprovider
 step "the work tree is as the tests found it"
 if [ -n "$git_before" ]; then
     git_after=$(git -C "$root" status --porcelain; echo end)

@@ -84,7 +84,7 @@ fn main() {
         &FmuConfig::RobustExcitation {
             design: Box::new(design),
         },
-        &library(),
+        library(),
         &dir,
         "bench",
     )

@@ -93,7 +93,7 @@ fn main() {
             &FmuConfig::NewEngland39 {
                 plant: Box::new(cfg),
             },
-            &library(),
+            library(),
             &dir.join(format!("{case}-{}", scenario.name)),
             "bench",
         )

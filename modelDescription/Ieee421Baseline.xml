@@ -142,10 +142,10 @@
       <Real unit="pu" start="0.9972"/>
     </ScalarVariable>
     <ScalarVariable name="Ifd0" valueReference="40" description="G4 field current at the operating point" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="1.6514837186066385"/>
+      <Real unit="pu" start="1.6514837186066353"/>
     </ScalarVariable>
     <ScalarVariable name="Efd0" valueReference="41" description="G4 field voltage at the operating point" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="1.6514837186066385"/>
+      <Real unit="pu" start="1.6514837186066353"/>
     </ScalarVariable>
     <ScalarVariable name="integratorStep" valueReference="42" description="internal RK4 substep (s); the last substep lands on the communication point" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s" min="0.0" start="0.001"/>

@@ -46,7 +46,7 @@
       <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[1,4]" valueReference="7" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="6261.6048297831685"/>
+      <Real unit="1/s" start="6036.568137563883"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[1,5]" valueReference="8" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="0.0"/>
@@ -58,172 +58,172 @@
       <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[2,1]" valueReference="11" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-0.22006031140385376"/>
+      <Real unit="1/s" start="-0.22016653676938144"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[2,2]" valueReference="12" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0.7084787805895449"/>
+      <Real unit="1/s" start="0.6686838816545473"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[2,3]" valueReference="13" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-0.11551734376420042"/>
+      <Real unit="1/s" start="-0.11526768970001222"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[2,4]" valueReference="14" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="58.693297154212615"/>
+      <Real unit="1/s" start="55.11495904984025"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[2,5]" valueReference="15" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0.0076158512388792895"/>
+      <Real unit="1/s" start="0.007613872542257767"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[2,6]" valueReference="16" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-0.008110088570857042"/>
+      <Real unit="1/s" start="-0.007640559959325526"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[2,7]" valueReference="17" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-0.004611847319833036"/>
+      <Real unit="1/s" start="-0.0046090059205378085"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[3,1]" valueReference="18" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-4.927710240411737"/>
+      <Real unit="1/s" start="-4.885969314085571"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[3,2]" valueReference="19" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="522.0190006932402"/>
+      <Real unit="1/s" start="520.7238758613071"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[3,3]" valueReference="20" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-15.564785162207798"/>
+      <Real unit="1/s" start="-15.585290015723054"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[3,4]" valueReference="21" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-371.31314877545617"/>
+      <Real unit="1/s" start="-371.74055491600217"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[3,5]" valueReference="22" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-0.08931453844504882"/>
+      <Real unit="1/s" start="-0.08926320104352614"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[3,6]" valueReference="23" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="1.4191943574283556"/>
+      <Real unit="1/s" start="1.4899342430212075"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[3,7]" valueReference="24" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-0.22777732443879442"/>
+      <Real unit="1/s" start="-0.22838014429854678"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[4,1]" valueReference="25" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-4.707418826487777"/>
+      <Real unit="1/s" start="-4.707436841991923"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[4,2]" valueReference="26" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0.0240829662579752"/>
+      <Real unit="1/s" start="0.02434436214638176"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[4,3]" valueReference="27" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="20.416495749034034"/>
+      <Real unit="1/s" start="20.416543832798936"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[4,4]" valueReference="28" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-5012.571366009925"/>
+      <Real unit="1/s" start="-5012.387530831901"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[4,5]" valueReference="29" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0.23847970590615344"/>
+      <Real unit="1/s" start="0.23848027318508613"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[4,6]" valueReference="30" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-0.00019347678738095394"/>
+      <Real unit="1/s" start="-0.00019202621022607508"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[4,7]" valueReference="31" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="1.0671759247677524"/>
+      <Real unit="1/s" start="1.0671773260768307"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[5,1]" valueReference="32" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="29.58857994451713"/>
+      <Real unit="1/s" start="29.646292612096676"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[5,2]" valueReference="33" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="39.56876830759551"/>
+      <Real unit="1/s" start="40.32469437510056"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[5,3]" valueReference="34" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="13.348379446284047"/>
+      <Real unit="1/s" start="13.360149178910428"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[5,4]" valueReference="35" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-3998.995680470611"/>
+      <Real unit="1/s" start="-4156.88934585065"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[5,5]" valueReference="36" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-56.216496389766355"/>
+      <Real unit="1/s" start="-56.1170439813998"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[5,6]" valueReference="37" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-366.894453487597"/>
+      <Real unit="1/s" start="-366.5039863474879"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[5,7]" valueReference="38" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-18.895640457712208"/>
+      <Real unit="1/s" start="-18.901141586434044"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[6,1]" valueReference="39" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-0.19106155833381588"/>
+      <Real unit="1/s" start="-0.19079436884848042"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[6,2]" valueReference="40" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-1.3107357776135038"/>
+      <Real unit="1/s" start="-1.3269811235404403"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[6,3]" valueReference="41" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-0.09885982229879973"/>
+      <Real unit="1/s" start="-0.09898306510810334"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[6,4]" valueReference="42" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="236.01655380504462"/>
+      <Real unit="1/s" start="244.22338784463483"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[6,5]" valueReference="43" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0.48477651271424066"/>
+      <Real unit="1/s" start="0.4848376109462704"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[6,6]" valueReference="44" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="1.0194166404046827"/>
+      <Real unit="1/s" start="1.040156269701099"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[6,7]" valueReference="45" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-0.11229001469781018"/>
+      <Real unit="1/s" start="-0.11234805142035563"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[7,1]" valueReference="46" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-14.633578403823314"/>
+      <Real unit="1/s" start="-14.678448652887305"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[7,2]" valueReference="47" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-48.29204903036111"/>
+      <Real unit="1/s" start="-49.163976371908035"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[7,3]" valueReference="48" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="24.150503982326832"/>
+      <Real unit="1/s" start="24.181488572533244"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[7,4]" valueReference="49" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-22191.237421984413"/>
+      <Real unit="1/s" start="-22276.759736474345"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[7,5]" valueReference="50" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="15.158811348409428"/>
+      <Real unit="1/s" start="15.154047567198074"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[7,6]" valueReference="51" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-11.848233248387718"/>
+      <Real unit="1/s" start="-12.169420816441445"/>
     </ScalarVariable>
     <ScalarVariable name="Ac[7,7]" valueReference="52" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-57.12385398230684"/>
+      <Real unit="1/s" start="-57.0385236982177"/>
     </ScalarVariable>
     <ScalarVariable name="Bc[1]" valueReference="53" description="observer gain acting on dVtr (Bc = L, eq. 28)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-6261.6048297831685"/>
+      <Real start="-6036.568137563883"/>
     </ScalarVariable>
     <ScalarVariable name="Bc[2]" valueReference="54" description="observer gain acting on dVtr (Bc = L, eq. 28)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-58.69328281656471"/>
+      <Real start="-55.114945562809936"/>
     </ScalarVariable>
     <ScalarVariable name="Bc[3]" valueReference="55" description="observer gain acting on dVtr (Bc = L, eq. 28)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="371.0729598143067"/>
+      <Real start="371.50041717901235"/>
     </ScalarVariable>
     <ScalarVariable name="Bc[4]" valueReference="56" description="observer gain acting on dVtr (Bc = L, eq. 28)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="4962.582034718624"/>
+      <Real start="4962.398356309413"/>
     </ScalarVariable>
     <ScalarVariable name="Bc[5]" valueReference="57" description="observer gain acting on dVtr (Bc = L, eq. 28)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3999.017301378712"/>
+      <Real start="4156.911315585671"/>
     </ScalarVariable>
     <ScalarVariable name="Bc[6]" valueReference="58" description="observer gain acting on dVtr (Bc = L, eq. 28)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-236.0165724210441"/>
+      <Real start="-244.2234063210623"/>
     </ScalarVariable>
     <ScalarVariable name="Bc[7]" valueReference="59" description="observer gain acting on dVtr (Bc = L, eq. 28)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="22191.28650960913"/>
+      <Real start="22276.809570285368"/>
     </ScalarVariable>
     <ScalarVariable name="Cc[1]" valueReference="60" description="state feedback giving Vc (Cc = K, eq. 29)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-0.5374383858441042"/>
+      <Real start="-0.5326887141919264"/>
     </ScalarVariable>
     <ScalarVariable name="Cc[2]" valueReference="61" description="state feedback giving Vc (Cc = K, eq. 29)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="59.41437032561025"/>
+      <Real start="59.26708993994242"/>
     </ScalarVariable>
     <ScalarVariable name="Cc[3]" valueReference="62" description="state feedback giving Vc (Cc = K, eq. 29)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-1.6931106781432577"/>
+      <Real start="-1.6954480781214814"/>
     </ScalarVariable>
     <ScalarVariable name="Cc[4]" valueReference="63" description="state feedback giving Vc (Cc = K, eq. 29)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-0.027337464473330766"/>
+      <Real start="-0.027331692507104148"/>
     </ScalarVariable>
     <ScalarVariable name="Cc[5]" valueReference="64" description="state feedback giving Vc (Cc = K, eq. 29)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-0.01112532997823178"/>
+      <Real start="-0.011119510608276673"/>
     </ScalarVariable>
     <ScalarVariable name="Cc[6]" valueReference="65" description="state feedback giving Vc (Cc = K, eq. 29)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.16152772026360593"/>
+      <Real start="0.16957944676471373"/>
     </ScalarVariable>
     <ScalarVariable name="Cc[7]" valueReference="66" description="state feedback giving Vc (Cc = K, eq. 29)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-0.027857067830962805"/>
+      <Real start="-0.027925738123961614"/>
     </ScalarVariable>
     <ScalarVariable name="VcMin" valueReference="67" description="lower limit of Vc" causality="parameter" variability="tunable" initial="exact">
       <Real unit="pu" start="-0.1"/>
@@ -232,22 +232,22 @@
       <Real unit="pu" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="Kstab" valueReference="69" description="PSS gain" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="pu" start="5.372265270470875"/>
+      <Real unit="pu" start="5.341147641479762"/>
     </ScalarVariable>
     <ScalarVariable name="Tw" valueReference="70" description="washout time constant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="T1" valueReference="71" description="first lead time constant" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.25203525402703464"/>
+      <Real unit="s" start="0.2520554471204381"/>
     </ScalarVariable>
     <ScalarVariable name="T2" valueReference="72" description="first lag time constant" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.07417744411869662"/>
+      <Real unit="s" start="0.07420877630093037"/>
     </ScalarVariable>
     <ScalarVariable name="T3" valueReference="73" description="second lead time constant" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.25203525402703464"/>
+      <Real unit="s" start="0.2520554471204381"/>
     </ScalarVariable>
     <ScalarVariable name="T4" valueReference="74" description="second lag time constant" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.07417744411869662"/>
+      <Real unit="s" start="0.07420877630093037"/>
     </ScalarVariable>
     <ScalarVariable name="VsMin" valueReference="75" description="lower limit of Vs" causality="parameter" variability="tunable" initial="exact">
       <Real unit="pu" start="-0.1"/>

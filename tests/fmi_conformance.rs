@@ -19,7 +19,7 @@ const KNOWN_FINDINGS: &[&str] = &[];
 fn every_exported_fmu_passes_the_conformance_matrix() {
     let dir = common::temp_dir("conformance");
     for cfg in common::default_configs() {
-        fmus::export(&cfg, &common::library(), &dir, "conformance test").expect("export");
+        fmus::export(&cfg, common::library(), &dir, "conformance test").expect("export");
     }
     let found = conformance::gridfmu_fmus(&dir).expect("list");
     assert!(found.len() >= 2, "{found:?}");

@@ -21,7 +21,7 @@ fn export_baseline(case: &Case, tag: &str) -> PathBuf {
         &FmuConfig::Ieee421Baseline {
             baseline: Box::new(BaselineConfig::new(case).unwrap()),
         },
-        &common::library(),
+        common::library(),
         &common::temp_dir(tag),
         "test",
     )
@@ -46,7 +46,7 @@ fn the_baseline_pair_matches_the_library_baseline() {
         &FmuConfig::NewEngland39 {
             plant: Box::new(cfg),
         },
-        &common::library(),
+        common::library(),
         &common::temp_dir("baseline-pair-plant"),
         "test",
     )

@@ -30,7 +30,7 @@ fn the_designed_pair_rides_through_and_matches_the_library() {
             &FmuConfig::NewEngland39 {
                 plant: Box::new(cfg),
             },
-            &common::library(),
+            common::library(),
             &common::temp_dir(&format!("designed-{}", scenario.name)),
             "test",
         )
@@ -112,7 +112,7 @@ fn the_pairs_pulse_response_carries_the_closed_loop_modes() {
         &FmuConfig::NewEngland39 {
             plant: Box::new(pcfg),
         },
-        &common::library(),
+        common::library(),
         &common::temp_dir("pulse-pair-plant"),
         "test",
     )

@@ -32,7 +32,7 @@ fn export_plant(case: &str, config: Configuration, tag: &str) -> PathBuf {
         &FmuConfig::NewEngland39 {
             plant: Box::new(cfg),
         },
-        &common::library(),
+        common::library(),
         &common::temp_dir(tag),
         "test",
     )

@@ -22,7 +22,7 @@ fn export(case: &str, config: Configuration, scenario: Scenario, tag: &str) -> P
         &FmuConfig::NewEngland39 {
             plant: Box::new(cfg),
         },
-        &common::library(),
+        common::library(),
         &common::temp_dir(tag),
         "test",
     )

@@ -81,7 +81,7 @@ fn cosimulate() -> (Vec<f64>, Vec<(String, Vec<f64>)>) {
         &FmuConfig::NewEngland39 {
             plant: Box::new(cfg),
         },
-        &common::library(),
+        common::library(),
         &common::temp_dir("pulse"),
         "test",
     )

@@ -266,7 +266,22 @@ fn a_missing_binary_and_a_partial_abi_are_named() {
     let path = dir.join("nobinary.fmu");
     write(&path, &without);
     let err = load_error(&path);
-    assert!(err.contains("no binary for linux64"), "{err}");
+    assert!(
+        err.contains(
+            "no binary for linux64 (expected binaries/linux64/RobustExcitation.so; binaries for: none)"
+        ),
+        "{err}"
+    );
+    // Only another platform's binary: the error says which platforms the FMU serves.
+    let mut win_only = without.clone();
+    win_only.push((
+        "binaries/win64/RobustExcitation.dll".to_string(),
+        b"MZ".to_vec(),
+    ));
+    let path = dir.join("winonly.fmu");
+    write(&path, &win_only);
+    let err = load_error(&path);
+    assert!(err.contains("binaries for: win64)"), "{err}");
     // A library with only part of the 34 functions.
     let c = dir.join("partial.c");
     std::fs::write(

@@ -278,10 +278,12 @@ fn the_report_of_the_paper_case() {
 /// another kind (ESAC1A's lead-lag state with TB = TC = 0 in `baseline`) is not taken for it.
 #[test]
 fn the_zero_pair_is_the_common_angle_shift_by_its_eigenvector() {
-    for (case, config, pair) in [
-        ("ne39-paper", Configuration::None, 2),
-        ("ne39-pai", Configuration::None, 1), // a complex pair, listed once
-        ("ne39-paper", Configuration::Baseline, 2),
+    // Round-off splits the double zero either into two real modes or into a complex pair, which
+    // is listed once; either way the pair's two eigenvalues must be there.
+    for (case, config) in [
+        ("ne39-paper", Configuration::None),
+        ("ne39-pai", Configuration::None),
+        ("ne39-paper", Configuration::Baseline),
     ] {
         let case = load_case(case).unwrap();
         let opts = ModalOptions::default();
@@ -296,9 +298,10 @@ fn the_zero_pair_is_the_common_angle_shift_by_its_eigenvector() {
             .iter()
             .filter(|m| m.is_common_angle_shift(names))
             .collect();
+        let eigenvalues: usize = shifts.iter().map(|m| if m.im > 0.0 { 2 } else { 1 }).sum();
         assert_eq!(
-            shifts.len(),
-            pair,
+            eigenvalues,
+            2,
             "{} {config}: zero modes {:?}",
             case.name,
             zeros

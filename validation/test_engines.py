@@ -1,8 +1,9 @@
-"""Other co-simulation engines run gridfmu's FMUs (issue 14, part 3, begun): DNV's libcosim
-(PyPI `libcosimpy`, the Open Simulation Platform's engine) runs the designed pair wired by hand
-from its SSP package's connections, and both SSP packages as they are (their step from the SSD's
-OSP annotation); Vico/ecos runs both SSP packages; fmu-manipulation-toolbox's checker passes
-every FMU of the export.
+"""Other co-simulation engines run gridfmu's FMUs: DNV's libcosim (PyPI `libcosimpy`, the Open
+Simulation Platform's engine) runs every FMU alone, the designed pair wired by hand from its SSP
+package's connections, and both SSP packages as they are (their step from the SSD's OSP
+annotation); Vico/ecos runs every FMU alone and both SSP packages; fmu-manipulation-toolbox's
+checker passes every FMU of the export, and its `fmucontainer` puts the pair into one FMU that
+fmpy runs as gridfmu's Gauss-Seidel master does.
 
 libcosim's fixed-step algorithm is a Jacobi scheme: at each point every slave's inputs are set from
 the outputs of the previous point, then all step. Its time-series sample k is the value at t_k = k·h,
@@ -76,6 +77,60 @@ def libcosim_run(fmus: dict, wires, signals, stop, h):
     return result
 
 
+ALONE = {  # FMU -> outputs compared when it runs alone, its inputs at their start values (0)
+    "NewEngland39": ["G4.Vt", "G4.P", "G2.Vt", "G2.delta", "G2.dOmega", "G4.dVtr"],
+    "RobustExcitation": ["G4.Vc", "G2.Vs"],
+    "Ieee421Baseline": ["G4.dEfd", "G2.Vs"],
+}
+ALONE_STOP = 2.0  # s: the plant's line 5-6 fault (1.0-1.15 s) and 0.85 s after it
+
+
+def ecos_alone(fmu: Path, signals, stop, h):
+    """Run one FMU alone in ecos, as a one-model simulation structure."""
+    from ecospy import EcosSimulation
+    from ecospy.EcosSimulationStructure import EcosSimulationStructure
+
+    rows = []
+    structure = EcosSimulationStructure()
+    structure.add_model("alone", fmu)
+    with EcosSimulation(structure=structure, step_size=h) as sim:
+        sim.init()
+        rows.append([sim.get_real(f"alone::{v}") for v in signals])
+        for _ in range(int(round(stop / h))):
+            sim.step()
+            rows.append([sim.get_real(f"alone::{v}") for v in signals])
+    return np.array(rows)
+
+
+@pytest.mark.parametrize("model", list(ALONE))
+@pytest.mark.parametrize("engine", ["libcosim", "ecos"])
+def test_every_fmu_runs_alone_as_in_gridfmu(engine, model, pair, gridfmu_bin, tmp_path, figures):
+    """Each FMU of the export alone, 2 s at 5 ms (the plant through its line 5-6 fault, the
+    controllers at their operating point): sample k against gridfmu's row k, bound 1e-12
+    relative (no coupling, so no ordering to match)."""
+    fmu = pair / f"{model}.fmu"
+    signals = ALONE[model]
+    ours = run_cosim(gridfmu_bin, {"alone": fmu}, ALONE_STOP, H, tmp_path,
+                     record=[f"alone.{v}" for v in signals])
+    if engine == "libcosim":
+        r = libcosim_run({"alone": fmu}, [], [f"alone.{v}" for v in signals], ALONE_STOP, H)
+        theirs = np.column_stack([r[f"alone.{v}"] for v in signals])
+    else:
+        theirs = ecos_alone(fmu, signals, ALONE_STOP, H)
+    # libcosim's series holds the samples at 0 … 2 s − h, ecos's the end point too.
+    n = min(len(theirs), int(round(ALONE_STOP / H)) + 1)
+    assert n >= int(round(ALONE_STOP / H)), len(theirs)
+    worst = 0.0
+    for k, v in enumerate(signals):
+        a, b = theirs[:n, k], ours[f"alone.{v}"][:n]
+        worst = max(worst, float(np.max(np.abs(a - b) / np.maximum(1.0, np.abs(b)))))
+    figures(f"{engine}, {model}.fmu alone ({ALONE_STOP:g} s): max relative difference from "
+            "gridfmu", worst)
+    assert worst <= 1e-12, worst
+    if model == "NewEngland39":
+        assert np.min(theirs[:, signals.index("G2.Vt")]) < 0.9, "the fault shows"
+
+
 def test_libcosim_runs_the_designed_pair_as_gridfmu_does(pair, gridfmu_bin, tmp_path, figures):
     wires, bindings = pair_wiring(pair / "NewEngland39_RobustExcitation.ssp")
     assert bindings == {}  # `designed`: nothing bound
@@ -101,9 +156,11 @@ def test_libcosim_runs_the_designed_pair_as_gridfmu_does(pair, gridfmu_bin, tmp_
             "set, pu)", vs)
 
 
-@pytest.fixture(scope="module", params=["designed", "baseline-fmu"])
+@pytest.fixture(scope="module", params=["designed", "vc", "baseline-fmu"])
 def package(request, gridfmu_bin, design_file, tmp_path_factory):
-    """`gridfmu export --plant-config K`: (K, folder, partner instance, partner FMU, SSP package)."""
+    """`gridfmu export --plant-config K`: (K, folder, partner instance, partner FMU, SSP package).
+    `vc`'s package binds the controller's parameter enablePss = false (G2's PSS off): an engine
+    that ignored the binding would run the designed pair and miss by far more than the bound."""
     pc = request.param
     out = tmp_path_factory.mktemp(f"engines-ssp-{pc}")
     p = subprocess.run([str(gridfmu_bin), "export", "--out", str(out), "--scenario", SCENARIO,
@@ -125,7 +182,8 @@ def test_libcosim_runs_the_ssp_packages_from_their_own_step(package, gridfmu_bin
     from libcosimpy.CosimObserver import CosimObserver
 
     pc, out, partner, partner_fmu, ssp = package
-    wires, _ = pair_wiring(ssp)
+    wires, bindings = pair_wiring(ssp)
+    assert bindings == ({"ctrl.enablePss": 0.0} if pc == "vc" else {}), bindings
     ex = CosimExecution.from_ssp_file(str(ssp))  # no step given: the package's own
     index = {s.name.decode(): s.index for s in ex.slave_infos()}
     assert set(index) == {"plant", partner}, index
@@ -139,7 +197,7 @@ def test_libcosim_runs_the_ssp_packages_from_their_own_step(package, gridfmu_bin
         observer.start_time_series(index["plant"], refs["plant"][v], CosimVariableType.REAL)
     assert ex.simulate_until(target_time=int(round(STOP * 1e9)))
     fmus = {"plant": out / "NewEngland39.fmu", partner: out / partner_fmu}
-    ours = run_cosim(gridfmu_bin, fmus, STOP, H, tmp_path, connect=wires,
+    ours = run_cosim(gridfmu_bin, fmus, STOP, H, tmp_path, connect=wires, params=bindings,
                      record=[f"plant.{v}" for v in plant_signals], ordering="jacobi")
     worst = 0.0
     for v in plant_signals:
@@ -161,11 +219,13 @@ def test_ecos_runs_the_ssp_packages_as_gridfmu_does(package, gridfmu_bin, tmp_pa
     from ecospy import EcosSimulation
 
     pc, out, partner, partner_fmu, ssp = package
-    wires, _ = pair_wiring(ssp)
+    wires, bindings = pair_wiring(ssp)
+    assert bindings == ({"ctrl.enablePss": 0.0} if pc == "vc" else {}), bindings
     signals = ["G4.Vt", "G4.P", "G2.Vt", "G2.delta"]
     rows = []
     with EcosSimulation(ssp_path=str(ssp), step_size=H) as sim:
-        sim.init()
+        # ecos applies an SSD's parameter set only when it is named (`vc`'s is "ctrl").
+        sim.init(parameter_set="ctrl" if bindings else None)
         rows.append([sim.get_real(f"plant::{v}") for v in signals])
         for _ in range(int(round(STOP / H))):
             sim.step()
@@ -173,7 +233,7 @@ def test_ecos_runs_the_ssp_packages_as_gridfmu_does(package, gridfmu_bin, tmp_pa
         assert abs(sim.get_time() - STOP) < 1e-9
     theirs = np.array(rows)
     fmus = {"plant": out / "NewEngland39.fmu", partner: out / partner_fmu}
-    ours = run_cosim(gridfmu_bin, fmus, STOP, H, tmp_path, connect=wires,
+    ours = run_cosim(gridfmu_bin, fmus, STOP, H, tmp_path, connect=wires, params=bindings,
                      record=[f"plant.{v}" for v in signals], ordering="jacobi")
     worst = 0.0
     for k, v in enumerate(signals):
@@ -183,6 +243,93 @@ def test_ecos_runs_the_ssp_packages_as_gridfmu_does(package, gridfmu_bin, tmp_pa
     figures(f"ecos, SSP package {pc} ({SCENARIO}, 5 ms): max relative difference from gridfmu "
             "(Jacobi), plant signals", worst)
     assert worst <= 1e-12, worst
+
+
+def ecos_binary(name):
+    """ecospy ships ecos's command line and its FMU proxy beside the library."""
+    import ecospy
+
+    exe = Path(ecospy.__file__).parent / "binaries" / name
+    assert exe.is_file(), exe
+    exe.chmod(exe.stat().st_mode | 0o111)  # the wheel does not keep the execute bit
+    return exe
+
+
+def test_ecos_command_line_runs_the_ssp_packages_as_gridfmu_does(package, gridfmu_bin, tmp_path,
+                                                                 figures):
+    """`ecos simulate --path PACKAGE.ssp --stepSize 0.005 --stopTime 10` (ecos's own command
+    line) writes a CSV of every variable at t = 0 … 9.995 s, printed with 6 decimals; its plant
+    signals against gridfmu's Jacobi run, row for row. Bound: half a unit of the last printed
+    decimal, 5e-7 absolute (the CSV's resolution; the engine itself agrees to 1e-12 above)."""
+    pc, out, partner, partner_fmu, ssp = package
+    ecos_binary("proxyfmu")
+    _, bindings = pair_wiring(ssp)
+    named = ["--parameterSet", "ctrl"] if bindings else []  # applied only when named
+    p = subprocess.run([str(ecos_binary("ecos")), "simulate", "--path", str(ssp), "--stopTime",
+                        repr(STOP), "--stepSize", repr(H), "-l", "err", *named], cwd=tmp_path,
+                       capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stdout + p.stderr
+    csv_path = tmp_path / f"{ssp.stem}.csv"
+    with open(csv_path) as f:
+        # ", " separates the columns; names such as ctrl::Ac[4,1][REAL] hold a bare comma.
+        header = [h.strip() for h in f.readline().rstrip().rstrip(",").split(", ")]
+        data = np.array([[float(x) for x in line.rstrip().rstrip(",").split(", ")]
+                         for line in f if line.strip()])
+    assert data.shape[1] == len(header), (data.shape, len(header))
+    signals = ["G4.Vt", "G4.P", "G2.Vt", "G2.delta"]
+    wires, bindings = pair_wiring(ssp)
+    assert bindings == ({"ctrl.enablePss": 0.0} if pc == "vc" else {}), bindings
+    fmus = {"plant": out / "NewEngland39.fmu", partner: out / partner_fmu}
+    ours = run_cosim(gridfmu_bin, fmus, STOP, H, tmp_path, connect=wires, params=bindings,
+                     record=[f"plant.{v}" for v in signals], ordering="jacobi")
+    t = data[:, header.index("time")]
+    assert len(t) == int(round(STOP / H)) and abs(t[-1] - (STOP - H)) < 1e-9
+    worst = 0.0
+    for v in signals:
+        a = data[:, header.index(f"plant::{v}[REAL]")]
+        b = ours[f"plant.{v}"][:len(a)]
+        worst = max(worst, float(np.max(np.abs(a - b))))
+    figures(f"ecos command line, SSP package {pc} ({SCENARIO}): max |difference| from gridfmu "
+            "(Jacobi), plant signals, 6 printed decimals", worst)
+    assert worst <= 5e-7 + 1e-12 * 1000, worst  # plus round-off of values up to ~1000 (MW)
+
+
+def test_ecos_runs_each_fmu_in_its_own_process_as_gridfmu_does(pair, gridfmu_bin, tmp_path,
+                                                               figures):
+    """ecos's `proxyfmu://localhost?file=…` models: each FMU in a process of its own (ecos's
+    proxyfmu server), the pair wired as its SSP package wires it, 10 s at 5 ms; plant signals
+    against gridfmu's Jacobi run (bound 1e-12 relative)."""
+    from ecospy import EcosSimulation
+    from ecospy.EcosSimulationStructure import EcosSimulationStructure
+
+    ecos_binary("proxyfmu")
+    wires, _ = pair_wiring(pair / "NewEngland39_RobustExcitation.ssp")
+    fmus = {"plant": pair / "NewEngland39.fmu", "ctrl": pair / "RobustExcitation.fmu"}
+    structure = EcosSimulationStructure()
+    for name, path in fmus.items():
+        structure.add_model(name, f"proxyfmu://localhost?file={path}")
+    for a, b in wires:
+        structure.make_real_connection(a.replace(".", "::", 1), b.replace(".", "::", 1))
+    signals = ["G4.Vt", "G4.P", "G2.Vt", "G2.delta"]
+    rows = []
+    with EcosSimulation(structure=structure, step_size=H) as sim:
+        sim.init()
+        rows.append([sim.get_real(f"plant::{v}") for v in signals])
+        for _ in range(int(round(STOP / H))):
+            sim.step()
+            rows.append([sim.get_real(f"plant::{v}") for v in signals])
+    theirs = np.array(rows)
+    ours = run_cosim(gridfmu_bin, fmus, STOP, H, tmp_path, connect=wires,
+                     record=[f"plant.{v}" for v in signals], ordering="jacobi")
+    worst = 0.0
+    for k, v in enumerate(signals):
+        b = ours[f"plant.{v}"]
+        assert len(b) == len(theirs)
+        worst = max(worst, float(np.max(np.abs(theirs[:, k] - b) / np.maximum(1.0, np.abs(b)))))
+    figures(f"ecos, one process per FMU (proxyfmu), designed pair ({SCENARIO}): max relative "
+            "difference from gridfmu (Jacobi), plant signals", worst)
+    assert worst <= 1e-12, worst
+    assert np.min(theirs[:, signals.index("G2.Vt")]) < 0.9, "the fault shows"
 
 
 def fmutool(*args):
@@ -215,3 +362,49 @@ def test_fmu_manipulation_toolbox_finds_every_fmu_compliant(pair, tmp_path):
     text = p.stdout + p.stderr
     assert "semantic error(s) against the FMI-2 standard" in text, text
     assert "<Outputs> lists 'G4.Vc', which is not an output" in text, text
+
+
+def test_fmucontainer_runs_the_pair_in_one_fmu_as_gridfmu_does(pair, gridfmu_bin, tmp_path,
+                                                               figures):
+    """fmu-manipulation-toolbox's `fmucontainer -sequential` builds one FMU holding the plant and
+    the controller, wired as the SSP package wires them (its CSV description, written here);
+    fmpy runs that FMU. Sequential mode steps the plant, then the controller with the plant's new
+    outputs: gridfmu's Gauss-Seidel order. Bound: 1e-12 relative on every exposed output, the
+    feedthrough ones included (the container sets inputs before it samples, as gridfmu does)."""
+    wires, _ = pair_wiring(pair / "NewEngland39_RobustExcitation.ssp")
+    name = {"plant": "NewEngland39.fmu", "ctrl": "RobustExcitation.fmu"}
+    exposed = ["plant.G4.Vt", "plant.G2.Vt", "plant.G2.delta", "ctrl.G4.Vc", "ctrl.G2.Vs"]
+    lines = ["rule;from_fmu;from_port;to_fmu;to_port"]
+    lines += [f"FMU;{f};;;" for f in name.values()]
+    for a, b in wires:
+        (ia, va), (ib, vb) = a.split(".", 1), b.split(".", 1)
+        lines.append(f"LINK;{name[ia]};{va};{name[ib]};{vb}")
+    for s in exposed:
+        inst, var = s.split(".", 1)
+        lines.append(f"OUTPUT;{name[inst]};{var};;{s}")
+    work = tmp_path / "container"
+    work.mkdir()
+    for f in name.values():
+        shutil.copy(pair / f, work / f)
+    (work / "pair.csv").write_text("\n".join(lines) + "\n")
+    exe = Path(sys.executable).parent / "fmucontainer"
+    tool = str(exe) if exe.exists() else shutil.which("fmucontainer")
+    assert tool, "fmucontainer (fmu-manipulation-toolbox) is not installed"
+    p = subprocess.run([tool, "-container", f"pair.csv:{H}", "-fmu-directory", str(work),
+                        "-sequential"], capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0 and (work / "pair.fmu").is_file(), p.stdout + p.stderr
+    r = fmpy.simulate_fmu(str(work / "pair.fmu"), stop_time=STOP, step_size=H,
+                          output_interval=H, output=exposed)
+    ours = run_cosim(gridfmu_bin, {"plant": pair / name["plant"], "ctrl": pair / name["ctrl"]},
+                     STOP, H, tmp_path, connect=wires, record=exposed, ordering="gauss-seidel")
+    n = int(round(STOP / H)) + 1
+    assert len(r) == n and len(ours["time"]) == n
+    assert np.max(np.abs(r["time"] - ours["time"])) < 1e-9
+    worst = 0.0
+    for s in exposed:
+        a, b = np.asarray(r[s], dtype=float), ours[s]
+        worst = max(worst, float(np.max(np.abs(a - b) / np.maximum(1.0, np.abs(b)))))
+    figures(f"fmucontainer -sequential in fmpy, designed pair ({SCENARIO}): max relative "
+            "difference from gridfmu (Gauss-Seidel), every exposed output", worst)
+    assert worst <= 1e-12, worst
+    assert np.min(r["plant.G2.Vt"]) < 0.9, "the fault shows"

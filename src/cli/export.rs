@@ -40,9 +40,15 @@ pub struct ExportArgs {
     /// Scenario whose disturbances become the start values of the plant's event slots.
     #[arg(long, default_value = "flat")]
     pub scenario: String,
-    /// The built libgridfmu_models.so to package (default: next to this executable).
-    #[arg(long, value_name = "FILE")]
-    pub library: Option<PathBuf>,
+    /// A built library to package: FILE for this platform (default: libgridfmu_models.so next
+    /// to this executable), PLATFORM=FILE for another (win64=…/gridfmu_models.dll; default:
+    /// target/x86_64-pc-windows-gnu/<profile>/, where cargo builds it). Repeatable.
+    #[arg(long, value_name = "[PLATFORM=]FILE")]
+    pub library: Vec<super::LibraryArg>,
+    /// The platforms to put binaries for into every FMU, comma-separated (linux64, win64);
+    /// default: every platform whose library is built (this platform's always).
+    #[arg(long, value_delimiter = ',', value_name = "LIST")]
+    pub platforms: Option<Vec<gridfmu::fmi::platform::Platform>>,
     /// Also write the FMI cross-check files of the three FMUs (`_in.csv`, `_ref.csv`, `_ref.opt`,
     /// ReadMe.md) under OUT/cross-check/fmus/2.0/cs/linux64/gridfmu/<version>/<Model>/.
     #[arg(long)]
@@ -52,7 +58,7 @@ pub struct ExportArgs {
 /// Run `gridfmu export`.
 pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
     // Every input is read and checked, and the design is ready, before the first file is written.
-    let lib = super::library_path(args.library.as_ref())?;
+    let lib = super::binaries(&args.library, args.platforms.as_deref())?;
     let case = load_case(&args.case)?;
     let scenario = Scenario::named(&args.scenario)?;
     super::output_folder("--out", &args.out)?;
@@ -72,10 +78,15 @@ pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
         Some(p) => format!("--design {}", p.display()),
         None => "the computed design".to_string(),
     })?;
+    let platforms = lib
+        .platforms()
+        .map(|p| p.to_string())
+        .collect::<Vec<_>>()
+        .join(", ");
     let plant = pairs::export_plant_as(&case, args.plant_config, &scenario, &lib, &args.out)?;
-    println!("wrote {}", plant.display());
+    println!("wrote {} ({platforms})", plant.display());
     let baseline = pairs::export_baseline(&args.case, &lib, &args.out)?;
-    println!("wrote {}", baseline.display());
+    println!("wrote {} ({platforms})", baseline.display());
     if computed {
         let p = args.out.join("design.json");
         std::fs::write(&p, format!("{}\n", design.to_json()))
@@ -86,7 +97,7 @@ pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
         eprintln!("warning: {w}");
     }
     let ctrl = pairs::export_controller(&design, &lib, &args.out)?;
-    println!("wrote {}", ctrl.display());
+    println!("wrote {} ({platforms})", ctrl.display());
     // The SSP of the pair the plant was exported for (its plant side decides the controller).
     let config = match args.plant_config {
         Configuration::BaselineFmu => Some(Configuration::Baseline),

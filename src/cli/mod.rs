@@ -14,6 +14,8 @@ pub mod simulate;
 use std::path::PathBuf;
 
 use anyhow::{Context, bail};
+use gridfmu::fmi::package::Binaries;
+use gridfmu::fmi::platform::{Platform, UnknownPlatform};
 
 /// The built `libgridfmu_models.so` that becomes every FMU's binary: `--library`, else
 /// `$GRIDFMU_LIBRARY`, else next to the running executable (or one folder up, for test binaries).
@@ -45,6 +47,121 @@ pub fn library_path(explicit: Option<&PathBuf>) -> anyhow::Result<PathBuf> {
         "cannot find libgridfmu_models.so next to {} (build with `cargo build --release`, or pass --library)",
         exe.display()
     )
+}
+
+/// The win64 library cargo builds for the FMUs, as the README's command puts it: the same
+/// profile folder as this executable under `target/x86_64-pc-windows-gnu/`, or beside it.
+fn default_library(platform: Platform) -> Option<PathBuf> {
+    let exe = std::env::current_exe().ok()?;
+    let dir = exe.parent()?;
+    let name = platform.cdylib_name("gridfmu_models");
+    let mut cands = vec![dir.join(&name), dir.join("..").join(&name)];
+    // target/<profile>/gridfmu (or target/<profile>/deps/… for test binaries)
+    for profile_dir in [dir, dir.parent()?] {
+        if let (Some(profile), Some(target)) = (profile_dir.file_name(), profile_dir.parent()) {
+            cands.push(
+                target
+                    .join(platform.rust_target())
+                    .join(profile)
+                    .join(&name),
+            );
+        }
+    }
+    cands.into_iter().find(|c| c.is_file())
+}
+
+/// One `--library` value: `FILE` (the library of the platform this executable runs on) or
+/// `PLATFORM=FILE`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct LibraryArg {
+    /// The platform (the host's when the value names none).
+    pub platform: Option<Platform>,
+    /// The file.
+    pub file: PathBuf,
+}
+
+impl std::str::FromStr for LibraryArg {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s.split_once('=') {
+            Some((p, f)) if !p.contains(['/', '\\']) => Ok(Self {
+                platform: Some(p.parse().map_err(|e: UnknownPlatform| e.to_string())?),
+                file: PathBuf::from(f),
+            }),
+            _ => Ok(Self {
+                platform: None,
+                file: PathBuf::from(s),
+            }),
+        }
+    }
+}
+
+/// The binaries an exported FMU carries. `--library` values first (FILE for this platform,
+/// PLATFORM=FILE for another); the host's library is then found as [`library_path`] finds it,
+/// every other platform's where cargo builds it (`$GRIDFMU_LIBRARY_<PLATFORM>`, else beside
+/// this executable's target folder). With `platforms`, exactly those are packaged and each must
+/// be found; without, the host's is required and every other one found is added.
+pub fn binaries(
+    libraries: &[LibraryArg],
+    platforms: Option<&[Platform]>,
+) -> anyhow::Result<Binaries> {
+    let host = Platform::host().unwrap_or(Platform::Linux64);
+    let mut explicit = std::collections::BTreeMap::new();
+    for l in libraries {
+        let p = l.platform.unwrap_or(host);
+        if !l.file.is_file() {
+            bail!("--library {p}={} does not exist", l.file.display());
+        }
+        if explicit.insert(p, l.file.clone()).is_some() {
+            bail!("--library names the {p} library twice");
+        }
+    }
+    let find = |p: Platform| -> anyhow::Result<Option<PathBuf>> {
+        if let Some(f) = explicit.get(&p) {
+            return Ok(Some(f.clone()));
+        }
+        if p == host {
+            return library_path(None).map(Some);
+        }
+        let var = format!("GRIDFMU_LIBRARY_{}", p.folder().to_uppercase());
+        if let Ok(f) = std::env::var(&var) {
+            let f = PathBuf::from(f);
+            if f.is_file() {
+                return Ok(Some(f));
+            }
+            bail!("{var}={} does not exist", f.display());
+        }
+        Ok(default_library(p))
+    };
+    let mut b = Binaries::new();
+    match platforms {
+        Some(list) => {
+            for &p in list {
+                let Some(f) = find(p)? else {
+                    bail!(
+                        "--platforms {p}: no {p} library found (build it with `cargo build --release \
+                         --target {t} -p gridfmu-models --no-default-features --lib`, or pass \
+                         --library {p}=FILE)",
+                        t = p.rust_target()
+                    );
+                };
+                b = b.with(p, f);
+            }
+        }
+        None => {
+            for p in Platform::ALL {
+                // The host's library is required: `find` errs when it is missing.
+                if let Some(f) = find(p)? {
+                    b = b.with(p, f);
+                }
+            }
+        }
+    }
+    if let Some(p) = explicit.keys().find(|p| b.get(**p).is_none()) {
+        bail!("--library {p}=… is given, but --platforms leaves {p} out");
+    }
+    Ok(b)
 }
 
 /// Exit status of a run that ended before its stop time (loss of synchronism, a network that no
@@ -134,6 +251,20 @@ mod tests {
         );
         let e = anyhow::anyhow!("root cause").context("reading y");
         assert_eq!(error_report(&e), "reading y: root cause");
+    }
+
+    #[test]
+    fn library_values_name_their_platform_or_the_hosts() {
+        let l: LibraryArg = "win64=/x/gridfmu_models.dll".parse().unwrap();
+        assert_eq!(l.platform, Some(Platform::Win64));
+        assert_eq!(l.file, PathBuf::from("/x/gridfmu_models.dll"));
+        let l: LibraryArg = "/a=b/libgridfmu_models.so".parse().unwrap();
+        assert_eq!(
+            (l.platform, l.file),
+            (None, PathBuf::from("/a=b/libgridfmu_models.so"))
+        );
+        let e = "darwin64=/x.dylib".parse::<LibraryArg>().unwrap_err();
+        assert!(e.contains("unknown platform `darwin64`"), "{e}");
     }
 
     #[test]

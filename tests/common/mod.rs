@@ -48,7 +48,7 @@ pub fn export_controller(design: &DesignFile, dir: &Path) -> PathBuf {
     let cfg = FmuConfig::RobustExcitation {
         design: Box::new(design.clone()),
     };
-    fmus::export(&cfg, &library(), dir, "test").expect("export")
+    fmus::export(&cfg, library(), dir, "test").expect("export")
 }
 
 /// The test-design controller FMU, exported once per test binary.

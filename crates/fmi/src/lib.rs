@@ -9,6 +9,7 @@ pub mod logging;
 pub mod model;
 pub mod model_description;
 pub mod package;
+pub mod platform;
 pub mod state;
 pub mod types;
 pub mod uri;

@@ -1,10 +1,79 @@
-//! Packaging: `.fmu` archives (zip: `modelDescription.xml`, `binaries/linux64/<id>.so`,
-//! `resources/`, `documentation/`) and `.ssp` archives.
+//! Packaging: `.fmu` archives (zip: `modelDescription.xml`, `binaries/<platform>/<id>.<suffix>`
+//! for each platform, `resources/`, `documentation/`) and `.ssp` archives.
 
+use std::collections::BTreeMap;
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
 use zip::write::SimpleFileOptions;
+
+use crate::platform::Platform;
+
+/// The shared library an FMU carries for each platform (one modelDescription serves them all).
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct Binaries(BTreeMap<Platform, PathBuf>);
+
+impl Binaries {
+    /// No binary yet.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// One library, for the platform this code was compiled for (linux64 where none applies).
+    pub fn host(library: impl Into<PathBuf>) -> Self {
+        Self::new().with(Platform::host().unwrap_or(Platform::Linux64), library)
+    }
+
+    /// Add (or replace) the library of `platform`.
+    pub fn with(mut self, platform: Platform, library: impl Into<PathBuf>) -> Self {
+        self.0.insert(platform, library.into());
+        self
+    }
+
+    /// The library of `platform`, if any.
+    pub fn get(&self, platform: Platform) -> Option<&Path> {
+        self.0.get(&platform).map(PathBuf::as_path)
+    }
+
+    /// The platforms, in [`Platform`]'s order.
+    pub fn platforms(&self) -> impl Iterator<Item = Platform> + '_ {
+        self.0.keys().copied()
+    }
+
+    /// Each platform with its library.
+    pub fn iter(&self) -> impl Iterator<Item = (Platform, &Path)> {
+        self.0.iter().map(|(p, l)| (*p, l.as_path()))
+    }
+
+    /// No library at all.
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+}
+
+impl From<&Path> for Binaries {
+    fn from(library: &Path) -> Self {
+        Self::host(library)
+    }
+}
+
+impl From<&PathBuf> for Binaries {
+    fn from(library: &PathBuf) -> Self {
+        Self::host(library)
+    }
+}
+
+impl From<PathBuf> for Binaries {
+    fn from(library: PathBuf) -> Self {
+        Self::host(library)
+    }
+}
+
+impl From<&Binaries> for Binaries {
+    fn from(b: &Binaries) -> Self {
+        b.clone()
+    }
+}
 
 /// What goes into an FMU.
 #[derive(Debug, Clone)]
@@ -13,8 +82,8 @@ pub struct FmuContents {
     pub model_identifier: String,
     /// The XML text.
     pub model_description: String,
-    /// The shared library to copy in as `binaries/linux64/<id>.so`.
-    pub library: PathBuf,
+    /// The shared libraries, copied in as `binaries/<platform>/<id>.<suffix>`.
+    pub binaries: Binaries,
     /// Files under `resources/` (name, bytes).
     pub resources: Vec<(String, Vec<u8>)>,
     /// Files under `documentation/` (name, bytes).
@@ -36,6 +105,9 @@ pub enum PackageError {
     /// The model could not be built.
     #[error("cannot build the FMU's model: {0}")]
     Model(String),
+    /// An FMU with no binary for any platform.
+    #[error("{0}: no binary to package (give the library of at least one platform)")]
+    NoBinary(String),
     /// An archive entry that unpacking refuses (it would leave the folder, is a link, appears
     /// twice, or the archive inflates beyond the limits); nothing is written for it.
     #[error("{archive}: entry `{entry}` {why}")]
@@ -91,15 +163,18 @@ pub fn write_zip(path: &Path, files: &[(String, Vec<u8>)]) -> Result<(), Package
 
 /// Write an FMU archive.
 pub fn write_fmu(path: &Path, c: &FmuContents) -> Result<(), PackageError> {
-    let lib = std::fs::read(&c.library)
-        .map_err(|e| PackageError::Io(c.library.display().to_string(), e))?;
-    let mut files = vec![
-        (
-            "modelDescription.xml".to_string(),
-            c.model_description.clone().into_bytes(),
-        ),
-        (format!("binaries/linux64/{}.so", c.model_identifier), lib),
-    ];
+    if c.binaries.is_empty() {
+        return Err(PackageError::NoBinary(path.display().to_string()));
+    }
+    let mut files = vec![(
+        "modelDescription.xml".to_string(),
+        c.model_description.clone().into_bytes(),
+    )];
+    for (platform, library) in c.binaries.iter() {
+        let lib = std::fs::read(library)
+            .map_err(|e| PackageError::Io(library.display().to_string(), e))?;
+        files.push((platform.binary_entry(&c.model_identifier), lib));
+    }
     for (n, d) in &c.resources {
         files.push((format!("resources/{n}"), d.clone()));
     }

@@ -6,6 +6,7 @@
 
 use std::path::{Path, PathBuf};
 
+use gridfmu_fmi::package::Binaries;
 use gridfmu_host::import::InstantiateOptions;
 use gridfmu_host::master::{Experiment, Master, MasterError, Ordering, Recording, RunEnd};
 use gridfmu_host::ssp::{ConnectorKind, SspComponent, SspSystem};
@@ -53,6 +54,7 @@ impl Controllers {
         lib: &Path,
         dir: &Path,
     ) -> Result<Self, StudyError> {
+        let lib = &Binaries::host(lib);
         Ok(Self {
             design_a: export_controller(a, lib, &dir.join("A"))?,
             design_b: export_controller(b, lib, &dir.join("B"))?,
@@ -103,16 +105,23 @@ pub fn export_plant(
     lib: &Path,
     dir: &Path,
 ) -> Result<PathBuf, StudyError> {
-    export_plant_as(case, plant_side(config), scenario, lib, dir)
+    export_plant_as(
+        case,
+        plant_side(config),
+        scenario,
+        &Binaries::host(lib),
+        dir,
+    )
 }
 
 /// Export the plant FMU of `scenario` with the plant-side configuration `config` as it is (e.g.
-/// `designed`: G4 `external_vc` and G2's PSS outside, ready for the controller) into `dir`.
+/// `designed`: G4 `external_vc` and G2's PSS outside, ready for the controller) into `dir`,
+/// with the binaries `lib`.
 pub fn export_plant_as(
     case: &Case,
     config: Configuration,
     scenario: &Scenario,
-    lib: &Path,
+    lib: &Binaries,
     dir: &Path,
 ) -> Result<PathBuf, StudyError> {
     let what = || format!("NewEngland39.fmu (case `{}`, `{config}`)", case.name);
@@ -363,7 +372,7 @@ pub fn controller_warning(design: &DesignFile) -> Result<Option<String>, StudyEr
 /// Export one controller FMU (see [`controller_warning`] for what to say first).
 pub fn export_controller(
     design: &DesignFile,
-    library: &Path,
+    library: &Binaries,
     out: &Path,
 ) -> Result<PathBuf, StudyError> {
     design.controller().map_err(in_memory)?;
@@ -379,7 +388,7 @@ pub fn export_controller(
 }
 
 /// Export the baseline FMU (ESAC1A for G4, IEEEST for G2) at the operating point of `case`.
-pub fn export_baseline(case: &str, library: &Path, out: &Path) -> Result<PathBuf, StudyError> {
+pub fn export_baseline(case: &str, library: &Binaries, out: &Path) -> Result<PathBuf, StudyError> {
     let case = load_case(case)?;
     let what = || format!("Ieee421Baseline.fmu (case `{}`)", case.name);
     let cfg = BaselineConfig::new(&case).map_err(|reason| StudyError::Invalid {
@@ -413,7 +422,6 @@ pub fn controller_readme(design: &DesignFile) -> String {
          Every signal is a deviation: 0 at the operating point.\n\n\
          Each communication step is integrated exactly for inputs held over the step (zero-order hold).\n\
          Order n = {n}. Case: {case}.\n{note}\n\n\
-         Binary: binaries/linux64/RobustExcitation.so, built on Debian 12 (needs GLIBC >= 2.34).\n\
          The binary is generic: it reads resources/gridfmu.json (the design) at fmi2Instantiate.\n",
         ver = env!("CARGO_PKG_VERSION"),
         g = design.vc_generator,
@@ -446,7 +454,7 @@ pub fn plant_readme(cfg: &PlantFmuConfig) -> String {
          5 line trip, 6 load step). Loss of synchronism (angle separation beyond\n\
          lossOfSynchronismAngle) or a network that no longer solves makes fmi2DoStep return\n\
          fmi2Discard with fmi2Terminated = true. A stalled motor sets motorStalled and the run goes on.\n\n\
-         Binary: built on Debian 12 (needs GLIBC >= 2.34); generic, reads resources/gridfmu.json.\n",
+         The binary is generic: it reads resources/gridfmu.json at fmi2Instantiate.\n",
         ver = env!("CARGO_PKG_VERSION"),
         case = cfg.case.name,
         conf = cfg.configuration,
@@ -467,7 +475,7 @@ pub fn baseline_readme(cfg: &BaselineConfig) -> String {
          Every signal is a deviation: 0 at the operating point. Connect to NewEngland39.fmu exported\n\
          with --plant-config baseline-fmu (G{g} external_efd, G{p} PSS outside).\n\n\
          States integrated inside fmi2DoStep by RK4 in substeps of integratorStep (default {h} s).\n\
-         Binary: built on Debian 12 (needs GLIBC >= 2.34); generic, reads resources/gridfmu.json.\n",
+         The binary is generic: it reads resources/gridfmu.json at fmi2Instantiate.\n",
         ver = env!("CARGO_PKG_VERSION"),
         g = cfg.esac1a_generator,
         p = cfg.pss_generator,

@@ -17,6 +17,7 @@
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
+use gridfmu_fmi::package::Binaries;
 use gridfmu_host::import::InstantiateOptions;
 use gridfmu_host::master::{Experiment, InputSeries, Master, Ordering, Recording, RunEnd};
 use gridfmu_models::control::design::{self, Design, DesignOrder, DesignSettings};
@@ -47,7 +48,7 @@ pub fn controller_fmu(lib: &Path, dir: &Path) -> Result<ControllerFmu, StudyErro
         path: PathBuf::from("data/designs/test-diagonal-7.json"),
         source,
     })?;
-    let fmu = export_controller(&design, lib, dir)?;
+    let fmu = export_controller(&design, &Binaries::host(lib), dir)?;
     Ok(ControllerFmu { design, fmu })
 }
 
@@ -210,7 +211,13 @@ impl PlantFmuRun {
 pub fn plant_fmu_run(lib: &Path, dir: &Path) -> Result<PlantFmuRun, StudyError> {
     let case = load_case("ne39-pai")?;
     let scenario = Scenario::fault_bus16();
-    let plant_fmu = export_plant_as(&case, Configuration::None, &scenario, lib, dir)?;
+    let plant_fmu = export_plant_as(
+        &case,
+        Configuration::None,
+        &scenario,
+        &Binaries::host(lib),
+        dir,
+    )?;
     let e = |what: &str| StudyError::master(format!("the plant FMU run: {what}"));
     let mut m = Master::new();
     m.add_fmu("plant", &plant_fmu, InstantiateOptions::default())

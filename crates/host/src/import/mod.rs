@@ -13,6 +13,7 @@ use libloading::Library;
 
 use gridfmu_fmi::model_description::{ModelDescription, ScalarVariable};
 use gridfmu_fmi::package::extract_zip;
+use gridfmu_fmi::platform::Platform;
 use gridfmu_fmi::types::*;
 use gridfmu_fmi::uri::file_uri;
 use gridfmu_fmi::variables::VarType;
@@ -268,15 +269,34 @@ impl Fmu {
                 "the FMU does not support co-simulation (no <CoSimulation> element)".into(),
             ));
         };
-        let lib_path = dir
-            .join("binaries")
-            .join("linux64")
-            .join(format!("{}.so", cs.model_identifier));
-        if !lib_path.is_file() {
+        // The binary of the platform this importer runs on (FMI 2.0 §2.1: binaries/<platform>/).
+        let Some(platform) = Platform::host() else {
             return Err(ImportError::Binary(format!(
-                "{}: no binary for linux64 (expected {})",
+                "{}: this machine is none of the platforms gridfmu's importer knows ({})",
                 origin.display(),
-                lib_path.strip_prefix(dir).unwrap_or(&lib_path).display()
+                Platform::ALL.map(|p| p.folder()).join(", ")
+            )));
+        };
+        let entry = platform.binary_entry(&cs.model_identifier);
+        let lib_path = dir.join(&entry);
+        if !lib_path.is_file() {
+            let mut present: Vec<String> = std::fs::read_dir(dir.join("binaries"))
+                .map(|d| {
+                    d.filter_map(|e| e.ok())
+                        .filter(|e| e.path().is_dir())
+                        .map(|e| e.file_name().to_string_lossy().into_owned())
+                        .collect()
+                })
+                .unwrap_or_default();
+            present.sort();
+            let present = if present.is_empty() {
+                "none".to_string()
+            } else {
+                present.join(", ")
+            };
+            return Err(ImportError::Binary(format!(
+                "{}: no binary for {platform} (expected {entry}; binaries for: {present})",
+                origin.display(),
             )));
         }
         // SAFETY: loading a shared library runs its initialisers; that is what importing an FMU means.

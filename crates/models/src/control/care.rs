@@ -13,6 +13,7 @@
 // `!(x < limit)` is deliberate throughout: a NaN must fail every check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+use crate::numeric::math;
 use nalgebra::{Complex, DMatrix, Schur};
 use serde::Serialize;
 
@@ -361,7 +362,7 @@ fn lyapunov_schur(f: &DMatrix<f64>, c: &DMatrix<f64>) -> Option<DMatrix<f64>> {
                 acc -= y[(i, k)] * t[(k, j)];
             }
             let den = t[(i, i)].conj() + t[(j, j)];
-            if !(den.norm() > 1e-14 * tnorm) {
+            if !(math::abs(den) > 1e-14 * tnorm) {
                 return None;
             }
             y[(i, j)] = acc / den;
@@ -388,8 +389,8 @@ fn sign(h: DMatrix<f64>) -> Result<(DMatrix<f64>, usize), RiccatiError> {
             return Err(fail);
         };
         let c = if scaled {
-            let log_det: f64 = lu.u().diagonal().iter().map(|d| d.abs().ln()).sum();
-            (-log_det / m as f64).exp()
+            let log_det: f64 = lu.u().diagonal().iter().map(|d| math::ln(d.abs())).sum();
+            math::exp(-log_det / m as f64)
         } else {
             1.0
         };
@@ -767,7 +768,7 @@ mod tests {
         let (u, t) = Schur::new(f.clone()).unpack();
         for i in 0..15 {
             for j in 0..i {
-                assert!(t[(i, j)].norm() < 1e-12, "T[{i},{j}] = {}", t[(i, j)]);
+                assert!(math::abs(t[(i, j)]) < 1e-12, "T[{i},{j}] = {}", t[(i, j)]);
             }
         }
         assert!((&u * &t * u.adjoint() - f).norm() < 1e-12);
@@ -811,7 +812,7 @@ mod tests {
             let w = Complex::new(w.0, w.1);
             let d = got
                 .iter()
-                .map(|g| (g - w).norm())
+                .map(|g| math::abs(g - w))
                 .fold(f64::INFINITY, f64::min);
             assert!(d < 1e-10, "{w} not in {got:?}");
         }
@@ -877,7 +878,7 @@ mod tests {
                 let theirs = sorted(theirs);
                 for (a, b) in ours.iter().zip(&theirs) {
                     assert!(
-                        (a - b).norm() < 1e-9 * m.norm(),
+                        math::abs(a - b) < 1e-9 * m.norm(),
                         "n {n} kind {kind}: {a} vs faer {b}"
                     );
                 }

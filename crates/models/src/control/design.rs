@@ -18,6 +18,7 @@
 //!
 //! Every setting is in [`DesignSettings`] (defaults documented there and in docs/design.md).
 
+use crate::numeric::math;
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 use serde_json::json;
@@ -504,9 +505,9 @@ pub fn fault_polytope(
             if let (Some(ed), Some(sl)) = m {
                 let emf = nalgebra::Complex::new(x[ed], x[ed + 1]);
                 y.extend([
-                    emf.arg() - std::f64::consts::FRAC_PI_2 - coi,
+                    math::arg(emf) - std::f64::consts::FRAC_PI_2 - coi,
                     x[sl],
-                    emf.norm(),
+                    math::abs(emf),
                 ]);
             }
             y

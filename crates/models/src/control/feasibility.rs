@@ -9,6 +9,7 @@
 //! (cheap, a lower estimate), then with the certified upper bounds (dear): the certified search
 //! starts just below the sampled edge and moves down until a certified scale is feasible.
 
+use crate::numeric::math;
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
@@ -419,10 +420,10 @@ fn next_scale(points: &[(f64, f64)], lo: Option<f64>, hi: f64, target: f64) -> f
     let inside = |s: f64| s > lo.unwrap_or(0.0) && s < hi && s.is_finite();
     let n = points.len();
     let guess = if n >= 2 && points[n - 1].1.is_finite() && points[n - 2].1.is_finite() {
-        let (s1, g1) = (points[n - 2].0.ln(), points[n - 2].1.ln());
-        let (s2, g2) = (points[n - 1].0.ln(), points[n - 1].1.ln());
+        let (s1, g1) = (math::ln(points[n - 2].0), math::ln(points[n - 2].1));
+        let (s2, g2) = (math::ln(points[n - 1].0), math::ln(points[n - 1].1));
         if (g2 - g1).abs() > 1e-12 {
-            (s2 + (target.ln() - g2) * (s2 - s1) / (g2 - g1)).exp()
+            math::exp(s2 + (math::ln(target) - g2) * (s2 - s1) / (g2 - g1))
         } else {
             f64::NAN
         }
@@ -436,13 +437,13 @@ fn next_scale(points: &[(f64, f64)], lo: Option<f64>, hi: f64, target: f64) -> f
         // Kept at least a tenth of the bracket (in log scale) from either end, so that a secant
         // that keeps landing on one side still shrinks the bracket.
         Some(l) => {
-            let (a, b) = (l.ln(), hi.ln());
+            let (a, b) = (math::ln(l), math::ln(hi));
             let g = if inside(guess) {
-                guess.ln()
+                math::ln(guess)
             } else {
                 0.5 * (a + b)
             };
-            g.clamp(a + 0.1 * (b - a), b - 0.1 * (b - a)).exp()
+            math::exp(g.clamp(a + 0.1 * (b - a), b - 0.1 * (b - a)))
         }
         None if inside(guess) => guess,
         // No feasible scale yet and no usable secant (γ* is quantised by its bisection, so two

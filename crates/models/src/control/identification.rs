@@ -15,6 +15,7 @@
 //! the Nyquist frequency 1/(2Δt): sample at least ~5 times faster than the fastest mode of
 //! interest.
 
+use crate::numeric::math;
 use std::f64::consts::PI;
 
 use nalgebra::{Complex, DMatrix, DVector};
@@ -114,8 +115,8 @@ impl Identification {
     /// The identified mode nearest (in the s-plane) to `re + j·im`.
     pub fn nearest(&self, re: f64, im: f64) -> Option<&IdentifiedMode> {
         self.modes.iter().min_by(|a, b| {
-            let da = (a.re - re).hypot(a.im - im.abs());
-            let db = (b.re - re).hypot(b.im - im.abs());
+            let da = math::hypot(a.re - re, a.im - im.abs());
+            let db = math::hypot(b.re - re, b.im - im.abs());
             da.total_cmp(&db)
         })
     }
@@ -211,20 +212,20 @@ pub fn matrix_pencil(
         if zj.im < 0.0 {
             continue;
         }
-        let s = zj.ln() / dt;
+        let s = math::complex_ln(zj) / dt;
         let (re, im) = (s.re, s.im.abs());
-        let mag = re.hypot(im);
+        let mag = math::hypot(re, im);
         modes.push(IdentifiedMode {
             re,
             im,
             freq_hz: im / (2.0 * PI),
             damping: if mag == 0.0 { 1.0 } else { -re / mag },
             amplitude: if zj.im > 0.0 {
-                2.0 * bj.norm()
+                2.0 * math::abs(bj)
             } else {
-                bj.norm()
+                math::abs(bj)
             },
-            phase: bj.arg(),
+            phase: math::arg(bj),
         });
     }
     modes.sort_by(|a, b| b.amplitude.total_cmp(&a.amplitude));
@@ -248,9 +249,9 @@ mod tests {
             .map(|k| {
                 let t = k as f64 * dt;
                 osc.iter()
-                    .map(|&(a, s, w, p)| a * (s * t).exp() * (w * t + p).cos())
+                    .map(|&(a, s, w, p)| a * math::exp(s * t) * math::cos(w * t + p))
                     .sum::<f64>()
-                    + exps.iter().map(|&(a, s)| a * (s * t).exp()).sum::<f64>()
+                    + exps.iter().map(|&(a, s)| a * math::exp(s * t)).sum::<f64>()
             })
             .collect()
     }
@@ -270,7 +271,7 @@ mod tests {
     }
 
     fn zeta(s: f64, w: f64) -> f64 {
-        -s / s.hypot(w)
+        -s / math::hypot(s, w)
     }
 
     const OSC: [(f64, f64, f64, f64); 3] = [

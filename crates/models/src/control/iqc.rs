@@ -29,6 +29,7 @@
 //! log γ; a controller exists iff γ* < 1 for some multipliers. [`optimise_multipliers`] minimises
 //! γ* over (log τ, log θ): a scan of τ at θ = 1, then a compass search over every coordinate.
 
+use crate::numeric::math;
 use crate::numeric::search::{Stop, bisect};
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
@@ -352,15 +353,15 @@ fn least_level(p: &Problem, tau: f64, which: Which, o: &MultiplierOptions) -> f6
         Which::All => p.holds_at_level(tau, g).is_ok(),
         Which::Only(part) => p.part_holds_at_level(part, tau, g),
     };
-    let (lo, hi) = (o.gamma_range[0].ln(), o.gamma_range[1].ln());
-    if !holds(hi.exp()) {
+    let (lo, hi) = (math::ln(o.gamma_range[0]), math::ln(o.gamma_range[1]));
+    if !holds(math::exp(hi)) {
         return f64::INFINITY;
     }
-    if holds(lo.exp()) {
-        return lo.exp();
+    if holds(math::exp(lo)) {
+        return math::exp(lo);
     }
-    let stop = Stop::Width(o.gamma_rel_tol.ln_1p());
-    bisect(lo, hi, stop, |mid| holds(mid.exp())).1.exp()
+    let stop = Stop::Width(math::ln_1p(o.gamma_rel_tol));
+    math::exp(bisect(lo, hi, stop, |mid| holds(math::exp(mid))).1)
 }
 
 /// γ* at (log10 τ, log10 θ of the non-reference channels).
@@ -373,7 +374,7 @@ fn level_at(
 ) -> Result<f64, ModelError> {
     let theta = theta_of(d, u);
     let p = Problem::new(&d.scaled(&theta), w)?;
-    Ok(least_level(&p, 10f64.powf(u[0]), which, o))
+    Ok(least_level(&p, math::powf(10f64, u[0]), which, o))
 }
 
 /// θ (one per channel) from the search coordinates.
@@ -384,7 +385,7 @@ fn theta_of(d: &Described, u: &[f64]) -> Vec<f64> {
             if s == d.reference {
                 1.0
             } else {
-                10f64.powf(*it.next().expect("one coordinate per channel"))
+                math::powf(10f64, *it.next().expect("one coordinate per channel"))
             }
         })
         .collect()
@@ -411,11 +412,11 @@ pub fn optimise_multipliers(
     let mut best = f64::INFINITY;
     let mut step = o.start_step;
     if let Some(m) = warm.filter(|m| m.theta.len() == dims && m.tau > 0.0) {
-        let mut u = vec![m.tau.log10()];
+        let mut u = vec![math::log10(m.tau)];
         u.extend(
             (0..dims)
                 .filter(|&s| s != d.reference)
-                .map(|s| m.theta[s].log10()),
+                .map(|s| math::log10(m.theta[s])),
         );
         best = eval(&u, &mut evaluations)?;
         best_u = u;
@@ -424,7 +425,7 @@ pub fn optimise_multipliers(
     if !best.is_finite() {
         // Scan τ at θ = 1.
         step = o.start_step;
-        let (l0, l1) = (o.tau_range[0].log10(), o.tau_range[1].log10());
+        let (l0, l1) = (math::log10(o.tau_range[0]), math::log10(o.tau_range[1]));
         let pts = o.scan_points.max(2);
         for i in 0..pts {
             let mut u = vec![0.0; dims];
@@ -456,7 +457,7 @@ pub fn optimise_multipliers(
     let gamma_x = level_at(d, w, &best_u, Which::Only(Part::X), o)?;
     let gamma_y = level_at(d, w, &best_u, Which::Only(Part::Y), o)?;
     Ok(Multipliers {
-        tau: 10f64.powf(best_u[0]),
+        tau: math::powf(10f64, best_u[0]),
         theta: theta_of(d, &best_u),
         gamma: best,
         gamma_x,

@@ -165,10 +165,14 @@ mod tests {
         )
         .unwrap();
         let d = s.zoh(h);
-        assert_relative_eq!(d.phi[(0, 0)], (-a * h).exp(), max_relative = 1e-14);
+        assert_relative_eq!(
+            d.phi[(0, 0)],
+            crate::numeric::math::exp(-a * h),
+            max_relative = 1e-14
+        );
         assert_relative_eq!(
             d.gamma[0],
-            b / a * (1.0 - (-a * h).exp()),
+            b / a * (1.0 - crate::numeric::math::exp(-a * h)),
             max_relative = 1e-14
         );
     }
@@ -181,9 +185,21 @@ mod tests {
         let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -w * w, 0.0]);
         let s = StateSpace::new(a, DVector::zeros(2), DVector::zeros(2), 0.0).unwrap();
         let d = s.zoh(h);
-        assert_relative_eq!(d.phi[(0, 0)], (w * h).cos(), epsilon = 1e-14);
-        assert_relative_eq!(d.phi[(0, 1)], (w * h).sin() / w, epsilon = 1e-14);
-        assert_relative_eq!(d.phi[(1, 0)], -w * (w * h).sin(), epsilon = 1e-14);
+        assert_relative_eq!(
+            d.phi[(0, 0)],
+            crate::numeric::math::cos(w * h),
+            epsilon = 1e-14
+        );
+        assert_relative_eq!(
+            d.phi[(0, 1)],
+            crate::numeric::math::sin(w * h) / w,
+            epsilon = 1e-14
+        );
+        assert_relative_eq!(
+            d.phi[(1, 0)],
+            -w * crate::numeric::math::sin(w * h),
+            epsilon = 1e-14
+        );
     }
 
     #[test]

@@ -1,6 +1,7 @@
 //! Figures of merit of a disturbance response (issue 5's report): extremes, settling time to a
 //! band, overshoot, and the damping ratio of the dominant oscillation (logarithmic decrement).
 
+use crate::numeric::math;
 use serde::Serialize;
 
 /// The figures of one signal after a disturbance at `t0`.
@@ -97,10 +98,13 @@ pub fn dominant_oscillation(t: &[f64], y: &[f64], t_fit: f64) -> Option<(f64, f6
         .collect();
     let n = swings.len() as f64;
     let (mt, ml) = swings.iter().fold((0.0, 0.0), |(a, b), &(tm, sw)| {
-        (a + tm / n, b + sw.ln() / n)
+        (a + tm / n, b + math::ln(sw) / n)
     });
     let (sxy, sxx) = swings.iter().fold((0.0, 0.0), |(a, b), &(tm, sw)| {
-        (a + (tm - mt) * (sw.ln() - ml), b + (tm - mt) * (tm - mt))
+        (
+            a + (tm - mt) * (math::ln(sw) - ml),
+            b + (tm - mt) * (tm - mt),
+        )
     });
     let sigma = -sxy / sxx;
     let spacing = (turns[turns.len() - 1].0 - turns[0].0) / (turns.len() - 1) as f64;
@@ -198,9 +202,9 @@ mod tests {
             .iter()
             .map(|&x| {
                 let fast = 2.0 * std::f64::consts::PI * 2.4;
-                0.3 * (-0.2 * x).exp() * (w * x).cos()
-                    + 0.05 * (-3.0 * x).exp() * (fast * x).cos()
-                    + 0.05 * (1.0 - (-0.3 * x).exp())
+                0.3 * math::exp(-0.2 * x) * math::cos(w * x)
+                    + 0.05 * math::exp(-3.0 * x) * math::cos(fast * x)
+                    + 0.05 * (1.0 - math::exp(-0.3 * x))
             })
             .collect();
         let (zeta, f) = dominant_oscillation(&t, &y, 0.0).unwrap();
@@ -214,11 +218,14 @@ mod tests {
         let dt = 0.02;
         let t: Vec<f64> = (0..501).map(|k| k as f64 * dt).collect();
         let w = 2.0 * std::f64::consts::PI * 1.1;
-        let grow: Vec<f64> = t.iter().map(|&x| (0.1 * x).exp() * (w * x).sin()).collect();
+        let grow: Vec<f64> = t
+            .iter()
+            .map(|&x| math::exp(0.1 * x) * math::sin(w * x))
+            .collect();
         let (zeta, f) = dominant_oscillation(&t, &grow, 0.0).unwrap();
         assert!((f - 1.1).abs() < 0.01, "{f}");
         assert!((zeta + 0.1 / (0.01 + w * w).sqrt()).abs() < 1e-3, "{zeta}");
-        let decay: Vec<f64> = t.iter().map(|&x| (-0.5 * x).exp()).collect();
+        let decay: Vec<f64> = t.iter().map(|&x| math::exp(-0.5 * x)).collect();
         assert_eq!(dominant_oscillation(&t, &decay, 0.0), None);
         let flat = vec![1.0; t.len()];
         assert_eq!(dominant_oscillation(&t, &flat, 0.0), None);
@@ -237,7 +244,7 @@ mod tests {
                     1.0
                 } else {
                     let tau = x - 1.0;
-                    1.0 - 0.1 * (-s * tau).exp() * (w * tau).cos()
+                    1.0 - 0.1 * math::exp(-s * tau) * math::cos(w * tau)
                 }
             })
             .collect();

@@ -13,6 +13,7 @@
 // `!(x < limit)` is deliberate throughout: a NaN must fail every check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+use crate::numeric::math;
 use crate::numeric::search::{Stop, bisect};
 use nalgebra::{DMatrix, SymmetricEigen};
 use serde::{Deserialize, Serialize};
@@ -726,9 +727,9 @@ pub struct ConditionMap {
 /// Each condition on its own over the τ grid of `opts`.
 pub fn condition_map(problem: &Problem, opts: &MinimaxOptions) -> ConditionMap {
     let n = opts.points.max(2);
-    let (l0, l1) = (opts.tau_min.ln(), opts.tau_max.ln());
+    let (l0, l1) = (math::ln(opts.tau_min), math::ln(opts.tau_max));
     let conds: Vec<TauConditions> = (0..n)
-        .map(|i| problem.conditions((l0 + (l1 - l0) * i as f64 / (n - 1) as f64).exp()))
+        .map(|i| problem.conditions(math::exp(l0 + (l1 - l0) * i as f64 / (n - 1) as f64)))
         .collect();
     let range = |f: &dyn Fn(&TauConditions) -> bool| {
         let hits: Vec<f64> = conds.iter().filter(|c| f(c)).map(|c| c.tau).collect();
@@ -826,14 +827,14 @@ pub fn optimise(
         iv.hi.clone()
     };
     let (lo, hi) = (
-        cands[best.saturating_sub(1)].0.ln(),
-        cands[(best + 1).min(cands.len() - 1)].0.ln(),
+        math::ln(cands[best.saturating_sub(1)].0),
+        math::ln(cands[(best + 1).min(cands.len() - 1)].0),
     );
 
     // Golden section on u = ln τ; an infeasible probe (possible only at the very ends) counts
     // as +∞.
     let mut eval = |u: f64, best_sol: &mut TauSolution| -> f64 {
-        match search.solve(u.exp()) {
+        match search.solve(math::exp(u)) {
             Ok(s) => {
                 let v = s.v_tau;
                 if v < best_sol.v_tau {
@@ -850,7 +851,7 @@ pub fn optimise(
     let mut d = a + ratio * (b - a);
     let mut fc = eval(c, &mut best_sol);
     let mut fd = eval(d, &mut best_sol);
-    let u_tol = opts.rel_tol.ln_1p();
+    let u_tol = math::ln_1p(opts.rel_tol);
     while b - a > u_tol {
         if fc <= fd {
             b = d;
@@ -999,13 +1000,13 @@ impl<'a> Search<'a> {
     /// Scan, pick the feasible piece, bisect its ends.
     fn interval(&mut self) -> Result<Interval, MinimaxError> {
         let o = self.opts.clone();
-        let (l0, l1) = (o.tau_min.ln(), o.tau_max.ln());
+        let (l0, l1) = (math::ln(o.tau_min), math::ln(o.tau_max));
         let taus: Vec<f64> = (0..o.points)
             .map(|i| {
                 if i + 1 == o.points {
                     o.tau_max
                 } else {
-                    (l0 + (l1 - l0) * i as f64 / (o.points - 1) as f64).exp()
+                    math::exp(l0 + (l1 - l0) * i as f64 / (o.points - 1) as f64)
                 }
             })
             .collect();
@@ -1105,16 +1106,19 @@ impl<'a> Search<'a> {
     /// Bisection in log τ between an infeasible τ and a feasible solution, down to rel_tol;
     /// returns the feasible end.
     fn bisect(&mut self, infeasible: f64, mut feasible: TauSolution) -> TauSolution {
-        let stop = Stop::Width(self.opts.rel_tol.ln_1p());
-        bisect(infeasible.ln(), feasible.tau.ln(), stop, |mid| {
-            match self.solve(mid.exp()) {
+        let stop = Stop::Width(math::ln_1p(self.opts.rel_tol));
+        bisect(
+            math::ln(infeasible),
+            math::ln(feasible.tau),
+            stop,
+            |mid| match self.solve(math::exp(mid)) {
                 Ok(s) => {
                     feasible = s;
                     true
                 }
                 Err(_) => false,
-            }
-        });
+            },
+        );
         feasible
     }
 }

@@ -3,6 +3,7 @@
 //! as a state-space system (washout, then two lead-lag stages).
 
 use super::lti::StateSpace;
+use crate::numeric::math;
 use nalgebra::{DMatrix, DVector};
 
 pub use crate::power::devices::lead_lag_pss::{LeadLagPss, PssError};
@@ -96,7 +97,7 @@ pub fn step_response(p: &LeadLagPss, t: f64) -> f64 {
                 den *= 1.0 + s * tj;
             }
         }
-        y += num / den * (s * t).exp();
+        y += num / den * math::exp(s * t);
     }
     y
 }

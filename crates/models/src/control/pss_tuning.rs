@@ -17,6 +17,7 @@
 //!   steps subdivided while it moves by more than a tenth of its modulus): by participation alone
 //!   the choice may jump to another mode where two branches meet.
 
+use crate::numeric::math;
 use nalgebra::{Complex, DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
@@ -200,9 +201,9 @@ pub fn tune_pss(
         }
         -d_omega_dot * (2.0 * h)
     };
-    let gep_phase = gep.arg();
+    let gep_phase = math::arg(gep);
     let half = (-gep_phase / 2.0).clamp(-70f64.to_radians(), 70f64.to_radians());
-    let alpha = (1.0 + half.sin()) / (1.0 - half.sin());
+    let alpha = (1.0 + math::sin(half)) / (1.0 - math::sin(half));
     let t2 = 1.0 / (wm * alpha.sqrt());
     let t1 = alpha * t2;
     let with_gain = |k: f64| LeadLagPss {
@@ -218,7 +219,7 @@ pub fn tune_pss(
     let lead = {
         let s = Complex::new(0.0, wm);
         let ll = (Complex::new(1.0, 0.0) + s * t1) / (Complex::new(1.0, 0.0) + s * t2);
-        2.0 * ll.arg().to_degrees()
+        2.0 * math::arg(ll).to_degrees()
     };
 
     // Gain sweep on the closed linearisation; the mode followed from the lowest gain (where it is
@@ -241,10 +242,10 @@ pub fn tune_pss(
             let mut m = from;
             let mut ok = true;
             for p in 1..=parts {
-                let k = k0 * (k1 / k0).powf(p as f64 / parts as f64);
+                let k = k0 * math::powf(k1 / k0, p as f64 / parts as f64);
                 let next = follow(k, m)?;
-                let jump = Complex::new(next.re - m.re, next.im - m.im).norm();
-                if jump > 0.1 * Complex::new(m.re, m.im).norm() && parts < 64 {
+                let jump = math::abs(Complex::new(next.re - m.re, next.im - m.im));
+                if jump > 0.1 * math::abs(Complex::new(m.re, m.im)) && parts < 64 {
                     ok = false;
                     break;
                 }
@@ -260,7 +261,7 @@ pub fn tune_pss(
     let mut crossing = (first.damping >= opts.target_damping).then_some(0);
     if crossing.is_none() {
         for i in 1..opts.k_points {
-            let k = k_lo * (k_hi / k_lo).powf(i as f64 / (opts.k_points - 1) as f64);
+            let k = k_lo * math::powf(k_hi / k_lo, i as f64 / (opts.k_points - 1) as f64);
             let (kp, mp) = *sweep.last().expect("non-empty");
             let m = step(kp, k, mp)?;
             sweep.push((k, m));
@@ -373,7 +374,7 @@ fn nearest_mode(
         .filter(|m| m.im > 0.0 && (0.1..=3.0).contains(&m.freq_hz))
         .map(|m| {
             (
-                Complex::new(m.re - previous.re, m.im - previous.im).norm(),
+                math::abs(Complex::new(m.re - previous.re, m.im - previous.im)),
                 m,
             )
         })

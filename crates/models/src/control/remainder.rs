@@ -681,7 +681,7 @@ mod tests {
             pendulum(x)
         }
         fn jacobian(&self, x: &[f64]) -> Vec<Vec<f64>> {
-            vec![vec![0.0, 1.0], vec![-x[0].cos(), 0.0]]
+            vec![vec![0.0, 1.0], vec![-crate::numeric::math::cos(x[0]), 0.0]]
         }
         fn f_enclosure(&self, x: &[Interval]) -> Vec<Interval> {
             pendulum(x)
@@ -715,7 +715,7 @@ mod tests {
             ..CertifyOptions::default()
         };
         let m = certify_matrix(&region, None, &opts);
-        let w = 1.0 - 2f64.cos();
+        let w = 1.0 - crate::numeric::math::cos(2f64);
         assert!(m.converged, "{m:?}");
         assert!(
             m.lower[(1, 0)] <= w + 1e-15 && m.upper[(1, 0)] >= w - 1e-15,
@@ -725,7 +725,7 @@ mod tests {
         assert_eq!(m.upper[(0, 0)], 0.0);
 
         let g = certify_gain(&region, &[1], &[1.0], &opts);
-        let exact = (1.0 - 2f64.sin() / 2.0).powi(2);
+        let exact = (1.0 - crate::numeric::math::sin(2f64) / 2.0).powi(2);
         assert!(g.converged);
         assert!(
             g.lower <= exact * (1.0 + 1e-12) && g.upper >= exact,
@@ -743,7 +743,7 @@ mod tests {
         // Around x0 = π/2 over ±2: |cos x − cos π/2| peaks at x = π (inside), W = 1; the corners
         // give only |cos(π/2 ± 2)| ≈ 0.91.
         let c = std::f64::consts::FRAC_PI_2;
-        let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -c.cos(), 0.0]);
+        let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -crate::numeric::math::cos(c), 0.0]);
         let region = Region {
             model: &Pendulum,
             x0: &[c, 0.0],

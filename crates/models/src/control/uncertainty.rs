@@ -197,17 +197,16 @@ mod tests {
     fn a_sine_is_bounded_inside_the_box_not_at_its_corners() {
         // f = [x1, −sin(x0)], J = [[0, 1], [−cos x0, 0]], around x0 = π/2 over ±2 rad: the
         // deviation |cos x| peaks at x = π, inside the box; its corners give only |cos(π/2 ± 2)|.
-        let jac = |x: &[f64]| vec![vec![0.0, 1.0], vec![-x[0].cos(), 0.0]];
+        let jac = |x: &[f64]| vec![vec![0.0, 1.0], vec![-crate::numeric::math::cos(x[0]), 0.0]];
         let b2 = DMatrix::from_row_slice(2, 2, &[0.0, 0.0, 0.0, 1.0]);
         let x0 = [std::f64::consts::FRAC_PI_2, 0.0];
         let half = [2.0, 0.3];
         let b = cauchy_remainder_bound(&jac, &x0, &half, &b2, &BoundOptions::default());
         assert_eq!(b.nonlinear, vec![0]);
         assert!((b.w[(1, 0)] - 1.0).abs() < 1e-6, "W = {}", b.w);
-        let corners = (x0[0] - half[0])
-            .cos()
+        let corners = crate::numeric::math::cos(x0[0] - half[0])
             .abs()
-            .max((x0[0] + half[0]).cos().abs());
+            .max(crate::numeric::math::cos(x0[0] + half[0]).abs());
         assert!(corners < 0.95, "corners alone would give {corners}");
         assert!((b.alpha - 1.0).abs() < 1e-6);
     }

@@ -16,7 +16,8 @@ use serde::{Deserialize, Serialize};
 use crate::control::design_file::DesignFile;
 use gridfmu_fmi::model::ModelBundle;
 use gridfmu_fmi::model_description::ModelDescription;
-use gridfmu_fmi::package::{FmuContents, PackageError, write_fmu};
+use gridfmu_fmi::package::{Binaries, FmuContents, PackageError, write_fmu};
+use gridfmu_fmi::platform::Platform;
 
 /// Name of the configuration file inside `resources/`.
 pub const RESOURCE_FILE: &str = "gridfmu.json";
@@ -144,15 +145,22 @@ pub fn model_description(config: &FmuConfig) -> Result<ModelDescription, String>
     Ok(ModelDescription::from_table(&b.info, &b.table))
 }
 
-/// Write `<out_dir>/<modelIdentifier>.fmu` for a configuration, with `library` (the built
-/// `libgridfmu_models.so`) as its binary. Returns the path written.
+/// Write `<out_dir>/<modelIdentifier>.fmu` for a configuration, with `binaries` (the built
+/// `libgridfmu_models.so`, a path, or one library per platform) as its binaries; the README
+/// gets a paragraph naming them. Returns the path written.
 pub fn export(
     config: &FmuConfig,
-    library: &Path,
+    binaries: impl Into<Binaries>,
     out_dir: &Path,
     readme: &str,
 ) -> Result<PathBuf, PackageError> {
+    let binaries = binaries.into();
     let b = config.bundle().map_err(PackageError::Model)?;
+    let readme = format!(
+        "{readme}\n{}",
+        binaries_paragraph(&binaries, &b.info.model_identifier)
+    );
+    let readme = readme.as_str();
     let md = ModelDescription::from_table(&b.info, &b.table);
     let resource = serde_json::to_string_pretty(&ResourceFile {
         format: RESOURCE_FORMAT,
@@ -163,7 +171,7 @@ pub fn export(
     let contents = FmuContents {
         model_identifier: id.clone(),
         model_description: md.to_xml(),
-        library: library.to_path_buf(),
+        binaries,
         resources: vec![(RESOURCE_FILE.into(), resource.into_bytes())],
         documentation: vec![
             ("README.md".into(), readme.as_bytes().to_vec()),
@@ -178,6 +186,22 @@ pub fn export(
     let path = out_dir.join(format!("{id}.fmu"));
     write_fmu(&path, &contents)?;
     Ok(path)
+}
+
+/// What the README says of each binary: where it is, what it was built for, what it needs.
+fn binaries_paragraph(binaries: &Binaries, id: &str) -> String {
+    let mut s = String::from("Binaries (one modelDescription.xml serves them all):\n");
+    for p in binaries.platforms() {
+        let needs = match p {
+            Platform::Linux64 => "x86-64 Linux, glibc 2.34 or later (built on Debian 12)",
+            Platform::Win64 => {
+                "x86-64 Windows 10 or later (Rust target x86_64-pc-windows-gnu; \
+                 imports only Windows system DLLs)"
+            }
+        };
+        s.push_str(&format!("  {}: {needs}\n", p.binary_entry(id)));
+    }
+    s
 }
 
 fn escape_html(s: &str) -> String {

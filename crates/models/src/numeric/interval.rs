@@ -9,6 +9,7 @@
 //! comes out infinite, never wrong. (Moore, Kearfott and Cloud, *Introduction to Interval
 //! Analysis*, SIAM 2009, ch. 2–5, for the operations and the enclosure property.)
 
+use crate::numeric::math;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -243,7 +244,7 @@ impl Real for Interval {
         if self.width().is_nan() || self.width() >= TAU {
             return Self::new(-1.0, 1.0);
         }
-        let (mut lo, mut hi) = trig_ends(self.lo.sin(), self.hi.sin());
+        let (mut lo, mut hi) = trig_ends(math::sin(self.lo), math::sin(self.hi));
         if holds_critical(self.lo, self.hi, FRAC_PI_2) {
             hi = 1.0;
         }
@@ -258,7 +259,7 @@ impl Real for Interval {
         if self.width().is_nan() || self.width() >= TAU {
             return Self::new(-1.0, 1.0);
         }
-        let (mut lo, mut hi) = trig_ends(self.lo.cos(), self.hi.cos());
+        let (mut lo, mut hi) = trig_ends(math::cos(self.lo), math::cos(self.hi));
         if holds_critical(self.lo, self.hi, 0.0) {
             hi = 1.0;
         }
@@ -324,8 +325,8 @@ mod tests {
                         }
                     }
                     assert!(a.sqr().contains(x * x));
-                    assert!(a.sin().contains(x.sin()), "sin {a:?} at {x}");
-                    assert!(a.cos().contains(x.cos()), "cos {a:?} at {x}");
+                    assert!(a.sin().contains(math::sin(x)), "sin {a:?} at {x}");
+                    assert!(a.cos().contains(math::cos(x)), "cos {a:?} at {x}");
                 }
             }
         }
@@ -336,13 +337,16 @@ mod tests {
         // sin peaks at π/2 inside [1, 2]; its ends alone give only sin 1 ≈ 0.84.
         let s = Interval::new(1.0, 2.0).sin();
         assert_eq!(s.hi(), 1.0);
-        assert!(s.lo() <= 1.0f64.sin().min(2.0f64.sin()));
+        assert!(s.lo() <= math::sin(1.0f64).min(math::sin(2.0f64)));
         // cos has its minimum at π inside [3, 3.5], and its maximum at 2π inside [6, 7].
         assert_eq!(Interval::new(3.0, 3.5).cos().lo(), -1.0);
         assert_eq!(Interval::new(6.0, 7.0).cos().hi(), 1.0);
         // Monotone piece: tight to a few ulps.
         let c = Interval::new(0.1, 0.2).cos();
-        assert!((c.hi() - 0.1f64.cos()).abs() < 1e-15 && (c.lo() - 0.2f64.cos()).abs() < 1e-15);
+        assert!(
+            (c.hi() - math::cos(0.1f64)).abs() < 1e-15
+                && (c.lo() - math::cos(0.2f64)).abs() < 1e-15
+        );
     }
 
     #[test]

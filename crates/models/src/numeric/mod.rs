@@ -11,6 +11,7 @@
 
 pub mod dual;
 pub mod interval;
+pub mod math;
 pub mod search;
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
@@ -51,11 +52,11 @@ impl Real for f64 {
     }
     #[inline]
     fn sin(self) -> Self {
-        f64::sin(self)
+        math::sin(self)
     }
     #[inline]
     fn cos(self) -> Self {
-        f64::cos(self)
+        math::cos(self)
     }
     #[inline]
     fn sqrt(self) -> Self {

@@ -39,6 +39,7 @@
 //! No positive real mode on either case (the paper's +0.45); the Jacobian's estimated relative
 //! error is 9·10⁻¹² (`ne39-pai`) and 3·10⁻¹⁰ (`ne39-paper`).
 
+use crate::numeric::math;
 use std::f64::consts::PI;
 
 use faer::complex::Complex;
@@ -121,7 +122,7 @@ impl Mode {
 
     /// |λ| (1/s).
     pub fn magnitude(&self) -> f64 {
-        self.re.hypot(self.im)
+        math::hypot(self.re, self.im)
     }
 
     /// Whether the mode is oscillatory (a complex pair).
@@ -133,7 +134,7 @@ impl Mode {
     /// first: what a mode's shape is where its participation factors mean nothing (the
     /// near-defective zero pair, module doc).
     pub fn shape(&self, names: &[String], top: usize) -> Vec<Participant> {
-        let big = self.right.iter().map(|v| v.norm()).fold(0.0, f64::max);
+        let big = self.right.iter().map(math::abs).fold(0.0, f64::max);
         if big == 0.0 {
             return Vec::new();
         }
@@ -143,7 +144,7 @@ impl Mode {
             .zip(names)
             .map(|(v, n)| Participant {
                 state: n.clone(),
-                factor: v.norm() / big,
+                factor: math::abs(v) / big,
             })
             .collect();
         entries.sort_by(|a, b| b.factor.total_cmp(&a.factor));
@@ -166,11 +167,11 @@ impl Mode {
             return false;
         }
         let mean = deltas.iter().sum::<C64>() / deltas.len() as f64;
-        let big = self.right.iter().map(|v| v.norm()).fold(0.0, f64::max);
-        mean.norm() >= 0.1 * big
+        let big = self.right.iter().map(math::abs).fold(0.0, f64::max);
+        math::abs(mean) >= 0.1 * big
             && deltas
                 .iter()
-                .all(|d| (d - mean).norm() <= COMMON_SHIFT * mean.norm())
+                .all(|d| math::abs(d - mean) <= COMMON_SHIFT * math::abs(mean))
     }
 
     /// The normalised participation factor of state `k` (from the eigenvectors; None if out of
@@ -183,9 +184,9 @@ impl Mode {
             .right
             .iter()
             .zip(&self.left)
-            .map(|(v, w)| (v * w).norm())
+            .map(|(v, w)| math::abs(v * w))
             .fold(0.0, f64::max);
-        let p = (self.right[k] * self.left[k]).norm();
+        let p = math::abs(self.right[k] * self.left[k]);
         Some(if max > 0.0 { p / max } else { p })
     }
 
@@ -211,7 +212,7 @@ pub struct EigenDecomposition {
 
 /// Damping ratio of an eigenvalue: −re/|λ|, 1 for λ = 0.
 pub fn damping_ratio(re: f64, im: f64) -> f64 {
-    let m = re.hypot(im);
+    let m = math::hypot(re, im);
     if m == 0.0 { 1.0 } else { -re / m }
 }
 
@@ -313,7 +314,7 @@ pub fn eigen(a: &DMatrix<f64>) -> Result<EigenDecomposition, ModalError> {
             right.column_mut(i).iter_mut().for_each(|z| *z /= norm);
         }
         let wv: C64 = (0..n).map(|k| left[(i, k)] * right[(k, i)]).sum();
-        if wv.norm() > 0.0 {
+        if math::abs(wv) > 0.0 {
             left.row_mut(i).iter_mut().for_each(|z| *z /= wv);
         }
     }
@@ -328,7 +329,7 @@ pub fn eigen(a: &DMatrix<f64>) -> Result<EigenDecomposition, ModalError> {
 pub fn participation_factors(d: &EigenDecomposition, i: usize) -> Vec<f64> {
     let n = d.values.len();
     let p: Vec<f64> = (0..n)
-        .map(|k| (d.right[(k, i)] * d.left[(i, k)]).norm())
+        .map(|k| math::abs(d.right[(k, i)] * d.left[(i, k)]))
         .collect();
     let max = p.iter().copied().fold(0.0, f64::max);
     if max > 0.0 {

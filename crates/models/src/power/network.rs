@@ -41,6 +41,7 @@
 //! ([`super::dense::ComplexLu`]: nalgebra's solve bit for bit, vectorised). A much larger
 //! case would want a sparse factorisation.
 
+use crate::numeric::math;
 use nalgebra::{Complex, DMatrix, DVector};
 use thiserror::Error;
 
@@ -334,7 +335,7 @@ fn factor(
     y: DMatrix<Complex64>,
 ) -> Result<nalgebra::linalg::LU<Complex64, nalgebra::Dyn, nalgebra::Dyn>, NetworkError> {
     let lu = y.lu();
-    if !lu.is_invertible() || !lu.u().diagonal().iter().all(|d| d.norm() > 1e-14) {
+    if !lu.is_invertible() || !lu.u().diagonal().iter().all(|d| math::abs(d) > 1e-14) {
         return Err(NetworkError::Singular);
     }
     Ok(lu)
@@ -496,14 +497,14 @@ impl NetworkSolver {
                 let d = self.next[i] - v[k];
                 let q = d.norm_sqr();
                 finite &= d.re.is_finite() && d.im.is_finite();
-                if q >= below && (q > above || d.norm() >= tol) {
+                if q >= below && (q > above || math::abs(d) >= tol) {
                     converged = false;
                 }
                 if iteration == self.options.max_iterations {
                     change = if i == 0 {
-                        d.norm()
+                        math::abs(d)
                     } else {
-                        change.max(d.norm())
+                        change.max(math::abs(d))
                     };
                 }
                 v[k] = self.next[i];
@@ -548,7 +549,7 @@ mod tests {
         let net = NetworkModel::from_case(&case);
         let y = net.admittance(&Topology::default());
         let y0 = ybus(&case);
-        assert!((y - y0).iter().all(|d| d.norm() < 1e-12));
+        assert!((y - y0).iter().all(|d| math::abs(d) < 1e-12));
     }
 
     #[test]
@@ -570,10 +571,10 @@ mod tests {
         assert_eq!(node, 39);
         let b = &net.branches[br];
         let half = Complex64::new(1.0, 0.0) / Complex64::new(b.r / 2.0, b.x / 2.0);
-        assert!((y[(b.from, node)] + half).norm() < 1e-9);
-        assert!((y[(node, b.to)] + half).norm() < 1e-9);
+        assert!(math::abs(y[(b.from, node)] + half) < 1e-9);
+        assert!(math::abs(y[(node, b.to)] + half) < 1e-9);
         // F carries the charging of both halves: B/4 + B/4.
-        assert!((y[(node, node)] - 2.0 * half - Complex64::new(0.0, b.b / 2.0)).norm() < 1e-9);
+        assert!(math::abs(y[(node, node)] - 2.0 * half - Complex64::new(0.0, b.b / 2.0)) < 1e-9);
     }
 
     #[test]
@@ -594,7 +595,7 @@ mod tests {
             .expect("converges");
         let y_net = Complex64::new(1.0, -10.0);
         let residual = y_net * v[0] + (load / v[0]).conj() - src[0];
-        assert!(residual.norm() < 1e-9, "{residual}");
+        assert!(math::abs(residual) < 1e-9, "{residual}");
         assert!(iters < 10, "{iters}");
     }
 
@@ -643,7 +644,7 @@ mod tests {
         let err = v1
             .iter()
             .zip(&v2)
-            .map(|(a, b)| (a - b).norm())
+            .map(|(a, b)| math::abs(a - b))
             .fold(0.0, f64::max);
         assert!(err < 1e-12, "{err}");
     }

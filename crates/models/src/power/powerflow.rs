@@ -23,6 +23,7 @@
 //! Loads are the listed P + jQ of each bus, plus any extra constant demand given to [`solve`] (the
 //! terminal motors of [`Case::terminal_motor_demands`], or what a later plant model needs).
 
+use crate::numeric::math;
 use nalgebra::Complex;
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
@@ -100,7 +101,7 @@ impl PowerFlowSolution {
         self.vm
             .iter()
             .zip(&self.va_rad)
-            .map(|(&m, &a)| Complex64::from_polar(m, a))
+            .map(|(&m, &a)| math::polar(m, a))
             .collect()
     }
 
@@ -193,7 +194,7 @@ impl Case {
 pub fn branch_admittances(r: f64, x: f64, b: f64, ratio: f64, angle_deg: f64) -> [Complex64; 4] {
     let ys = Complex64::new(1.0, 0.0) / Complex64::new(r, x);
     let tap_mag = if ratio == 0.0 { 1.0 } else { ratio };
-    let tap = Complex64::from_polar(tap_mag, angle_deg.to_radians());
+    let tap = math::polar(tap_mag, angle_deg.to_radians());
     let ytt = ys + Complex64::new(0.0, b / 2.0);
     [ytt / (tap_mag * tap_mag), -ys / tap.conj(), -ys / tap, ytt]
 }
@@ -344,8 +345,8 @@ impl Problem {
         }
         PowerFlowSolution {
             bus: case.buses.iter().map(|b| b.bus).collect(),
-            vm: v.iter().map(|c| c.norm()).collect(),
-            va_rad: v.iter().map(|c| c.arg()).collect(),
+            vm: v.iter().map(math::abs).collect(),
+            va_rad: v.iter().map(math::arg).collect(),
             p_mw: s.iter().map(|c| c.re * base).collect(),
             q_mvar: s.iter().map(|c| c.im * base).collect(),
             load_p_mw: self.load.iter().map(|c| c.re * base).collect(),
@@ -377,7 +378,7 @@ impl Problem {
     fn jacobian(&self, y: &DMatrix<Complex64>, v: &DVector<Complex64>) -> DMatrix<f64> {
         let i_bus = y * v;
         let j = Complex64::new(0.0, 1.0);
-        let vn: Vec<Complex64> = v.iter().map(|c| c / c.norm()).collect();
+        let vn: Vec<Complex64> = v.iter().map(|c| c / math::abs(c)).collect();
         let ds_dva = |r: usize, c: usize| -> Complex64 {
             let diag = if r == c {
                 i_bus[r]
@@ -443,12 +444,7 @@ fn newton(
         (p.v_start_mag.clone(), p.v_start_ang.clone())
     };
     let compose = |vm: &[f64], va: &[f64]| -> DVector<Complex64> {
-        DVector::from_iterator(
-            n,
-            vm.iter()
-                .zip(va)
-                .map(|(&m, &a)| Complex64::from_polar(m, a)),
-        )
+        DVector::from_iterator(n, vm.iter().zip(va).map(|(&m, &a)| math::polar(m, a)))
     };
     let mut v = compose(&vm, &va);
     let npvpq = p.pvpq.len();

@@ -27,6 +27,7 @@
 //! since `Te = Re(E'·conj(I)) = Re(jE'm·(Idm − jIqm)) = E'm·Iqm`. The unit test
 //! `polar_and_dq_forms_agree` checks the two forms against each other numerically.
 
+use crate::numeric::math;
 use nalgebra::Complex;
 use thiserror::Error;
 
@@ -105,15 +106,15 @@ pub struct MotorPolarState {
 pub fn to_polar(x: &MotorState) -> MotorPolarState {
     let e = x.emf();
     MotorPolarState {
-        e_m: e.norm(),
-        delta_m: e.arg() - std::f64::consts::FRAC_PI_2,
+        e_m: math::abs(e),
+        delta_m: math::arg(e) - std::f64::consts::FRAC_PI_2,
         slip: x.slip,
     }
 }
 
 /// Polar state to dq state.
 pub fn from_polar(x: &MotorPolarState) -> MotorState {
-    let e = Complex64::new(0.0, x.e_m) * Complex64::from_polar(1.0, x.delta_m);
+    let e = Complex64::new(0.0, x.e_m) * math::polar(1.0, x.delta_m);
     MotorState {
         e_d: e.re,
         e_q: e.im,
@@ -148,7 +149,7 @@ pub fn derivatives_polar(
     v: Complex64,
     tm: f64,
 ) -> [f64; 3] {
-    let rotate = Complex64::from_polar(1.0, -x.delta_m);
+    let rotate = math::polar(1.0, -x.delta_m);
     // Eq 5 solved for the current in the E'm frame.
     let i_m = (v * rotate - Complex64::new(0.0, x.e_m)) / Complex64::new(c.rs, c.x_prime);
     let (idm, iqm) = (i_m.re, i_m.im);
@@ -261,7 +262,7 @@ pub fn initialise(c: &MotorConstants, v: Complex64, p_pu: f64) -> Result<MotorIn
     if !(p_pu > 0.0 && p_pu < p_max) {
         return Err(MotorError::Overloaded {
             p_pu,
-            v_pu: v.norm(),
+            v_pu: math::abs(v),
             p_max_pu: p_max,
         });
     }
@@ -448,7 +449,7 @@ mod tests {
         let c = set_a();
         let init = initialise(&c, Complex64::new(1.0, 0.0), 0.7).expect("initialises");
         let p = to_polar(&init.state);
-        let i_m = init.current * Complex64::from_polar(1.0, -p.delta_m);
+        let i_m = init.current * math::polar(1.0, -p.delta_m);
         let printed = -(p.e_m + (c.xs - c.x_prime) * i_m.re) / c.t_dom;
         assert!(printed.abs() > 1e-3, "{printed}");
         assert!(init.torque > 0.0);
@@ -457,7 +458,7 @@ mod tests {
     #[test]
     fn operating_point_is_an_equilibrium_of_both_forms() {
         let c = set_a();
-        let v = Complex64::from_polar(0.98, -0.3);
+        let v = math::polar(0.98, -0.3);
         let init = initialise(&c, v, 0.7).expect("initialises");
         assert!((init.power.re - 0.7).abs() < 1e-9);
         assert!(init.power.im > 0.0, "a motor absorbs reactive power");
@@ -496,9 +497,9 @@ mod tests {
             hm: 0.4,
         };
         let c = MotorConstants::new(&p, 60.0);
-        let v = Complex64::from_polar(0.97, 0.2);
+        let v = math::polar(0.97, 0.2);
         let xth = p.xls * p.xm / (p.xls + p.xm);
-        let vth = v.norm() * p.xm / (p.xls + p.xm);
+        let vth = math::abs(v) * p.xm / (p.xls + p.xm);
         let po = pull_out(&c, v);
         let s_max = p.rr / (xth + p.xlr);
         // A maximum located by comparing values is known to about √ε relative (the torque is flat
@@ -549,7 +550,7 @@ mod tests {
 
     #[test]
     fn device_rests_at_its_operating_point_and_refuses_a_negative_torque_shape() {
-        let v = Complex64::from_polar(0.98, -0.2);
+        let v = math::polar(0.98, -0.2);
         let at = MotorOperatingPoint { v, p_pu: 0.6 };
         let params = |a: f64, b: f64| InductionMotorParams {
             c: set_a(),

@@ -20,6 +20,7 @@
 //! `P = Vd·Id + Vq·Iq` and `Q = Vq·Id − Vd·Iq`. The field current in per unit of the air-gap line
 //! is `Ifd = E'q + (Xd − X'd)·Id` (docs/model.md §D2), equal to Efd in steady state.
 
+use crate::numeric::math;
 use nalgebra::{Complex, DMatrix};
 
 use super::{Device, Initialised};
@@ -85,13 +86,13 @@ pub struct GeneratorState {
 
 /// Network-frame phasor to rotor (d, q) components: `d + jq = x·e^{−j(δ − π/2)}`.
 pub fn to_dq(x: Complex64, delta: f64) -> (f64, f64) {
-    let r = x * Complex64::from_polar(1.0, -(delta - std::f64::consts::FRAC_PI_2));
+    let r = x * math::polar(1.0, -(delta - std::f64::consts::FRAC_PI_2));
     (r.re, r.im)
 }
 
 /// Rotor (d, q) components to the network-frame phasor: `x = (d + jq)·e^{j(δ − π/2)}`.
 pub fn from_dq(d: f64, q: f64, delta: f64) -> Complex64 {
-    Complex64::new(d, q) * Complex64::from_polar(1.0, delta - std::f64::consts::FRAC_PI_2)
+    Complex64::new(d, q) * math::polar(1.0, delta - std::f64::consts::FRAC_PI_2)
 }
 
 /// Stator currents (Id, Iq) drawn from the machine at terminal voltage `v` (network frame).
@@ -160,7 +161,7 @@ pub struct GeneratorInit {
 /// I = conj(S/V); the q axis lies along `V + j·Xq_s·I`; E'q = Vq + X'd·Id; Efd = Ifd (dE'q/dt = 0).
 pub fn initialise(p: &GeneratorParams, v: Complex64, s: Complex64) -> GeneratorInit {
     let i = (s / v).conj();
-    let delta = (v + Complex64::new(0.0, p.xq_stator()) * i).arg();
+    let delta = math::arg(v + Complex64::new(0.0, p.xq_stator()) * i);
     let (vd, vq) = to_dq(v, delta);
     let (id, iq) = to_dq(i, delta);
     let e_qp = vq + p.xd_prime * id;
@@ -175,7 +176,7 @@ pub fn initialise(p: &GeneratorParams, v: Complex64, s: Complex64) -> GeneratorI
         pm: electrical_power(p, e_qp, id, iq),
         id,
         iq,
-        vt: v.norm(),
+        vt: math::abs(v),
     }
 }
 
@@ -290,15 +291,15 @@ mod tests {
     fn dq_transform_round_trip_and_axes() {
         let x = Complex64::new(0.3, -0.8);
         let (d, q) = to_dq(x, 0.7);
-        assert!((from_dq(d, q, 0.7) - x).norm() < 1e-15);
+        assert!(math::abs(from_dq(d, q, 0.7) - x) < 1e-15);
         // A phasor along the q axis (angle δ) has no d component.
-        let (d, q) = to_dq(Complex64::from_polar(2.0, 0.4), 0.4);
+        let (d, q) = to_dq(math::polar(2.0, 0.4), 0.4);
         assert!(d.abs() < 1e-15 && (q - 2.0).abs() < 1e-15);
     }
 
     #[test]
     fn initial_state_is_an_equilibrium_with_the_given_output() {
-        let v = Complex64::from_polar(0.9972, 0.05);
+        let v = math::polar(0.9972, 0.05);
         let s = Complex64::new(6.32, 1.09);
         for model in MODELS {
             let p = params(model);
@@ -321,11 +322,7 @@ mod tests {
     fn one_axis_terminal_voltage_formula_of_the_paper() {
         // Vt = sqrt[(E'q − X'd·Id)² + (X'd·Iq)²] (paper eq 4).
         let p = params(MachineModel::OneAxis);
-        let init = initialise(
-            &p,
-            Complex64::from_polar(1.02, -0.2),
-            Complex64::new(5.0, 2.0),
-        );
+        let init = initialise(&p, math::polar(1.02, -0.2), Complex64::new(5.0, 2.0));
         let vt = ((init.state.e_qp - p.xd_prime * init.id).powi(2)
             + (p.xd_prime * init.iq).powi(2))
         .sqrt();
@@ -337,13 +334,13 @@ mod tests {
     #[test]
     fn classical_emf_is_the_voltage_behind_xd_prime() {
         let p = params(MachineModel::Classical);
-        let v = Complex64::from_polar(1.0, 0.1);
+        let v = math::polar(1.0, 0.1);
         let s = Complex64::new(4.0, 1.0);
         let init = initialise(&p, v, s);
         let i = (s / v).conj();
         let e = v + Complex64::new(0.0, p.xd_prime) * i;
-        assert!((e.norm() - init.state.e_qp).abs() < 1e-12);
-        assert!((e.arg() - init.state.delta).abs() < 1e-12);
+        assert!((math::abs(e) - init.state.e_qp).abs() < 1e-12);
+        assert!((math::arg(e) - init.state.delta).abs() < 1e-12);
         let dx = derivatives(&p, &init.state, init.id, init.iq, init.pm, 0.0);
         assert_eq!(dx[2], 0.0, "classical E' is constant whatever Efd");
     }
@@ -384,7 +381,7 @@ mod tests {
         for model in MODELS {
             let p = params(model);
             let at = TerminalFlow {
-                v: Complex64::from_polar(1.02, 0.1),
+                v: math::polar(1.02, 0.1),
                 s: Complex64::new(6.5, 1.2),
             };
             let Ok(init) = OneAxis::initialise(p, &at);

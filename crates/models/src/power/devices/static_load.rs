@@ -14,6 +14,7 @@
 //! ([`super::induction_motor`]); a shunt susceptance makes up the difference between the motor's
 //! share of Q0 and the Q the motor draws at V0, so the bus demand stays P0 + jQ0 at V0.
 
+use crate::numeric::math;
 use nalgebra::Complex;
 
 use crate::power::case::LoadComposition;
@@ -74,7 +75,7 @@ impl StaticLoad {
         if v.re == 0.0 && v.im == 0.0 {
             return Complex64::new(0.0, 0.0);
         }
-        (self.power(v.norm()) / v).conj()
+        (self.power(math::abs(v)) / v).conj()
     }
 
     /// The constant-impedance admittance Y = conj(S_z)/V0² (for the network matrix and for the
@@ -91,7 +92,7 @@ impl StaticLoad {
 /// last bit for three x in four, which shifts the design computed on the plant, and with it the
 /// checked-in model description of RobustExcitation, in the 14th digit.
 fn power_law(x: f64, n: f64) -> f64 {
-    if n == 2.0 { x * x } else { x.powf(n) }
+    if n == 2.0 { x * x } else { math::powf(x, n) }
 }
 
 /// Susceptance B (pu) of the shunt that makes the bus consume `q_share` (pu) in total, given that
@@ -126,7 +127,7 @@ mod tests {
         let s0 = Complex64::new(6.8, 1.03); // bus 20 of case39_pai.m
         let load = StaticLoad::new(s0, 0.991, &paper_composition());
         let s = load.power(0.991);
-        assert!((s - s0 * 0.5).norm() < 1e-12, "{s}");
+        assert!(math::abs(s - s0 * 0.5) < 1e-12, "{s}");
     }
 
     #[test]
@@ -153,25 +154,25 @@ mod tests {
         let load = StaticLoad::new(Complex64::new(2.0, 1.0), 1.0, &only_p);
         let above = load.power(0.7 + 1e-12);
         let below = load.power(0.7 - 1e-12);
-        assert!((above - below).norm() < 1e-10);
-        assert!((load.power(0.35) - Complex64::new(0.5, 0.25)).norm() < 1e-12);
+        assert!(math::abs(above - below) < 1e-10);
+        assert!(math::abs(load.power(0.35) - Complex64::new(0.5, 0.25)) < 1e-12);
         // At a bolted fault the current goes to zero instead of infinity.
         assert_eq!(
             load.current(Complex64::new(0.0, 0.0)),
             Complex64::new(0.0, 0.0)
         );
-        assert!(load.current(Complex64::new(1e-6, 0.0)).norm() < 1e-5);
+        assert!(math::abs(load.current(Complex64::new(1e-6, 0.0))) < 1e-5);
     }
 
     #[test]
     fn current_reproduces_the_power() {
         let load = StaticLoad::new(Complex64::new(3.0, 1.2), 1.02, &paper_composition());
-        let v = Complex64::from_polar(0.95, -0.4);
+        let v = math::polar(0.95, -0.4);
         let s = v * load.current(v).conj();
-        assert!((s - load.power(0.95)).norm() < 1e-12);
+        assert!(math::abs(s - load.power(0.95)) < 1e-12);
         let y = load.impedance_admittance();
         let sz = v * (y * v).conj();
-        assert!((sz - load.s_z * (0.95_f64 / 1.02).powi(2)).norm() < 1e-12);
+        assert!(math::abs(sz - load.s_z * (0.95_f64 / 1.02).powi(2)) < 1e-12);
     }
 
     #[test]
@@ -179,7 +180,7 @@ mod tests {
         for &n in &[2.0, 8.0, 1.5] {
             for k in 0..2000 {
                 let x = 0.001 + 0.000_653 * f64::from(k);
-                let (a, b) = (power_law(x, n), x.powf(n));
+                let (a, b) = (power_law(x, n), math::powf(x, n));
                 assert!((a - b).abs() <= f64::EPSILON * b, "{x}^{n}: {a} vs {b}");
             }
         }

@@ -19,6 +19,7 @@
 //! Each device's states follow the previous ones; their names are the owner (`G4`, `IM12`) and
 //! the device's own [`Device::state_names`].
 
+use crate::numeric::math;
 use std::collections::BTreeMap;
 use std::ops::Range;
 
@@ -366,7 +367,7 @@ fn motors_and_loads(
                 },
             })?;
             let q_motor = init.device.power0.im * base_pu;
-            shunt_b = compensating_shunt_susceptance(q_share_mvar / base, q_motor, v0.norm());
+            shunt_b = compensating_shunt_susceptance(q_share_mvar / base, q_motor, math::abs(v0));
             motors.push(MotorUnit {
                 bus: bus.bus,
                 node: k,
@@ -376,9 +377,9 @@ fn motors_and_loads(
             });
         }
         let s0 = Complex64::new(bus.pd_mw, bus.qd_mvar) / base;
-        if s0.norm() > 0.0 || shunt_b != 0.0 {
-            let stat = StaticLoad::new(s0, v0.norm(), &case.loads);
-            let y_eq = stat.power(v0.norm()).conj() / v0.norm_sqr();
+        if math::abs(s0) > 0.0 || shunt_b != 0.0 {
+            let stat = StaticLoad::new(s0, math::abs(v0), &case.loads);
+            let y_eq = stat.power(math::abs(v0)).conj() / v0.norm_sqr();
             let l = &case.loads;
             loads.push(LoadUnit {
                 node: k,

@@ -10,7 +10,7 @@
 //! send into the network at the operating point, so that the equivalent reproduces the operating
 //! point exactly.
 
-use nalgebra::Complex;
+use crate::numeric::math;
 
 use super::model::Model;
 use super::{Plant, PlantError};
@@ -106,7 +106,7 @@ fn local_unit(model: &Model, number: u32) -> Result<LocalUnit, PlantError> {
     let v0 = m.v[k];
     let (delta0, e_qp0) = (x0[g.offset], x0[g.offset + 2]);
     // Machine current out of the machine: (E_g − V)/(jX'd), E_g = E'q·e^{jδ} (one_axis).
-    let e_g = Complex64::from_polar(e_qp0, delta0);
+    let e_g = math::polar(e_qp0, delta0);
     let mut i_net = (e_g - v0) / Complex64::new(0.0, g.p().xd_prime);
     let mut y = super::model::augmented_admittance_of(&m);
     y[(k, k)] -= g.yg;
@@ -238,9 +238,9 @@ impl LocalModel {
     }
 
     fn emfs(&self, x: &[f64]) -> (Complex64, Complex64) {
-        let e_g = Complex64::from_polar(x[idx::EQP], x[idx::DELTA]);
+        let e_g = math::polar(x[idx::EQP], x[idx::DELTA]);
         let e_m = if self.unit.motor.is_some() {
-            Complex64::new(0.0, x[idx::EM]) * Complex64::from_polar(1.0, x[idx::DELTA_M])
+            Complex64::new(0.0, x[idx::EM]) * math::polar(1.0, x[idx::DELTA_M])
         } else {
             Complex64::new(0.0, 0.0)
         };
@@ -254,8 +254,7 @@ impl LocalModel {
         let i_dq = self.y_g * (e_g - v) * r;
         let i_m = match &self.unit.motor {
             Some(m) => {
-                (v - e_m) / Complex64::new(m.c.rs, m.c.x_prime)
-                    * Complex64::from_polar(1.0, -x[idx::DELTA_M])
+                (v - e_m) / Complex64::new(m.c.rs, m.c.x_prime) * math::polar(1.0, -x[idx::DELTA_M])
             }
             None => Complex64::new(0.0, 0.0),
         };
@@ -335,21 +334,18 @@ impl LocalModel {
         let (e_g, e_m) = self.emfs(x);
         let j_unit = Complex64::new(0.0, 1.0);
         let r = rot_dq(x[idx::DELTA]);
-        let q = Complex64::from_polar(1.0, -x.get(idx::DELTA_M).copied().unwrap_or(0.0));
+        let q = math::polar(1.0, -x.get(idx::DELTA_M).copied().unwrap_or(0.0));
         let i_g = self.y_g * (e_g - s.v);
         let mut jac = vec![vec![0.0; n]; n];
         for k in 0..n {
             // Sensitivities of the emfs to state k.
             let (de_g, de_m) = match k {
                 idx::DELTA => (j_unit * e_g, Complex64::new(0.0, 0.0)),
-                idx::EQP => (
-                    Complex64::from_polar(1.0, x[idx::DELTA]),
-                    Complex64::new(0.0, 0.0),
-                ),
+                idx::EQP => (math::polar(1.0, x[idx::DELTA]), Complex64::new(0.0, 0.0)),
                 idx::DELTA_M => (Complex64::new(0.0, 0.0), j_unit * e_m),
                 idx::EM => (
                     Complex64::new(0.0, 0.0),
-                    j_unit * Complex64::from_polar(1.0, x[idx::DELTA_M]),
+                    j_unit * math::polar(1.0, x[idx::DELTA_M]),
                 ),
                 _ => (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0)),
             };
@@ -368,7 +364,7 @@ impl LocalModel {
             // Row E'q: (Efd − E'q − (Xd − X'd)·Id)/T'd0.
             jac[idx::EQP][k] = (-d_eqp - (p.xd - p.xd_prime) * did) / p.td0_prime;
             // Row Vtr: (|V| − Vtr)/Tr.
-            let dvt = (s.v.conj() * dv).re / s.v.norm();
+            let dvt = (s.v.conj() * dv).re / math::abs(s.v);
             let d_vtr = if k == idx::VTR { 1.0 } else { 0.0 };
             jac[idx::VTR][k] = (dvt - d_vtr) / un.exciter.tr;
             if let Some(m) = &un.motor {
@@ -399,7 +395,7 @@ impl LocalModel {
 
 /// The rotation into the machine's dq frame, e^{−j(δ − π/2)} (one_axis::to_dq).
 fn rot_dq(delta: f64) -> Complex64 {
-    Complex::from_polar(1.0, -(delta - std::f64::consts::FRAC_PI_2))
+    math::polar(1.0, -(delta - std::f64::consts::FRAC_PI_2))
 }
 
 #[cfg(test)]

@@ -56,6 +56,7 @@ pub mod integrator;
 pub mod local;
 mod model;
 
+use crate::numeric::math;
 use serde::Serialize;
 use thiserror::Error;
 
@@ -1110,7 +1111,7 @@ impl Plant {
             .collect();
         let n_bus = self.model.network.n_bus();
         let fault_node_vm = if self.model.node_count() > n_bus {
-            self.model.v[n_bus].norm()
+            math::abs(self.model.v[n_bus])
         } else {
             0.0
         };
@@ -1118,7 +1119,7 @@ impl Plant {
             time: self.time,
             generators: gens,
             motors,
-            bus_vm: self.model.v[..n_bus].iter().map(|v| v.norm()).collect(),
+            bus_vm: self.model.v[..n_bus].iter().map(math::abs).collect(),
             fault_node_vm,
             loss_of_synchronism: self.terminated.is_some(),
             motor_stalled: self.stalled.iter().any(|&s| s),

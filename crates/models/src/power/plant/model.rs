@@ -25,6 +25,7 @@
 //! continuous functions of the state for the implicit integrator, see [`esac1a::derivatives_continuous`]); its
 //! transducer state `Vtr` stays (an output), beside the ESAC1A's own VM.
 
+use crate::numeric::math;
 use nalgebra::{Complex, DMatrix};
 
 use crate::power::case::Case;
@@ -138,7 +139,7 @@ impl Model {
         for (i, g) in self.gens.iter().enumerate() {
             let delta = x[g.offset];
             let e_qp = x[g.offset + 2];
-            let r = Complex64::from_polar(1.0, delta - std::f64::consts::FRAC_PI_2);
+            let r = math::polar(1.0, delta - std::f64::consts::FRAC_PI_2);
             // Norton source of the stator: I_dq = E'q/X'd along d (module network, salient_split).
             self.source[g.node] += r * (e_qp / g.p().xd_prime);
             self.rot[i] = r;
@@ -252,7 +253,7 @@ pub(crate) fn gen_signals(
     i: usize,
 ) -> GenSignals {
     let delta = x[g.offset];
-    let to_dq = Complex64::from_polar(1.0, -(delta - std::f64::consts::FRAC_PI_2));
+    let to_dq = math::polar(1.0, -(delta - std::f64::consts::FRAC_PI_2));
     gen_signals_rotated(g, x, v, u, i, to_dq)
 }
 
@@ -304,7 +305,7 @@ fn gen_signals_rotated(
     GenSignals {
         id,
         iq,
-        vt: vbus.norm(),
+        vt: math::abs(vbus),
         efd,
         ifd,
         vs,
