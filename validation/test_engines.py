@@ -295,7 +295,7 @@ def test_ecos_command_line_runs_the_ssp_packages_as_gridfmu_does(package, gridfm
 
 
 def test_ecos_runs_each_fmu_in_its_own_process_as_gridfmu_does(pair, gridfmu_bin, tmp_path,
-                                                               figures):
+                                                               figures, monkeypatch):
     """ecos's `proxyfmu://localhost?file=…` models: each FMU in a process of its own (ecos's
     proxyfmu server), the pair wired as its SSP package wires it, 10 s at 5 ms; plant signals
     against gridfmu's Jacobi run (bound 1e-12 relative)."""
@@ -303,6 +303,8 @@ def test_ecos_runs_each_fmu_in_its_own_process_as_gridfmu_does(pair, gridfmu_bin
     from ecospy.EcosSimulationStructure import EcosSimulationStructure
 
     ecos_binary("proxyfmu")
+    # Each proxy process writes logs/<instance>.txt into the working folder: not the repository.
+    monkeypatch.chdir(tmp_path)
     wires, _ = pair_wiring(pair / "NewEngland39_RobustExcitation.ssp")
     fmus = {"plant": pair / "NewEngland39.fmu", "ctrl": pair / "RobustExcitation.fmu"}
     structure = EcosSimulationStructure()

@@ -1,7 +1,8 @@
 //! FMU states: what `fmi2GetFMUstate` saves, and its serialised form.
 //!
-//! The byte format is versioned and pointer-free, so a state serialised in one process can be
-//! restored in another (or on another machine with the same binary):
+//! The byte format is versioned, pointer-free and little-endian on every platform, so a state
+//! serialised in one process can be restored in another, on another machine, or by the FMU's
+//! binary for another platform (linux64 ↔ win64: `validation/test_win64.py`):
 //!
 //! ```text
 //! magic  "GRIDFMU\0"            8 bytes
