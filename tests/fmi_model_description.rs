@@ -22,6 +22,14 @@ fn checked_in_model_descriptions_are_up_to_date() {
              and review the interface change",
             path.display()
         );
+        let path = dir.join("fmi3").join(format!("{id}.xml"));
+        let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            on_disk == fmus::model_description_fmi3(&cfg).unwrap(),
+            "{} is stale or missing: run `cargo run -- model-descriptions --out modelDescription` \
+             and review the interface change",
+            path.display()
+        );
     }
 }
 

@@ -10,6 +10,7 @@ mod cli_cct;
 mod cli_input;
 mod control_design;
 mod control_minimax;
+mod fmi3_abi;
 mod fmi_conformance;
 mod fmi_controller;
 mod fmi_misuse;

@@ -101,8 +101,9 @@ def exports(gridfmu_bin, design_file, win64_dir, tmp_path_factory):
 
 def test_every_exported_fmu_carries_both_binaries(fmu_dir, win64_dir):
     """The export of ./test.sh: each FMU holds binaries/linux64/<id>.so and
-    binaries/win64/<id>.dll (a PE32+ x86-64 DLL exporting the 34 fmi2 functions and importing
-    only Windows system DLLs), beside one modelDescription.xml."""
+    binaries/win64/<id>.dll (a PE32+ x86-64 DLL exporting the 34 fmi2 functions, and the 75
+    fmi3 ones of the FMI 3.0 FMUs, and importing only Windows system DLLs), beside one
+    modelDescription.xml."""
     objdump = shutil.which("x86_64-w64-mingw32-objdump")
     assert objdump, "x86_64-w64-mingw32-objdump (Debian: binutils-mingw-w64-x86-64) is missing"
     for name in GRIDFMU_FMUS:
@@ -127,6 +128,9 @@ def test_every_exported_fmu_carries_both_binaries(fmu_dir, win64_dir):
             tmp.unlink()
         exported = {w for line in out.splitlines() for w in line.split() if w.startswith("fmi2")}
         assert len(exported) == 34, sorted(exported)
+        # The same DLL serves the FMI 3.0 FMUs: the standard's 75 functions.
+        exported3 = {w for line in out.splitlines() for w in line.split() if w.startswith("fmi3")}
+        assert len(exported3) == 75, sorted(exported3)
         imported = {line.split(":", 1)[1].strip().lower() for line in out.splitlines()
                     if "DLL Name:" in line}
         assert imported <= SYSTEM_DLLS, imported - SYSTEM_DLLS

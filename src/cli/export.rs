@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 use anyhow::Context;
+use gridfmu::fmi::instance::FmiVersion;
 use gridfmu::fmus;
 use gridfmu::power::disturbance::Scenario;
 use gridfmu::power::plant::config::Configuration;
@@ -49,10 +50,27 @@ pub struct ExportArgs {
     /// default: every platform whose library is built (this platform's always).
     #[arg(long, value_delimiter = ',', value_name = "LIST")]
     pub platforms: Option<Vec<gridfmu::fmi::platform::Platform>>,
+    /// The FMI versions to export, comma-separated: 2 (the .fmu files in OUT, and the SSP
+    /// package) and 3 (FMI 3.0 co-simulation FMUs of the same three models in OUT/fmi3/, from
+    /// the same variable tables and binaries). Default 2: FMI 3.0 is not yet covered by the
+    /// conformance matrix and the fuzzing (docs/interop.md, "FMI 3.0").
+    #[arg(long, value_delimiter = ',', value_name = "LIST", default_value = "2")]
+    pub fmi: Vec<FmiArg>,
     /// Also write the FMI cross-check files of the three FMUs (`_in.csv`, `_ref.csv`, `_ref.opt`,
     /// ReadMe.md) under OUT/cross-check/fmus/2.0/cs/linux64/gridfmu/<version>/<Model>/.
     #[arg(long)]
     pub cross_check: bool,
+}
+
+/// An FMI version `gridfmu export` writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum FmiArg {
+    /// FMI 2.0.
+    #[value(name = "2")]
+    Fmi2,
+    /// FMI 3.0.
+    #[value(name = "3")]
+    Fmi3,
 }
 
 /// Run `gridfmu export`.
@@ -83,10 +101,6 @@ pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
         .map(|p| p.to_string())
         .collect::<Vec<_>>()
         .join(", ");
-    let plant = pairs::export_plant_as(&case, args.plant_config, &scenario, &lib, &args.out)?;
-    println!("wrote {} ({platforms})", plant.display());
-    let baseline = pairs::export_baseline(&args.case, &lib, &args.out)?;
-    println!("wrote {} ({platforms})", baseline.display());
     if computed {
         let p = args.out.join("design.json");
         std::fs::write(&p, format!("{}\n", design.to_json()))
@@ -96,48 +110,66 @@ pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
     if let Some(w) = warning {
         eprintln!("warning: {w}");
     }
-    let ctrl = pairs::export_controller(&design, &lib, &args.out)?;
-    println!("wrote {} ({platforms})", ctrl.display());
-    // The SSP of the pair the plant was exported for (its plant side decides the controller).
-    let config = match args.plant_config {
-        Configuration::BaselineFmu => Some(Configuration::Baseline),
-        c if c.is_designed() => Some(c),
-        _ => None,
-    };
-    if let Some(config) = config {
-        // `pairing` picks the controller by configuration; here there is just the one exported.
-        let ctrls = Controllers {
-            design_a: ctrl.clone(),
-            design_b: ctrl.clone(),
-            baseline: baseline.clone(),
+    if args.fmi.contains(&FmiArg::Fmi2) {
+        let v = FmiVersion::Fmi2;
+        let plant =
+            pairs::export_plant_as(&case, args.plant_config, &scenario, &lib, v, &args.out)?;
+        println!("wrote {} ({platforms})", plant.display());
+        let baseline = pairs::export_baseline(&args.case, &lib, v, &args.out)?;
+        println!("wrote {} ({platforms})", baseline.display());
+        let ctrl = pairs::export_controller(&design, &lib, v, &args.out)?;
+        println!("wrote {} ({platforms})", ctrl.display());
+        // The SSP of the pair the plant was exported for (its plant side decides the controller).
+        let config = match args.plant_config {
+            Configuration::BaselineFmu => Some(Configuration::Baseline),
+            c if c.is_designed() => Some(c),
+            _ => None,
         };
-        let partner = if config == Configuration::Baseline {
-            "Ieee421Baseline"
-        } else {
-            "RobustExcitation"
-        };
-        let name = format!("NewEngland39_{partner}");
-        let stop = scenario.default_stop;
-        let sys = pairs::ssp_system(
-            &name,
-            &plant,
-            config,
-            &ctrls,
-            stop,
-            pairs::DEFAULT_COMMUNICATION_STEP,
-        );
-        let path = gridfmu::fmi::ssp::write_ssp(&sys, &args.out.join(format!("{name}.ssp")))?;
-        println!("wrote {} (configuration {config})", path.display());
-    }
-    if args.cross_check {
-        let fmus = [
-            ("RobustExcitation".to_string(), ctrl),
-            ("Ieee421Baseline".to_string(), baseline),
-            ("NewEngland39".to_string(), plant),
-        ];
-        for dir in cross_check::write_all(&fmus, &args.out.join("cross-check"))? {
-            println!("wrote {}", dir.display());
+        if let Some(config) = config {
+            // `pairing` picks the controller by configuration; here there is just the one exported.
+            let ctrls = Controllers {
+                design_a: ctrl.clone(),
+                design_b: ctrl.clone(),
+                baseline: baseline.clone(),
+            };
+            let partner = if config == Configuration::Baseline {
+                "Ieee421Baseline"
+            } else {
+                "RobustExcitation"
+            };
+            let name = format!("NewEngland39_{partner}");
+            let stop = scenario.default_stop;
+            let sys = pairs::ssp_system(
+                &name,
+                &plant,
+                config,
+                &ctrls,
+                stop,
+                pairs::DEFAULT_COMMUNICATION_STEP,
+            );
+            let path = gridfmu::fmi::ssp::write_ssp(&sys, &args.out.join(format!("{name}.ssp")))?;
+            println!("wrote {} (configuration {config})", path.display());
         }
+        if args.cross_check {
+            let fmus = [
+                ("RobustExcitation".to_string(), ctrl),
+                ("Ieee421Baseline".to_string(), baseline),
+                ("NewEngland39".to_string(), plant),
+            ];
+            for dir in cross_check::write_all(&fmus, &args.out.join("cross-check"))? {
+                println!("wrote {}", dir.display());
+            }
+        }
+    }
+    if args.fmi.contains(&FmiArg::Fmi3) {
+        let dir = args.out.join("fmi3");
+        let v = FmiVersion::Fmi3;
+        let p = pairs::export_plant_as(&case, args.plant_config, &scenario, &lib, v, &dir)?;
+        println!("wrote {} (FMI 3.0; {platforms})", p.display());
+        let b = pairs::export_baseline(&args.case, &lib, v, &dir)?;
+        println!("wrote {} (FMI 3.0; {platforms})", b.display());
+        let c = pairs::export_controller(&design, &lib, v, &dir)?;
+        println!("wrote {} (FMI 3.0; {platforms})", c.display());
     }
     Ok(())
 }
@@ -145,7 +177,8 @@ pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
 /// Arguments of `gridfmu model-descriptions`.
 #[derive(Debug, Clone, clap::Args)]
 pub struct ModelDescriptionsArgs {
-    /// Folder to write <modelIdentifier>.xml files to.
+    /// Folder to write <modelIdentifier>.xml files to (FMI 2.0), and fmi3/<modelIdentifier>.xml
+    /// (FMI 3.0).
     #[arg(long, value_name = "DIR", default_value = "modelDescription")]
     pub out: PathBuf,
 }
@@ -162,6 +195,14 @@ pub fn run_model_descriptions(args: &ModelDescriptionsArgs) -> anyhow::Result<()
             .unwrap_or_default();
         let path = args.out.join(format!("{id}.xml"));
         std::fs::write(&path, md.to_xml())?;
+        println!("wrote {}", path.display());
+        let dir3 = args.out.join("fmi3");
+        std::fs::create_dir_all(&dir3)?;
+        let path = dir3.join(format!("{id}.xml"));
+        std::fs::write(
+            &path,
+            fmus::model_description_fmi3(&c).map_err(anyhow::Error::msg)?,
+        )?;
         println!("wrote {}", path.display());
     }
     Ok(())

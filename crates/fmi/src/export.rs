@@ -27,7 +27,8 @@ use super::variables::{Values, VarType};
 pub type Factory = fn(resources: &Path) -> Result<ModelBundle, String>;
 
 /// Addresses of live instances (and nothing else: no model state is global).
-static LIVE: LazyLock<RwLock<HashSet<usize>>> = LazyLock::new(|| RwLock::new(HashSet::new()));
+pub(crate) static LIVE: LazyLock<RwLock<HashSet<usize>>> =
+    LazyLock::new(|| RwLock::new(HashSet::new()));
 
 fn is_live(c: Fmi2Component) -> bool {
     LIVE.read()
@@ -36,7 +37,7 @@ fn is_live(c: Fmi2Component) -> bool {
 }
 
 /// Run `f` on the instance behind `c`, with the panic guard.
-fn with_instance(
+pub(crate) fn with_instance(
     c: Fmi2Component,
     func: &str,
     f: impl FnOnce(&mut Instance) -> Result<Fmi2Status, Fmi2Status>,
@@ -57,6 +58,7 @@ fn with_instance(
                 .or_else(|| p.downcast_ref::<String>().cloned())
                 .unwrap_or_else(|| "unknown panic".into());
             inst.set_fatal();
+            let func = inst.func_name(func).into_owned();
             inst.logger.log(
                 Fmi2Status::Fatal,
                 super::logging::Category::Fatal,
@@ -68,12 +70,12 @@ fn with_instance(
 }
 
 /// A guard for functions that have no instance yet.
-fn guard<T>(default: T, f: impl FnOnce() -> T) -> T {
+pub(crate) fn guard<T>(default: T, f: impl FnOnce() -> T) -> T {
     catch_unwind(AssertUnwindSafe(f)).unwrap_or(default)
 }
 
 /// Borrow a C array; `None` if the pointer is NULL while `n > 0`.
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
     } else if p.is_null() {
@@ -84,7 +86,7 @@ unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     }
 }
 
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     if n == 0 {
         Some(&mut [])
     } else if p.is_null() {
@@ -95,7 +97,7 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     }
 }
 
-unsafe fn cstr<'a>(p: *const c_char) -> Option<&'a str> {
+pub(crate) unsafe fn cstr<'a>(p: *const c_char) -> Option<&'a str> {
     if p.is_null() {
         None
     } else {
@@ -945,6 +947,27 @@ mod tests {
         };
         assert!(!c.is_null());
         c
+    }
+
+    #[test]
+    fn an_fmi3_instance_names_fmi3_functions() {
+        let b = factory(Path::new("/")).unwrap();
+        let logger = Logger::new_fmi3(std::ptr::null_mut(), None, "p", false);
+        let i = Instance::new_fmi3(b, logger);
+        assert_eq!(i.func_name("fmi2DoStep"), "fmi3DoStep");
+        assert_eq!(i.func_name("fmi2GetFMUstate"), "fmi3GetFMUState");
+        assert_eq!(
+            i.func_name("fmi2DeSerializeFMUstate"),
+            "fmi3DeserializeFMUState"
+        );
+        assert_eq!(
+            i.func_name("fmi2SetupExperiment"),
+            "fmi3EnterInitializationMode"
+        );
+        assert_eq!(i.func_name("fmi3GetFloat64"), "fmi3GetFloat64");
+        let b = factory(Path::new("/")).unwrap();
+        let i2 = Instance::new(b, Logger::new_fmi3(std::ptr::null_mut(), None, "q", false));
+        assert_eq!(i2.func_name("fmi2DoStep"), "fmi2DoStep");
     }
 
     #[test]

@@ -1,5 +1,8 @@
 //! The generic FMU instance: the FMI 2.0 co-simulation state machine around a [`Model`],
-//! value-reference validation, and FMU states. Safe Rust; the C boundary is in `export`.
+//! value-reference validation, and FMU states. Safe Rust; the C boundary is in `export` (FMI
+//! 2.0) and `fmi3::export` (FMI 3.0, whose co-simulation state machine without event mode maps
+//! onto this one: Instantiated, InitializationMode, StepMode = StepComplete, Terminated, and the
+//! error states). Messages name the function of the instance's FMI version.
 
 use std::collections::HashSet;
 use std::sync::Arc;
@@ -128,6 +131,15 @@ pub fn allowed(op: Op, phase: Phase) -> bool {
     }
 }
 
+/// The FMI version an instance was made by (its messages name that version's functions).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FmiVersion {
+    /// FMI 2.0: `fmi2DoStep`, …
+    Fmi2,
+    /// FMI 3.0: `fmi3DoStep`, …
+    Fmi3,
+}
+
 /// Relative tolerance on communication-point continuity.
 const TIME_TOL: f64 = 1e-9;
 
@@ -154,6 +166,7 @@ pub struct Instance {
     pub states: HashSet<usize>,
     /// Backing store for strings returned by fmi2GetString (valid until the next call).
     pub string_buf: Vec<std::ffi::CString>,
+    version: FmiVersion,
 }
 
 /// The result of an instance call: a status, with the message already logged.
@@ -180,6 +193,38 @@ impl Instance {
             outputs_stale: true,
             states: HashSet::new(),
             string_buf: Vec::new(),
+            version: FmiVersion::Fmi2,
+        }
+    }
+
+    /// Wrap a model bundle for an FMI 3.0 host.
+    pub fn new_fmi3(bundle: ModelBundle, logger: Logger) -> Self {
+        Self {
+            version: FmiVersion::Fmi3,
+            ..Self::new(bundle, logger)
+        }
+    }
+
+    /// The FMI version of this instance.
+    pub fn version(&self) -> FmiVersion {
+        self.version
+    }
+
+    /// The name of `func` (an FMI 2.0 name, `fmi2DoStep`) in this instance's version:
+    /// `fmi3DoStep`, `fmi3GetFMUState`, and fmi2SetupExperiment's part of
+    /// `fmi3EnterInitializationMode`. Names of other versions are left as they are.
+    pub fn func_name<'a>(&self, func: &'a str) -> std::borrow::Cow<'a, str> {
+        match (self.version, func.strip_prefix("fmi2")) {
+            (FmiVersion::Fmi3, Some(rest)) => {
+                let rest = match rest {
+                    "SetupExperiment" => "EnterInitializationMode".to_string(),
+                    r => r
+                        .replace("FMUstate", "FMUState")
+                        .replace("DeSerialize", "Deserialize"),
+                };
+                format!("fmi3{rest}").into()
+            }
+            _ => func.into(),
         }
     }
 
@@ -195,7 +240,8 @@ impl Instance {
 
     /// Fail with fmi2Error and a message.
     pub fn fail<T>(&self, func: &str, msg: &str) -> CallResult<T> {
-        self.logger.error(&format!("{func}: {msg}"));
+        self.logger
+            .error(&format!("{}: {msg}", self.func_name(func)));
         Err(Fmi2Status::Error)
     }
 
@@ -212,7 +258,7 @@ impl Instance {
             self.logger.log(
                 status,
                 Category::Error,
-                &format!("{func}: Illegal call sequence."),
+                &format!("{}: Illegal call sequence.", self.func_name(func)),
             );
             Err(status)
         }
@@ -511,7 +557,10 @@ impl Instance {
                 self.logger.log(
                     Fmi2Status::Discard,
                     Category::Error,
-                    &format!("{F}: simulation terminated at t = {time} s: {reason}"),
+                    &format!(
+                        "{}: simulation terminated at t = {time} s: {reason}",
+                        self.func_name(F)
+                    ),
                 );
                 Ok(Fmi2Status::Discard)
             }
@@ -600,7 +649,11 @@ impl Instance {
         self.logger.log(
             Fmi2Status::Ok,
             Category::Events,
-            &format!("{func}: state restored at t = {} s", s.time),
+            &format!(
+                "{}: state restored at t = {} s",
+                self.func_name(func),
+                s.time
+            ),
         );
         Ok(())
     }

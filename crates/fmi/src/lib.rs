@@ -4,6 +4,7 @@
 //! SSP) is the sibling crate `gridfmu-host`.
 
 pub mod export;
+pub mod fmi3;
 pub mod instance;
 pub mod logging;
 pub mod model;

@@ -8,7 +8,9 @@
 use std::ffi::CString;
 
 use super::model_description::LOG_CATEGORIES;
-use super::types::{Fmi2CallbackFunctions, Fmi2Status};
+use super::types::{
+    Fmi2CallbackFunctions, Fmi2Status, Fmi3InstanceEnvironment, Fmi3LogMessageCallback,
+};
 
 /// A log category (index into [`LOG_CATEGORIES`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -31,9 +33,16 @@ impl Category {
     }
 }
 
+/// Where messages go: the FMI 2.0 callback struct (a variadic logger) or FMI 3.0's
+/// `fmi3LogMessageCallback` with its instance environment.
+enum Sink {
+    Fmi2(Fmi2CallbackFunctions),
+    Fmi3(Fmi3InstanceEnvironment, Fmi3LogMessageCallback),
+}
+
 /// The host's logger and the instance's settings.
 pub struct Logger {
-    callbacks: Fmi2CallbackFunctions,
+    sink: Sink,
     instance_name: CString,
     logging_on: bool,
     enabled: [bool; 5],
@@ -47,7 +56,22 @@ impl Logger {
     /// A logger for one instance.
     pub fn new(callbacks: Fmi2CallbackFunctions, instance_name: &str, logging_on: bool) -> Self {
         Self {
-            callbacks,
+            sink: Sink::Fmi2(callbacks),
+            instance_name: CString::new(instance_name.replace('\0', "")).unwrap_or_default(),
+            logging_on,
+            enabled: [true; 5],
+        }
+    }
+
+    /// A logger for one FMI 3.0 instance (`logMessage` may be NULL: then nothing is told).
+    pub fn new_fmi3(
+        environment: Fmi3InstanceEnvironment,
+        log_message: Fmi3LogMessageCallback,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Self {
+        Self {
+            sink: Sink::Fmi3(environment, log_message),
             instance_name: CString::new(instance_name.replace('\0', "")).unwrap_or_default(),
             logging_on,
             enabled: [true; 5],
@@ -89,22 +113,35 @@ impl Logger {
         if !(always || self.wants(cat)) {
             return;
         }
-        let Some(logger) = self.callbacks.logger else {
-            return;
-        };
         let msg = CString::new(msg.replace('\0', "")).unwrap_or_default();
         let cat = CString::new(cat.name()).unwrap_or_default();
-        // SAFETY: the host gave us this function at instantiation; the message goes as an argument
-        // of a constant "%s" format so that '%' in it is never read as a directive.
-        unsafe {
-            logger(
-                self.callbacks.component_environment,
-                self.instance_name.as_ptr(),
-                status as i32,
-                cat.as_ptr(),
-                c"%s".as_ptr(),
-                msg.as_ptr(),
-            );
+        match &self.sink {
+            Sink::Fmi2(cb) => {
+                let Some(logger) = cb.logger else {
+                    return;
+                };
+                // SAFETY: the host gave us this function at instantiation; the message goes as
+                // an argument of a constant "%s" format so that '%' in it is never read as a
+                // directive.
+                unsafe {
+                    logger(
+                        cb.component_environment,
+                        self.instance_name.as_ptr(),
+                        status as i32,
+                        cat.as_ptr(),
+                        c"%s".as_ptr(),
+                        msg.as_ptr(),
+                    );
+                }
+            }
+            Sink::Fmi3(env, log_message) => {
+                let Some(logger) = log_message else {
+                    return;
+                };
+                // SAFETY: as above; FMI 3.0's callback takes the message itself (no format).
+                // fmi3Status has fmi2Status's codes for OK … Fatal.
+                unsafe { logger(*env, status as i32, cat.as_ptr(), msg.as_ptr()) };
+            }
         }
     }
 

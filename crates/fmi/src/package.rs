@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 
 use zip::write::SimpleFileOptions;
 
+use crate::instance::FmiVersion;
 use crate::platform::Platform;
 
 /// The shared library an FMU carries for each platform (one modelDescription serves them all).
@@ -78,6 +79,8 @@ impl From<&Binaries> for Binaries {
 /// What goes into an FMU.
 #[derive(Debug, Clone)]
 pub struct FmuContents {
+    /// FMI 2.0 or 3.0: where the binaries go (`binaries/linux64/` or `binaries/x86_64-linux/`).
+    pub fmi_version: FmiVersion,
     /// modelIdentifier (the binary's name).
     pub model_identifier: String,
     /// The XML text.
@@ -105,6 +108,20 @@ pub enum PackageError {
     /// The model could not be built.
     #[error("cannot build the FMU's model: {0}")]
     Model(String),
+    /// A library that does not export the functions of the FMI version being packaged (one
+    /// built from an older gridfmu, say).
+    #[error(
+        "{library}: the {platform} library does not export {function}: it was not built from this \
+         gridfmu (rebuild it, README \"Platforms\")"
+    )]
+    MissingApi {
+        /// The library file.
+        library: String,
+        /// Its platform.
+        platform: String,
+        /// The function it lacks.
+        function: String,
+    },
     /// An FMU with no binary for any platform.
     #[error("{0}: no binary to package (give the library of at least one platform)")]
     NoBinary(String),
@@ -173,7 +190,26 @@ pub fn write_fmu(path: &Path, c: &FmuContents) -> Result<(), PackageError> {
     for (platform, library) in c.binaries.iter() {
         let lib = std::fs::read(library)
             .map_err(|e| PackageError::Io(library.display().to_string(), e))?;
-        files.push((platform.binary_entry(&c.model_identifier), lib));
+        // Export names are stored as plain strings in both ELF and PE export tables.
+        let function = match c.fmi_version {
+            FmiVersion::Fmi2 => "fmi2Instantiate",
+            FmiVersion::Fmi3 => "fmi3InstantiateCoSimulation",
+        };
+        if !lib
+            .windows(function.len())
+            .any(|w| w == function.as_bytes())
+        {
+            return Err(PackageError::MissingApi {
+                library: library.display().to_string(),
+                platform: platform.to_string(),
+                function: function.into(),
+            });
+        }
+        let entry = match c.fmi_version {
+            FmiVersion::Fmi2 => platform.binary_entry(&c.model_identifier),
+            FmiVersion::Fmi3 => platform.fmi3_binary_entry(&c.model_identifier),
+        };
+        files.push((entry, lib));
     }
     for (n, d) in &c.resources {
         files.push((format!("resources/{n}"), d.clone()));

@@ -29,6 +29,24 @@ impl Platform {
         }
     }
 
+    /// The folder under `binaries/` in an FMI 3.0 FMU (standard 3.0 §2.5.1.4: the platform
+    /// tuple `<arch>-<sys>`).
+    pub fn fmi3_folder(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "x86_64-linux",
+            Platform::Win64 => "x86_64-windows",
+        }
+    }
+
+    /// The path of a model's binary inside an FMI 3.0 FMU.
+    pub fn fmi3_binary_entry(self, model_identifier: &str) -> String {
+        format!(
+            "binaries/{}/{model_identifier}.{}",
+            self.fmi3_folder(),
+            self.suffix()
+        )
+    }
+
     /// The shared library's file suffix, without the dot.
     pub fn suffix(self) -> &'static str {
         match self {

@@ -123,3 +123,33 @@ pub struct Fmi2CallbackFunctions {
 pub const TYPES_PLATFORM: &std::ffi::CStr = c"default";
 /// The value `fmi2GetVersion` returns.
 pub const FMI_VERSION: &std::ffi::CStr = c"2.0";
+
+// ---- FMI 3.0 (standard 3.0, `fmi3PlatformTypes.h` and `fmi3FunctionTypes.h`) ----
+
+/// `fmi3Instance`.
+pub type Fmi3Instance = *mut c_void;
+/// `fmi3InstanceEnvironment`.
+pub type Fmi3InstanceEnvironment = *mut c_void;
+/// `fmi3FMUState`.
+pub type Fmi3FmuState = *mut c_void;
+/// `fmi3ValueReference`.
+pub type Fmi3ValueReference = u32;
+/// `fmi3Float64`.
+pub type Fmi3Float64 = f64;
+/// `fmi3Int32`.
+pub type Fmi3Int32 = i32;
+/// `fmi3Boolean` (C `bool`).
+pub type Fmi3Boolean = bool;
+/// `fmi3String`.
+pub type Fmi3String = *const c_char;
+/// `fmi3Byte`.
+pub type Fmi3Byte = u8;
+/// `fmi3Status`: `fmi3OK` … `fmi3Fatal`, the codes of fmi2OK … fmi2Fatal.
+pub type Fmi3Status = c_int;
+/// `fmi3LogMessageCallback`.
+pub type Fmi3LogMessageCallback =
+    Option<unsafe extern "C" fn(Fmi3InstanceEnvironment, Fmi3Status, Fmi3String, Fmi3String)>;
+/// `fmi3IntermediateUpdateCallback` (never called: providesIntermediateUpdate is false).
+pub type Fmi3IntermediateUpdateCallback = *const c_void;
+/// The version `fmi3GetVersion` returns.
+pub const FMI3_VERSION: &std::ffi::CStr = c"3.0";

@@ -6,6 +6,7 @@
 
 use std::path::{Path, PathBuf};
 
+use gridfmu_fmi::instance::FmiVersion;
 use gridfmu_fmi::package::Binaries;
 use gridfmu_host::import::InstantiateOptions;
 use gridfmu_host::master::{Experiment, Master, MasterError, Ordering, Recording, RunEnd};
@@ -56,9 +57,9 @@ impl Controllers {
     ) -> Result<Self, StudyError> {
         let lib = &Binaries::host(lib);
         Ok(Self {
-            design_a: export_controller(a, lib, &dir.join("A"))?,
-            design_b: export_controller(b, lib, &dir.join("B"))?,
-            baseline: export_baseline(case, lib, &dir.join("baseline"))?,
+            design_a: export_controller(a, lib, FmiVersion::Fmi2, &dir.join("A"))?,
+            design_b: export_controller(b, lib, FmiVersion::Fmi2, &dir.join("B"))?,
+            baseline: export_baseline(case, lib, FmiVersion::Fmi2, &dir.join("baseline"))?,
         })
     }
 }
@@ -110,18 +111,20 @@ pub fn export_plant(
         plant_side(config),
         scenario,
         &Binaries::host(lib),
+        FmiVersion::Fmi2,
         dir,
     )
 }
 
 /// Export the plant FMU of `scenario` with the plant-side configuration `config` as it is (e.g.
 /// `designed`: G4 `external_vc` and G2's PSS outside, ready for the controller) into `dir`,
-/// with the binaries `lib`.
+/// with the binaries `lib`, as an FMU of FMI `version`.
 pub fn export_plant_as(
     case: &Case,
     config: Configuration,
     scenario: &Scenario,
     lib: &Binaries,
+    version: FmiVersion,
     dir: &Path,
 ) -> Result<PathBuf, StudyError> {
     let what = || format!("NewEngland39.fmu (case `{}`, `{config}`)", case.name);
@@ -132,7 +135,8 @@ pub fn export_plant_as(
         }
     })?;
     let readme = plant_readme(&cfg);
-    fmus::export(
+    fmus::export_as(
+        version,
         &FmuConfig::NewEngland39 {
             plant: Box::new(cfg),
         },
@@ -373,13 +377,14 @@ pub fn controller_warning(design: &DesignFile) -> Result<Option<String>, StudyEr
 pub fn export_controller(
     design: &DesignFile,
     library: &Binaries,
+    version: FmiVersion,
     out: &Path,
 ) -> Result<PathBuf, StudyError> {
     design.controller().map_err(in_memory)?;
     let config = FmuConfig::RobustExcitation {
         design: Box::new(design.clone()),
     };
-    fmus::export(&config, library, out, &controller_readme(design)).map_err(|source| {
+    fmus::export_as(version, &config, library, out, &controller_readme(design)).map_err(|source| {
         StudyError::Package {
             what: "RobustExcitation.fmu".into(),
             source,
@@ -388,7 +393,12 @@ pub fn export_controller(
 }
 
 /// Export the baseline FMU (ESAC1A for G4, IEEEST for G2) at the operating point of `case`.
-pub fn export_baseline(case: &str, library: &Binaries, out: &Path) -> Result<PathBuf, StudyError> {
+pub fn export_baseline(
+    case: &str,
+    library: &Binaries,
+    version: FmiVersion,
+    out: &Path,
+) -> Result<PathBuf, StudyError> {
     let case = load_case(case)?;
     let what = || format!("Ieee421Baseline.fmu (case `{}`)", case.name);
     let cfg = BaselineConfig::new(&case).map_err(|reason| StudyError::Invalid {
@@ -396,7 +406,8 @@ pub fn export_baseline(case: &str, library: &Binaries, out: &Path) -> Result<Pat
         reason,
     })?;
     let readme = baseline_readme(&cfg);
-    fmus::export(
+    fmus::export_as(
+        version,
         &FmuConfig::Ieee421Baseline {
             baseline: Box::new(cfg),
         },

@@ -17,6 +17,7 @@
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
+use gridfmu_fmi::instance::FmiVersion;
 use gridfmu_fmi::package::Binaries;
 use gridfmu_host::import::InstantiateOptions;
 use gridfmu_host::master::{Experiment, InputSeries, Master, Ordering, Recording, RunEnd};
@@ -48,7 +49,7 @@ pub fn controller_fmu(lib: &Path, dir: &Path) -> Result<ControllerFmu, StudyErro
         path: PathBuf::from("data/designs/test-diagonal-7.json"),
         source,
     })?;
-    let fmu = export_controller(&design, &Binaries::host(lib), dir)?;
+    let fmu = export_controller(&design, &Binaries::host(lib), FmiVersion::Fmi2, dir)?;
     Ok(ControllerFmu { design, fmu })
 }
 
@@ -216,6 +217,7 @@ pub fn plant_fmu_run(lib: &Path, dir: &Path) -> Result<PlantFmuRun, StudyError> 
         Configuration::None,
         &scenario,
         &Binaries::host(lib),
+        FmiVersion::Fmi2,
         dir,
     )?;
     let e = |what: &str| StudyError::master(format!("the plant FMU run: {what}"));

@@ -14,6 +14,7 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 use crate::control::design_file::DesignFile;
+use gridfmu_fmi::instance::FmiVersion;
 use gridfmu_fmi::model::ModelBundle;
 use gridfmu_fmi::model_description::ModelDescription;
 use gridfmu_fmi::package::{Binaries, FmuContents, PackageError, write_fmu};
@@ -138,11 +139,18 @@ pub fn factory(resources: &Path) -> Result<ModelBundle, String> {
 }
 
 gridfmu_fmi::export_fmi2!(crate::fmus::factory);
+gridfmu_fmi::export_fmi3!(crate::fmus::factory);
 
 /// The modelDescription.xml of a configuration.
 pub fn model_description(config: &FmuConfig) -> Result<ModelDescription, String> {
     let b = config.bundle()?;
     Ok(ModelDescription::from_table(&b.info, &b.table))
+}
+
+/// The FMI 3.0 modelDescription.xml of a configuration.
+pub fn model_description_fmi3(config: &FmuConfig) -> Result<String, String> {
+    let b = config.bundle()?;
+    Ok(gridfmu_fmi::fmi3::description::to_xml(&b.info, &b.table))
 }
 
 /// Write `<out_dir>/<modelIdentifier>.fmu` for a configuration, with `binaries` (the built
@@ -154,11 +162,24 @@ pub fn export(
     out_dir: &Path,
     readme: &str,
 ) -> Result<PathBuf, PackageError> {
+    export_as(FmiVersion::Fmi2, config, binaries, out_dir, readme)
+}
+
+/// [`export`] as an FMI 2.0 or an FMI 3.0 FMU: the same binaries (the cdylib exports both
+/// APIs), resources and documentation; the modelDescription.xml and the binaries' folders of
+/// that version.
+pub fn export_as(
+    version: FmiVersion,
+    config: &FmuConfig,
+    binaries: impl Into<Binaries>,
+    out_dir: &Path,
+    readme: &str,
+) -> Result<PathBuf, PackageError> {
     let binaries = binaries.into();
     let b = config.bundle().map_err(PackageError::Model)?;
     let readme = format!(
         "{readme}\n{}",
-        binaries_paragraph(&binaries, &b.info.model_identifier)
+        binaries_paragraph(&binaries, &b.info.model_identifier, version)
     );
     let readme = readme.as_str();
     let md = ModelDescription::from_table(&b.info, &b.table);
@@ -168,9 +189,14 @@ pub fn export(
     })
     .expect("resource file serialises");
     let id = &b.info.model_identifier;
+    let model_description = match version {
+        FmiVersion::Fmi2 => md.to_xml(),
+        FmiVersion::Fmi3 => gridfmu_fmi::fmi3::description::to_xml(&b.info, &b.table),
+    };
     let contents = FmuContents {
+        fmi_version: version,
         model_identifier: id.clone(),
-        model_description: md.to_xml(),
+        model_description,
         binaries,
         resources: vec![(RESOURCE_FILE.into(), resource.into_bytes())],
         documentation: vec![
@@ -189,7 +215,7 @@ pub fn export(
 }
 
 /// What the README says of each binary: where it is, what it was built for, what it needs.
-fn binaries_paragraph(binaries: &Binaries, id: &str) -> String {
+fn binaries_paragraph(binaries: &Binaries, id: &str, version: FmiVersion) -> String {
     let mut s = String::from("Binaries (one modelDescription.xml serves them all):\n");
     for p in binaries.platforms() {
         let needs = match p {
@@ -199,7 +225,11 @@ fn binaries_paragraph(binaries: &Binaries, id: &str) -> String {
                  imports only Windows system DLLs)"
             }
         };
-        s.push_str(&format!("  {}: {needs}\n", p.binary_entry(id)));
+        let entry = match version {
+            FmiVersion::Fmi2 => p.binary_entry(id),
+            FmiVersion::Fmi3 => p.fmi3_binary_entry(id),
+        };
+        s.push_str(&format!("  {entry}: {needs}\n"));
     }
     s
 }

@@ -1,0 +1,334 @@
+//! The FMI 3.0 functions of the real shared library, called as an FMI 3.0 host calls them (the
+//! symbols of an exported FMI 3.0 FMU's binary, loaded with libloading): the co-simulation
+//! sequence, value references of FMI 3.0 (`time` = 0, unique across types), misuse answered
+//! with fmi3Error and a message naming the fmi3 function, and the plant's loss of synchronism
+//! ending a step with fmi3Discard and terminateSimulation.
+
+use crate::common;
+
+use std::ffi::{CStr, CString, c_char, c_void};
+use std::path::{Path, PathBuf};
+use std::ptr::{null, null_mut};
+use std::sync::Mutex;
+
+use gridfmu::fmi::fmi3::description::{TIME_VR, value_reference};
+use gridfmu::fmi::instance::FmiVersion;
+use gridfmu::fmus::{self, FmuConfig};
+use gridfmu::power::disturbance::Scenario;
+use gridfmu::power::plant::config::Configuration;
+
+type Inst = *mut c_void;
+type LogFn = unsafe extern "C" fn(*mut c_void, i32, *const c_char, *const c_char);
+type Instantiate = unsafe extern "C" fn(
+    *const c_char,
+    *const c_char,
+    *const c_char,
+    bool,
+    bool,
+    bool,
+    bool,
+    *const u32,
+    usize,
+    *mut c_void,
+    Option<LogFn>,
+    *const c_void,
+) -> Inst;
+type EnterInit = unsafe extern "C" fn(Inst, bool, f64, f64, bool, f64) -> i32;
+type Unary = unsafe extern "C" fn(Inst) -> i32;
+type GetF64 = unsafe extern "C" fn(Inst, *const u32, usize, *mut f64, usize) -> i32;
+type SetF64 = unsafe extern "C" fn(Inst, *const u32, usize, *const f64, usize) -> i32;
+type SetI32 = unsafe extern "C" fn(Inst, *const u32, usize, *const i32, usize) -> i32;
+type DoStep =
+    unsafe extern "C" fn(Inst, f64, f64, bool, *mut bool, *mut bool, *mut bool, *mut f64) -> i32;
+type Free = unsafe extern "C" fn(Inst);
+
+const OK: i32 = 0;
+const DISCARD: i32 = 2;
+const ERROR: i32 = 3;
+
+/// Messages the FMUs logged, tagged with the environment pointer of their instance.
+static LOG: Mutex<Vec<(usize, i32, String)>> = Mutex::new(Vec::new());
+
+unsafe extern "C" fn log(env: *mut c_void, status: i32, _cat: *const c_char, msg: *const c_char) {
+    // SAFETY: the FMU passes a NUL-terminated message.
+    let m = unsafe { CStr::from_ptr(msg) }
+        .to_string_lossy()
+        .into_owned();
+    LOG.lock().unwrap().push((env as usize, status, m));
+}
+
+fn messages(env: usize) -> Vec<String> {
+    LOG.lock()
+        .unwrap()
+        .iter()
+        .filter(|(e, _, _)| *e == env)
+        .map(|(_, _, m)| m.clone())
+        .collect()
+}
+
+/// An FMI 3.0 FMU unpacked: its library, resources folder and instantiation token.
+struct Unpacked {
+    lib: libloading::Library,
+    resources: CString,
+    token: CString,
+    xml: String,
+}
+
+fn unpack(fmu: &Path, tag: &str) -> Unpacked {
+    let dir = common::temp_dir(tag);
+    gridfmu::fmi::package::extract_zip(fmu, &dir).unwrap();
+    let xml = std::fs::read_to_string(dir.join("modelDescription.xml")).unwrap();
+    let token = xml
+        .split("instantiationToken=\"")
+        .nth(1)
+        .and_then(|s| s.split('"').next())
+        .unwrap()
+        .to_string();
+    let id = fmu.file_stem().unwrap().to_string_lossy().into_owned();
+    let so: PathBuf = dir.join(format!("binaries/x86_64-linux/{id}.so"));
+    // SAFETY: loading the FMU's own library, as an importer does.
+    let lib = unsafe { libloading::Library::new(&so) }.unwrap();
+    let mut res = dir.join("resources").display().to_string();
+    res.push('/');
+    Unpacked {
+        lib,
+        resources: CString::new(res).unwrap(),
+        token: CString::new(token).unwrap(),
+        xml,
+    }
+}
+
+impl Unpacked {
+    fn sym<T: Copy>(&self, name: &str) -> T {
+        // SAFETY: the symbol has the FMI 3.0 type the caller names.
+        unsafe { *self.lib.get::<T>(format!("{name}\0").as_bytes()).unwrap() }
+    }
+
+    fn instantiate(&self, env: usize, token: &CStr, event_mode: bool) -> Inst {
+        let f: Instantiate = self.sym("fmi3InstantiateCoSimulation");
+        let name = CString::new("i3").unwrap();
+        // SAFETY: FMI 3.0 arguments; the environment is a tag, never dereferenced by the FMU.
+        unsafe {
+            f(
+                name.as_ptr(),
+                token.as_ptr(),
+                self.resources.as_ptr(),
+                false,
+                false,
+                event_mode,
+                false,
+                null(),
+                0,
+                env as *mut c_void,
+                Some(log),
+                null(),
+            )
+        }
+    }
+}
+
+fn export(cfg: &FmuConfig, tag: &str) -> PathBuf {
+    fmus::export_as(
+        FmiVersion::Fmi3,
+        cfg,
+        common::library(),
+        &common::temp_dir(tag),
+        "test",
+    )
+    .unwrap()
+}
+
+#[test]
+fn the_controller_runs_the_fmi3_sequence_and_answers_misuse_in_fmi3_words() {
+    let cfg = FmuConfig::RobustExcitation {
+        design: Box::new(common::test_design()),
+    };
+    let u = unpack(&export(&cfg, "fmi3-ctrl"), "fmi3-ctrl-x");
+    let table = cfg.bundle().unwrap().table;
+    let vr = |n: &str| value_reference(&table, n).unwrap();
+    assert!(u.xml.contains(&format!(
+        "name=\"G4.Vc\" valueReference=\"{}\"",
+        vr("G4.Vc")
+    )));
+
+    // Refused at instantiation: another token, event mode.
+    let bad = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
+    assert!(u.instantiate(11, &bad, false).is_null());
+    assert!(messages(11)[0].contains("instantiationToken mismatch"));
+    assert!(u.instantiate(12, &u.token, true).is_null());
+    assert!(messages(12)[0].contains("no event mode"));
+
+    let i = u.instantiate(13, &u.token, false);
+    assert!(!i.is_null());
+    let do_step: DoStep = u.sym("fmi3DoStep");
+    let (mut ev, mut term, mut early, mut last) = (true, true, true, -1.0);
+    // SAFETY: every call below passes a live instance and buffers of the stated lengths.
+    unsafe {
+        // A step before initialisation: the state machine's answer, in FMI 3.0 words.
+        let s = do_step(
+            i, 0.0, 0.01, true, &mut ev, &mut term, &mut early, &mut last,
+        );
+        assert_eq!(s, ERROR);
+        assert!(
+            messages(13)
+                .iter()
+                .any(|m| m == "fmi3DoStep: Illegal call sequence."),
+            "{:?}",
+            messages(13)
+        );
+        let enter: EnterInit = u.sym("fmi3EnterInitializationMode");
+        assert_eq!(enter(i, false, 0.0, 0.0, true, 10.0), OK);
+        let exit: Unary = u.sym("fmi3ExitInitializationMode");
+        assert_eq!(exit(i), OK);
+
+        let get: GetF64 = u.sym("fmi3GetFloat64");
+        let set: SetF64 = u.sym("fmi3SetFloat64");
+        let input = [vr("G4.dVtr")];
+        assert_eq!(set(i, input.as_ptr(), 1, [0.01].as_ptr(), 1), OK);
+        let s = do_step(
+            i, 0.0, 0.01, true, &mut ev, &mut term, &mut early, &mut last,
+        );
+        assert_eq!(s, OK);
+        assert!(!ev && !term && !early);
+        assert_eq!(last, 0.01);
+        let mut y = [f64::NAN; 2];
+        let refs = [TIME_VR, vr("G4.Vc")];
+        assert_eq!(get(i, refs.as_ptr(), 2, y.as_mut_ptr(), 2), OK);
+        assert_eq!(y[0], 0.01, "time is value reference 0");
+        assert!(
+            y[1].is_finite() && y[1] != 0.0,
+            "the controller answered: {}",
+            y[1]
+        );
+
+        // Misuse: each refused with a message that names it.
+        let expect = |status: i32, text: &str| {
+            assert_eq!(status, ERROR, "{text}");
+            let m = messages(13);
+            assert!(m.last().unwrap().contains(text), "{text}: {m:?}");
+        };
+        expect(
+            set(i, [TIME_VR].as_ptr(), 1, [1.0].as_ptr(), 1),
+            "independent variable",
+        );
+        expect(
+            get(i, refs.as_ptr(), 2, y.as_mut_ptr(), 3),
+            "nValues (3) must equal nValueReferences (2)",
+        );
+        expect(
+            get(i, [vr("order")].as_ptr(), 1, y.as_mut_ptr(), 1),
+            "is a Int32 variable, not Float64",
+        );
+        expect(
+            get(i, [99_999].as_ptr(), 1, y.as_mut_ptr(), 1),
+            "unknown value reference 99999",
+        );
+        expect(
+            set(i, input.as_ptr(), 1, [f64::NAN].as_ptr(), 1),
+            "must be finite",
+        );
+        expect(get(i, null(), 1, y.as_mut_ptr(), 1), "is NULL");
+        let set_i32: SetI32 = u.sym("fmi3SetInt32");
+        expect(
+            set_i32(i, [vr("order")].as_ptr(), 1, [3].as_ptr(), 1),
+            "cannot be set",
+        );
+        let get_f32: unsafe extern "C" fn(Inst, *const u32, usize, *mut f32, usize) -> i32 =
+            u.sym("fmi3GetFloat32");
+        let mut f = [0f32];
+        expect(
+            get_f32(i, [vr("G4.Vc")].as_ptr(), 1, f.as_mut_ptr(), 1),
+            "this FMU has no Float32 variables",
+        );
+        let event: Unary = u.sym("fmi3EnterEventMode");
+        expect(event(i), "fmi3EnterEventMode: not supported");
+        let s = do_step(
+            i,
+            0.01,
+            0.01,
+            true,
+            null_mut(),
+            &mut term,
+            &mut early,
+            &mut last,
+        );
+        expect(
+            s,
+            "eventHandlingNeeded, terminateSimulation, earlyReturn or lastSuccessfulTime",
+        );
+        // The instance survived all of it.
+        let s = do_step(
+            i, 0.01, 0.01, true, &mut ev, &mut term, &mut early, &mut last,
+        );
+        assert_eq!(s, OK);
+        let terminate: Unary = u.sym("fmi3Terminate");
+        assert_eq!(terminate(i), OK);
+        let free: Free = u.sym("fmi3FreeInstance");
+        free(i);
+    }
+}
+
+#[test]
+fn loss_of_synchronism_ends_the_fmi3_step_with_terminate_simulation() {
+    let case = gridfmu::power::case::load_case("ne39-paper").unwrap();
+    let plant = gridfmu::fmus::new_england39::PlantFmuConfig::new(
+        case,
+        Configuration::Avr,
+        Scenario::flat(),
+    )
+    .unwrap();
+    let cfg = FmuConfig::NewEngland39 {
+        plant: Box::new(plant),
+    };
+    let u = unpack(&export(&cfg, "fmi3-plant"), "fmi3-plant-x");
+    let table = cfg.bundle().unwrap().table;
+    let vr = |n: &str| value_reference(&table, n).unwrap();
+    let i = u.instantiate(21, &u.token, false);
+    assert!(!i.is_null());
+    let set: SetF64 = u.sym("fmi3SetFloat64");
+    let set_i32: SetI32 = u.sym("fmi3SetInt32");
+    let enter: EnterInit = u.sym("fmi3EnterInitializationMode");
+    let exit: Unary = u.sym("fmi3ExitInitializationMode");
+    let do_step: DoStep = u.sym("fmi3DoStep");
+    let (mut ev, mut term, mut early, mut last) = (false, false, false, 0.0);
+    // SAFETY: as in the test above.
+    unsafe {
+        // A 3-phase fault at bus 16 from 0.1 s that is never cleared in time (5 s).
+        assert_eq!(
+            set_i32(i, [vr("event[1].kind")].as_ptr(), 1, [1].as_ptr(), 1),
+            OK
+        );
+        assert_eq!(
+            set_i32(i, [vr("event[1].bus")].as_ptr(), 1, [16].as_ptr(), 1),
+            OK
+        );
+        let when = [vr("event[1].time"), vr("event[1].clearTime")];
+        assert_eq!(set(i, when.as_ptr(), 2, [0.1, 5.0].as_ptr(), 2), OK);
+        assert_eq!(enter(i, false, 0.0, 0.0, true, 10.0), OK);
+        assert_eq!(exit(i), OK);
+        let h = 0.01;
+        let mut t = 0.0;
+        let mut status = OK;
+        while t < 5.0 && status == OK {
+            status = do_step(i, t, h, true, &mut ev, &mut term, &mut early, &mut last);
+            t += h;
+        }
+        assert_eq!(status, DISCARD, "the plant lost synchronism before 5 s");
+        assert!(term, "terminateSimulation");
+        assert!(
+            last > 0.1 && last < t,
+            "lastSuccessfulTime {last} inside the last step"
+        );
+        let m = messages(21);
+        assert!(
+            m.iter()
+                .any(|m| m.starts_with("fmi3DoStep: simulation terminated")
+                    && m.contains("loss of synchronism")),
+            "{m:?}"
+        );
+        let terminate: Unary = u.sym("fmi3Terminate");
+        assert_eq!(terminate(i), OK);
+        let free: Free = u.sym("fmi3FreeInstance");
+        free(i);
+    }
+}

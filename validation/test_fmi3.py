@@ -1,0 +1,166 @@
+"""FMI 3.0: `gridfmu export --fmi 2,3` writes FMI 3.0 co-simulation FMUs of the three models
+(OUT/fmi3/) beside the FMI 2.0 ones, from the same variable tables and the same binaries (the
+library exports both APIs). fmpy validates each with 0 problems and simulates it; a
+hand-written fmpy FMU3Slave master runs the designed pair through the paper's line 5-6 fault
+and writes the same numbers, bit for bit, as fmpy's FMU2Slave master (conftest) on the FMI 2.0
+pair of the same export, in both orderings.
+"""
+import math
+import subprocess
+
+import fmpy
+import numpy as np
+import pytest
+from fmpy.validation import validate_fmu
+
+from conftest import fmu2slave_master, pair_wiring
+
+MODELS = ["NewEngland39", "RobustExcitation", "Ieee421Baseline"]
+H = 0.005
+STOP = 10.0
+
+
+@pytest.fixture(scope="module")
+def both(gridfmu_bin, design_file, tmp_path_factory):
+    out = tmp_path_factory.mktemp("fmi3")
+    p = subprocess.run([str(gridfmu_bin), "export", "--out", str(out), "--fmi", "2,3",
+                        "--scenario", "line5-6-2lg", "--design", str(design_file("A"))],
+                       capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    for m in MODELS:
+        assert f"fmi3/{m}.fmu (FMI 3.0" in p.stdout, p.stdout
+    return out
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_fmpy_validates_and_simulates_each_fmi3_fmu(model, both, figures):
+    path = both / "fmi3" / f"{model}.fmu"
+    problems = validate_fmu(str(path))
+    assert problems == [], problems
+    md = fmpy.read_model_description(str(path))
+    assert md.fmiVersion == "3.0"
+    assert [v.name for v in md.modelVariables if v.causality == "independent"] == ["time"]
+    # The same variables as the FMI 2.0 description, in the same order, after `time`.
+    md2 = fmpy.read_model_description(str(both / f"{model}.fmu"))
+    assert [v.name for v in md.modelVariables[1:]] == [v.name for v in md2.modelVariables]
+    r3 = fmpy.simulate_fmu(str(path), stop_time=2.0, step_size=H, output_interval=H)
+    r2 = fmpy.simulate_fmu(str(both / f"{model}.fmu"), stop_time=2.0, step_size=H,
+                           output_interval=H)
+    assert r3.dtype.names == r2.dtype.names
+    worst = max(float(np.max(np.abs(r3[n].astype(float) - r2[n].astype(float))))
+                for n in r3.dtype.names)
+    figures(f"FMI 3.0 {model}.fmu alone in fmpy.simulate_fmu vs its FMI 2.0 twin (2 s)", worst)
+    assert worst == 0.0, worst
+
+
+def fmu3slave_master(fmus: dict, wires, record, stop, h_step, ordering, tmp_path):
+    """conftest's FMU2Slave master, written for fmpy's FMU3Slave: the same ordering (Gauss-Seidel
+    sets each FMU's inputs just before it steps and reads its outputs right after; Jacobi sets
+    every input from the previous point's outputs), points t_k = k*H, every input set again
+    before recording, a stop on terminateSimulation."""
+    from fmpy.fmi3 import FMU3Slave
+
+    insts = []
+    for name, path in fmus.items():
+        d = tmp_path / name
+        fmpy.extract(str(path), str(d))
+        md = fmpy.read_model_description(str(path))
+        s = FMU3Slave(guid=md.instantiationToken, unzipDirectory=str(d),
+                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+        s.instantiate()
+        insts.append((name, s, {v.name: v.valueReference for v in md.modelVariables}))
+    idx = {name: i for i, (name, _, _) in enumerate(insts)}
+
+    def ref(sig):
+        inst, var = sig.split(".", 1)
+        return idx[inst], insts[idx[inst]][2][var]
+
+    wired = [(ref(a), ref(b)) for a, b in wires]
+    n = len(insts)
+    out_vrs = [[] for _ in range(n)]
+    for (si, svr), _ in wired:
+        if svr not in out_vrs[si]:
+            out_vrs[si].append(svr)
+    in_of = [[(dvr, (si, svr)) for (si, svr), (di, dvr) in wired if di == i] for i in range(n)]
+    out = [dict() for _ in range(n)]
+
+    def read_outputs(i):
+        if out_vrs[i]:
+            out[i].update(zip(out_vrs[i], insts[i][1].getFloat64(out_vrs[i])))
+
+    def set_inputs(i):
+        if in_of[i]:
+            insts[i][1].setFloat64([d for d, _ in in_of[i]],
+                                   [out[si][svr] for _, (si, svr) in in_of[i]])
+
+    rec = [ref(sig) for sig in record]
+    rows = []
+
+    def sample(t):
+        rows.append([t] + [insts[i][1].getFloat64([vr])[0] for i, vr in rec])
+
+    try:
+        for _, s, _ in insts:
+            s.enterInitializationMode(startTime=0.0, stopTime=stop)
+        for _, s, _ in insts:
+            s.exitInitializationMode()
+        for i in range(n):
+            read_outputs(i)
+        for i in range(n):
+            set_inputs(i)
+        sample(0.0)
+        n_steps = max(1, math.ceil(stop / h_step - 1e-9))
+        t = 0.0
+        for k in range(n_steps):
+            t_next = stop if k + 1 == n_steps else (k + 1) * h_step
+            h = stop - t if k + 1 == n_steps else h_step
+            if ordering == "jacobi":
+                for i in range(n):
+                    set_inputs(i)
+            ended = False
+            for i in range(n):
+                if ordering == "gauss-seidel":
+                    set_inputs(i)
+                _event, terminate, _early, last = insts[i][1].doStep(t, h)
+                if terminate:
+                    sample(last)
+                    ended = True
+                    break
+                if ordering == "gauss-seidel":
+                    read_outputs(i)
+            if ended:
+                break
+            if ordering == "jacobi":
+                for i in range(n):
+                    read_outputs(i)
+            t = t_next
+            for i in range(n):
+                set_inputs(i)
+            sample(t)
+        for _, s, _ in insts:
+            s.terminate()
+    finally:
+        for _, s, _ in insts:
+            s.freeInstance()
+    a = np.array(rows)
+    return {c: a[:, j] for j, c in enumerate(["time"] + list(record))}
+
+
+@pytest.mark.parametrize("ordering", ["gauss-seidel", "jacobi"])
+def test_the_fmi3_pair_runs_as_the_fmi2_pair(ordering, both, unzipped, tmp_path, figures):
+    wires, params = pair_wiring(both / "NewEngland39_RobustExcitation.ssp")
+    assert params == {}
+    record = ["plant.G4.Vt", "plant.G4.P", "plant.G2.Vt", "plant.G2.delta", "plant.G2.dOmega",
+              "ctrl.G4.Vc", "ctrl.G2.Vs"]
+    fmi2 = fmu2slave_master(unzipped, {"plant": both / "NewEngland39.fmu",
+                                       "ctrl": both / "RobustExcitation.fmu"},
+                            wires, record, STOP, H, ordering)
+    fmi3 = fmu3slave_master({"plant": both / "fmi3" / "NewEngland39.fmu",
+                             "ctrl": both / "fmi3" / "RobustExcitation.fmu"},
+                            wires, record, STOP, H, ordering, tmp_path)
+    assert len(fmi3["time"]) == len(fmi2["time"]) == round(STOP / H) + 1
+    worst = max(float(np.max(np.abs(fmi3[s] - fmi2[s]))) for s in ["time"] + record)
+    figures(f"FMI 3.0 pair (FMU3Slave) vs FMI 2.0 pair (FMU2Slave), line 5-6 2LG, {ordering}",
+            worst)
+    assert worst == 0.0, worst
+    assert np.min(fmi3["plant.G2.Vt"]) < 0.9, "the fault shows"
