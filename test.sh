@@ -66,7 +66,7 @@ step "exporting the FMUs for the Python validation"
 fmus="$root/target/validation-fmus"
 rm -rf "$fmus" && mkdir -p "$fmus"
 ./target/release/gridfmu export --design data/designs/test-diagonal-7.json --out "$fmus" \
-    --platforms linux64,win64 --library "win64=$win64/gridfmu_models.dll"
+    --platforms linux64,win64 --library "win64=$win64/gridfmu_models.dll" --fmi 2,3
 bash tests/fixtures/c_fmu/build_fmu.sh "$fmus" >/dev/null
 ls "$fmus"
 
@@ -79,17 +79,21 @@ cargo run --release --quiet --example soak -- --hours 1
 # Valgrind reports any block definitely lost at exit; each cycle takes every instantiate, step,
 # state and free path (logging on in every other one), so 1 000 and 10 cycles cover them; memory
 # growth over 10 000 cycles is the churn test of tests/fmu_hardening.rs (without valgrind).
-step "leak check: instantiate/run/free churn under valgrind (1 000 controller, 10 plant cycles)"
+step "leak check: instantiate/run/free churn under valgrind (FMI 2.0: 1 000 controller, 10 plant cycles; FMI 3.0: 200, 3)"
 if ! command -v valgrind >/dev/null; then
     if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
         (apt-get update -qq && apt-get install -y -qq valgrind) >/dev/null || true
     fi
 fi
 if command -v valgrind >/dev/null; then
-    cargo build --release --example instance_churn
+    cargo build --release --example instance_churn --example instance_churn3
     for spec in RobustExcitation:1000 NewEngland39:10; do
         valgrind --quiet --leak-check=full --errors-for-leak-kinds=definite,indirect \
             --error-exitcode=97 ./target/release/examples/instance_churn "$fmus/${spec%%:*}.fmu" "${spec##*:}"
+    done
+    for spec in RobustExcitation:200 NewEngland39:3; do
+        valgrind --quiet --leak-check=full --errors-for-leak-kinds=definite,indirect \
+            --error-exitcode=97 ./target/release/examples/instance_churn3 "$fmus/fmi3/${spec%%:*}.fmu" "${spec##*:}"
     done
 else
     echo "valgrind not available: leak check skipped" >&2
