@@ -176,13 +176,25 @@ fn the_controller_runs_the_fmi3_sequence_and_answers_misuse_in_fmi3_words() {
             "{:?}",
             messages(13)
         );
+        // FMI 3.0 lets a host read start values in Instantiated (FMI 2.0 does not).
+        let get: GetF64 = u.sym("fmi3GetFloat64");
+        let set: SetF64 = u.sym("fmi3SetFloat64");
+        let mut start = [f64::NAN; 2];
+        let kstab = [vr("Kstab"), vr("G4.dVtr")];
+        assert_eq!(set(i, [vr("G4.dVtr")].as_ptr(), 1, [0.02].as_ptr(), 1), OK);
+        assert_eq!(get(i, kstab.as_ptr(), 2, start.as_mut_ptr(), 2), OK);
+        assert_eq!(
+            start[0],
+            common::test_design().pss.Kstab,
+            "Kstab's start value"
+        );
+        assert_eq!(start[1], 0.02, "the value set since");
+
         let enter: EnterInit = u.sym("fmi3EnterInitializationMode");
         assert_eq!(enter(i, false, 0.0, 0.0, true, 10.0), OK);
         let exit: Unary = u.sym("fmi3ExitInitializationMode");
         assert_eq!(exit(i), OK);
 
-        let get: GetF64 = u.sym("fmi3GetFloat64");
-        let set: SetF64 = u.sym("fmi3SetFloat64");
         let input = [vr("G4.dVtr")];
         assert_eq!(set(i, input.as_ptr(), 1, [0.01].as_ptr(), 1), OK);
         let s = do_step(

@@ -247,7 +247,11 @@ impl Instance {
 
     /// Check the state table; log "<function>: Illegal call sequence." otherwise.
     pub fn check(&self, func: &str, op: Op) -> CallResult {
-        if allowed(op, self.phase) {
+        // FMI 3.0 (§2.3.3, state Instantiated) also lets a host read the start values before
+        // initialisation, which FMI 2.0 does not.
+        let fmi3_start_values =
+            self.version == FmiVersion::Fmi3 && op == Op::Get && self.phase == Phase::Instantiated;
+        if allowed(op, self.phase) || fmi3_start_values {
             Ok(())
         } else {
             let status = if self.phase == Phase::Fatal {
@@ -378,7 +382,11 @@ impl Instance {
     pub fn prepare_get(&mut self, func: &str, ty: VarType, vrs: &[u32]) -> CallResult {
         self.check(func, Op::Get)?;
         self.check_vrs(func, ty, vrs)?;
-        if self.outputs_stale && self.phase != Phase::InitializationMode {
+        // Before initialisation (FMI 3.0's Instantiated) the values are the start values or those
+        // set since: the model has nothing to compute them from.
+        if self.outputs_stale
+            && !matches!(self.phase, Phase::InitializationMode | Phase::Instantiated)
+        {
             self.model.update_outputs(&mut self.values);
             self.outputs_stale = false;
         }
