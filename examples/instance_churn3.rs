@@ -8,34 +8,12 @@
 use std::ffi::{CString, c_char, c_void};
 use std::ptr::{null, null_mut};
 
-type Inst = *mut c_void;
-type LogFn = unsafe extern "C" fn(*mut c_void, i32, *const c_char, *const c_char);
-type Instantiate = unsafe extern "C" fn(
-    *const c_char,
-    *const c_char,
-    *const c_char,
-    bool,
-    bool,
-    bool,
-    bool,
-    *const u32,
-    usize,
-    *mut c_void,
-    Option<LogFn>,
-    *const c_void,
-) -> Inst;
-type EnterInit = unsafe extern "C" fn(Inst, bool, f64, f64, bool, f64) -> i32;
-type Unary = unsafe extern "C" fn(Inst) -> i32;
-type SetF64 = unsafe extern "C" fn(Inst, *const u32, usize, *const f64, usize) -> i32;
-type GetF64 = unsafe extern "C" fn(Inst, *const u32, usize, *mut f64, usize) -> i32;
-type DoStep =
-    unsafe extern "C" fn(Inst, f64, f64, bool, *mut bool, *mut bool, *mut bool, *mut f64) -> i32;
-type GetState = unsafe extern "C" fn(Inst, *mut *mut c_void) -> i32;
-type SetState = unsafe extern "C" fn(Inst, *mut c_void) -> i32;
-type StateSize = unsafe extern "C" fn(Inst, *mut c_void, *mut usize) -> i32;
-type Serialize = unsafe extern "C" fn(Inst, *mut c_void, *mut u8, usize) -> i32;
-type Deserialize = unsafe extern "C" fn(Inst, *const u8, usize, *mut *mut c_void) -> i32;
-type Free = unsafe extern "C" fn(Inst);
+use gridfmu::fmi::types::fmi3_fn::{
+    DeserializeFmuState as Deserialize, DoStep, EnterInitializationMode as EnterInit,
+    FreeInstance as Free, GetFloat64 as GetF64, GetFmuState as GetState,
+    InstantiateCoSimulation as Instantiate, SerializeFmuState as Serialize,
+    SerializedFmuStateSize as StateSize, SetFloat64 as SetF64, SetFmuState as SetState, Unary,
+};
 
 unsafe extern "C" fn quiet(_: *mut c_void, _: i32, _: *const c_char, _: *const c_char) {}
 

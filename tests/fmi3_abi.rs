@@ -17,30 +17,10 @@ use gridfmu::fmus::{self, FmuConfig};
 use gridfmu::power::disturbance::Scenario;
 use gridfmu::power::plant::config::Configuration;
 
-type Inst = *mut c_void;
-type LogFn = unsafe extern "C" fn(*mut c_void, i32, *const c_char, *const c_char);
-type Instantiate = unsafe extern "C" fn(
-    *const c_char,
-    *const c_char,
-    *const c_char,
-    bool,
-    bool,
-    bool,
-    bool,
-    *const u32,
-    usize,
-    *mut c_void,
-    Option<LogFn>,
-    *const c_void,
-) -> Inst;
-type EnterInit = unsafe extern "C" fn(Inst, bool, f64, f64, bool, f64) -> i32;
-type Unary = unsafe extern "C" fn(Inst) -> i32;
-type GetF64 = unsafe extern "C" fn(Inst, *const u32, usize, *mut f64, usize) -> i32;
-type SetF64 = unsafe extern "C" fn(Inst, *const u32, usize, *const f64, usize) -> i32;
-type SetI32 = unsafe extern "C" fn(Inst, *const u32, usize, *const i32, usize) -> i32;
-type DoStep =
-    unsafe extern "C" fn(Inst, f64, f64, bool, *mut bool, *mut bool, *mut bool, *mut f64) -> i32;
-type Free = unsafe extern "C" fn(Inst);
+use gridfmu::fmi::types::fmi3_fn::{
+    DoStep, EnterInitializationMode as EnterInit, FreeInstance as Free, GetFloat64 as GetF64,
+    InstantiateCoSimulation as Instantiate, SetFloat64 as SetF64, SetInt32 as SetI32, Unary,
+};
 
 const OK: i32 = 0;
 const DISCARD: i32 = 2;
@@ -104,7 +84,7 @@ impl Unpacked {
         unsafe { *self.lib.get::<T>(format!("{name}\0").as_bytes()).unwrap() }
     }
 
-    fn instantiate(&self, env: usize, token: &CStr, event_mode: bool) -> Inst {
+    fn instantiate(&self, env: usize, token: &CStr, event_mode: bool) -> *mut c_void {
         let f: Instantiate = self.sym("fmi3InstantiateCoSimulation");
         let name = CString::new("i3").unwrap();
         // SAFETY: FMI 3.0 arguments; the environment is a tag, never dereferenced by the FMU.
@@ -245,7 +225,7 @@ fn the_controller_runs_the_fmi3_sequence_and_answers_misuse_in_fmi3_words() {
             set_i32(i, [vr("order")].as_ptr(), 1, [3].as_ptr(), 1),
             "cannot be set",
         );
-        let get_f32: unsafe extern "C" fn(Inst, *const u32, usize, *mut f32, usize) -> i32 =
+        let get_f32: unsafe extern "C" fn(*mut c_void, *const u32, usize, *mut f32, usize) -> i32 =
             u.sym("fmi3GetFloat32");
         let mut f = [0f32];
         expect(

@@ -153,3 +153,65 @@ pub type Fmi3LogMessageCallback =
 pub type Fmi3IntermediateUpdateCallback = *const c_void;
 /// The version `fmi3GetVersion` returns.
 pub const FMI3_VERSION: &std::ffi::CStr = c"3.0";
+
+/// The C signatures of the FMI 3.0 functions a host calls (`fmi3…TYPE` of
+/// `fmi3FunctionTypes.h`), for hosts that load them by name.
+pub mod fmi3_fn {
+    use super::*;
+
+    /// `fmi3InstantiateCoSimulationTYPE`.
+    pub type InstantiateCoSimulation = unsafe extern "C" fn(
+        Fmi3String,
+        Fmi3String,
+        Fmi3String,
+        Fmi3Boolean,
+        Fmi3Boolean,
+        Fmi3Boolean,
+        Fmi3Boolean,
+        *const Fmi3ValueReference,
+        usize,
+        Fmi3InstanceEnvironment,
+        Fmi3LogMessageCallback,
+        Fmi3IntermediateUpdateCallback,
+    ) -> Fmi3Instance;
+    /// `fmi3EnterInitializationModeTYPE`.
+    pub type EnterInitializationMode =
+        unsafe extern "C" fn(Fmi3Instance, Fmi3Boolean, f64, f64, Fmi3Boolean, f64) -> Fmi3Status;
+    /// Functions of the instance alone: ExitInitializationMode, Terminate, Reset, EnterEventMode.
+    pub type Unary = unsafe extern "C" fn(Fmi3Instance) -> Fmi3Status;
+    /// `fmi3FreeInstanceTYPE`.
+    pub type FreeInstance = unsafe extern "C" fn(Fmi3Instance);
+    /// `fmi3GetFloat64TYPE`.
+    pub type GetFloat64 =
+        unsafe extern "C" fn(Fmi3Instance, *const u32, usize, *mut f64, usize) -> Fmi3Status;
+    /// `fmi3SetFloat64TYPE`.
+    pub type SetFloat64 =
+        unsafe extern "C" fn(Fmi3Instance, *const u32, usize, *const f64, usize) -> Fmi3Status;
+    /// `fmi3SetInt32TYPE`.
+    pub type SetInt32 =
+        unsafe extern "C" fn(Fmi3Instance, *const u32, usize, *const i32, usize) -> Fmi3Status;
+    /// `fmi3DoStepTYPE`.
+    pub type DoStep = unsafe extern "C" fn(
+        Fmi3Instance,
+        f64,
+        f64,
+        Fmi3Boolean,
+        *mut Fmi3Boolean,
+        *mut Fmi3Boolean,
+        *mut Fmi3Boolean,
+        *mut f64,
+    ) -> Fmi3Status;
+    /// `fmi3GetFMUStateTYPE` and `fmi3FreeFMUStateTYPE`.
+    pub type GetFmuState = unsafe extern "C" fn(Fmi3Instance, *mut Fmi3FmuState) -> Fmi3Status;
+    /// `fmi3SetFMUStateTYPE`.
+    pub type SetFmuState = unsafe extern "C" fn(Fmi3Instance, Fmi3FmuState) -> Fmi3Status;
+    /// `fmi3SerializedFMUStateSizeTYPE`.
+    pub type SerializedFmuStateSize =
+        unsafe extern "C" fn(Fmi3Instance, Fmi3FmuState, *mut usize) -> Fmi3Status;
+    /// `fmi3SerializeFMUStateTYPE`.
+    pub type SerializeFmuState =
+        unsafe extern "C" fn(Fmi3Instance, Fmi3FmuState, *mut Fmi3Byte, usize) -> Fmi3Status;
+    /// `fmi3DeserializeFMUStateTYPE`.
+    pub type DeserializeFmuState =
+        unsafe extern "C" fn(Fmi3Instance, *const Fmi3Byte, usize, *mut Fmi3FmuState) -> Fmi3Status;
+}

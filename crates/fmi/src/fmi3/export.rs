@@ -13,8 +13,8 @@
 use std::path::PathBuf;
 
 use crate::export::{
-    self as fmi2, BooleanValue, Factory, IntegerValue, LIVE, RealValue, StringValue, ValueType,
-    cstr, guard, slice, slice_mut, with_instance,
+    self as fmi2, BooleanValue, Factory, LIVE, RealValue, ValueType, cstr, guard, slice, slice_mut,
+    with_instance,
 };
 use crate::instance::{Instance, Op};
 use crate::logging::Logger;
@@ -190,21 +190,79 @@ fn translate(
     Ok(out)
 }
 
-fn scalar_counts(i: &Instance, func: &str, nvr: usize, nvalues: usize) -> Result<(), Fmi2Status> {
-    if nvr == nvalues {
-        Ok(())
-    } else {
-        i.fail(
+/// What every FMI 3.0 getter and setter checks first: one value per value reference (every
+/// variable is a scalar), non-NULL arrays, value references of type `ty` (`time` where
+/// `time_ok`). Returns, per value reference, the table's (FMI 2.0) one or `None` for `time`,
+/// and the table's ones alone.
+///
+/// # Safety
+/// `vr` holds `nvr` value references (or is NULL); `values_null` says whether the values are.
+#[allow(clippy::too_many_arguments)]
+unsafe fn prologue(
+    i: &Instance,
+    func: &str,
+    ty: VarType,
+    vr: *const Fmi3ValueReference,
+    nvr: usize,
+    nvalues: usize,
+    values_null: bool,
+    time_ok: bool,
+) -> Result<(Vec<Option<u32>>, Vec<u32>), Fmi2Status> {
+    if nvr != nvalues {
+        return i.fail(
             func,
             &format!(
                 "nValues ({nvalues}) must equal nValueReferences ({nvr}): every variable of \
                  this FMU is a scalar"
             ),
-        )
+        );
     }
+    let vrs = match unsafe { slice(vr, nvr) } {
+        Some(v) if !(values_null && nvr > 0) => v,
+        _ => {
+            return i.fail(
+                func,
+                "valueReferences or values is NULL while nValueReferences > 0",
+            );
+        }
+    };
+    let refs = translate(i, func, ty, vrs, time_ok)?;
+    let table_vrs = refs.iter().flatten().copied().collect();
+    Ok((refs, table_vrs))
 }
 
-/// `fmi3Get{Float64,Int32,String}` over FMI 2.0's getter of the same C type.
+/// `fmi3GetFloat64`: FMI 2.0's Real values, and the current time for `time`.
+///
+/// # Safety
+/// FMI 3.0 arguments.
+pub unsafe fn get_float64(
+    c: Fmi3Instance,
+    vr: *const Fmi3ValueReference,
+    nvr: usize,
+    value: *mut Fmi3Float64,
+    nvalues: usize,
+) -> Fmi3Status {
+    const F: &str = "fmi3GetFloat64";
+    with_instance(c, F, |i| {
+        let (refs, table_vrs) =
+            unsafe { prologue(i, F, VarType::Real, vr, nvr, nvalues, value.is_null(), true)? };
+        i.prepare_get(F, VarType::Real, &table_vrs)?;
+        let mut vals = vec![0.0; table_vrs.len()];
+        RealValue::write_out(i, &table_vrs, &mut vals);
+        let out = unsafe { slice_mut(value, nvr) }.expect("checked non-NULL");
+        let mut it = vals.into_iter();
+        for (o, r) in out.iter_mut().zip(&refs) {
+            *o = match r {
+                Some(_) => it.next().expect("one value per table reference"),
+                None => i.time(),
+            };
+        }
+        Ok(Fmi2Status::Ok)
+    }) as Fmi3Status
+}
+
+/// `fmi3GetInt32`, `fmi3GetString` over FMI 2.0's getter of the same C type (strings stay
+/// valid until the next call on the instance).
 ///
 /// # Safety
 /// FMI 3.0 arguments.
@@ -215,31 +273,13 @@ pub unsafe fn get<T: ValueType>(
     nvr: usize,
     value: *mut T::C,
     nvalues: usize,
-) -> Fmi3Status
-where
-    T::C: From<f64>,
-{
+) -> Fmi3Status {
     with_instance(c, func, |i| {
-        scalar_counts(i, func, nvr, nvalues)?;
-        let (Some(vrs), Some(out)) = (unsafe { slice(vr, nvr) }, unsafe { slice_mut(value, nvr) })
-        else {
-            return i.fail(
-                func,
-                "valueReferences or values is NULL while nValueReferences > 0",
-            );
-        };
-        let refs = translate(i, func, T::TYPE, vrs, T::TYPE == VarType::Real)?;
-        let table_vrs: Vec<u32> = refs.iter().flatten().copied().collect();
+        let (_, table_vrs) =
+            unsafe { prologue(i, func, T::TYPE, vr, nvr, nvalues, value.is_null(), false)? };
         i.prepare_get(func, T::TYPE, &table_vrs)?;
-        let mut vals: Vec<T::C> = vec![T::C::from(0.0); table_vrs.len()];
-        T::write_out(i, &table_vrs, &mut vals);
-        let mut it = vals.into_iter();
-        for (o, r) in out.iter_mut().zip(&refs) {
-            *o = match r {
-                Some(_) => it.next().expect("one value per table reference"),
-                None => T::C::from(i.time()),
-            };
-        }
+        let out = unsafe { slice_mut(value, nvr) }.expect("checked non-NULL");
+        T::write_out(i, &table_vrs, out);
         Ok(Fmi2Status::Ok)
     }) as Fmi3Status
 }
@@ -257,16 +297,9 @@ pub unsafe fn set<T: ValueType>(
     nvalues: usize,
 ) -> Fmi3Status {
     with_instance(c, func, |i| {
-        scalar_counts(i, func, nvr, nvalues)?;
-        let (Some(vrs), Some(vals)) = (unsafe { slice(vr, nvr) }, unsafe { slice(value, nvr) })
-        else {
-            return i.fail(
-                func,
-                "valueReferences or values is NULL while nValueReferences > 0",
-            );
-        };
-        let refs = translate(i, func, T::TYPE, vrs, false)?;
-        let table_vrs: Vec<u32> = refs.iter().flatten().copied().collect();
+        let (_, table_vrs) =
+            unsafe { prologue(i, func, T::TYPE, vr, nvr, nvalues, value.is_null(), false)? };
+        let vals = unsafe { slice(value, nvr) }.expect("checked non-NULL");
         i.prepare_set(func, T::TYPE, &table_vrs, T::as_reals(vals).as_deref())?;
         let stored = match unsafe { T::stored(vals) } {
             Ok(s) => s,
@@ -274,64 +307,6 @@ pub unsafe fn set<T: ValueType>(
         };
         i.apply_set(func, T::TYPE, &table_vrs, stored, T::column)
             .map(|_| Fmi2Status::Ok)
-    }) as Fmi3Status
-}
-
-/// `fmi3GetInt32` (FMI 2.0's Integer is the C `int` of Int32).
-///
-/// # Safety
-/// FMI 3.0 arguments.
-pub unsafe fn get_int32(
-    c: Fmi3Instance,
-    vr: *const Fmi3ValueReference,
-    nvr: usize,
-    value: *mut Fmi3Int32,
-    nvalues: usize,
-) -> Fmi3Status {
-    const F: &str = "fmi3GetInt32";
-    with_instance(c, F, |i| {
-        scalar_counts(i, F, nvr, nvalues)?;
-        let (Some(vrs), Some(out)) = (unsafe { slice(vr, nvr) }, unsafe { slice_mut(value, nvr) })
-        else {
-            return i.fail(
-                F,
-                "valueReferences or values is NULL while nValueReferences > 0",
-            );
-        };
-        let refs = translate(i, F, VarType::Integer, vrs, false)?;
-        let table_vrs: Vec<u32> = refs.iter().flatten().copied().collect();
-        i.prepare_get(F, VarType::Integer, &table_vrs)?;
-        IntegerValue::write_out(i, &table_vrs, out);
-        Ok(Fmi2Status::Ok)
-    }) as Fmi3Status
-}
-
-/// `fmi3GetString`: the strings stay valid until the next call on the instance.
-///
-/// # Safety
-/// FMI 3.0 arguments.
-pub unsafe fn get_string(
-    c: Fmi3Instance,
-    vr: *const Fmi3ValueReference,
-    nvr: usize,
-    value: *mut Fmi3String,
-    nvalues: usize,
-) -> Fmi3Status {
-    const F: &str = "fmi3GetString";
-    with_instance(c, F, |i| {
-        scalar_counts(i, F, nvr, nvalues)?;
-        let (Some(vrs), Some(out)) = (unsafe { slice(vr, nvr) }, unsafe { slice_mut(value, nvr) })
-        else {
-            return i.fail(
-                F,
-                "valueReferences or values is NULL while nValueReferences > 0",
-            );
-        };
-        let refs = translate(i, F, VarType::String, vrs, false)?;
-        let table_vrs: Vec<u32> = refs.iter().flatten().copied().collect();
-        i.prepare_get(F, VarType::String, &table_vrs)?;
-        StringValue::write_out(i, &table_vrs, out);
-        Ok(Fmi2Status::Ok)
     }) as Fmi3Status
 }
 
@@ -348,19 +323,22 @@ pub unsafe fn get_boolean(
 ) -> Fmi3Status {
     const F: &str = "fmi3GetBoolean";
     with_instance(c, F, |i| {
-        scalar_counts(i, F, nvr, nvalues)?;
-        let (Some(vrs), Some(out)) = (unsafe { slice(vr, nvr) }, unsafe { slice_mut(value, nvr) })
-        else {
-            return i.fail(
+        let (_, table_vrs) = unsafe {
+            prologue(
+                i,
                 F,
-                "valueReferences or values is NULL while nValueReferences > 0",
-            );
+                VarType::Boolean,
+                vr,
+                nvr,
+                nvalues,
+                value.is_null(),
+                false,
+            )?
         };
-        let refs = translate(i, F, VarType::Boolean, vrs, false)?;
-        let table_vrs: Vec<u32> = refs.iter().flatten().copied().collect();
         i.prepare_get(F, VarType::Boolean, &table_vrs)?;
         let mut ints = vec![0; table_vrs.len()];
         BooleanValue::write_out(i, &table_vrs, &mut ints);
+        let out = unsafe { slice_mut(value, nvr) }.expect("checked non-NULL");
         for (o, x) in out.iter_mut().zip(ints) {
             *o = x != 0;
         }
@@ -381,16 +359,19 @@ pub unsafe fn set_boolean(
 ) -> Fmi3Status {
     const F: &str = "fmi3SetBoolean";
     with_instance(c, F, |i| {
-        scalar_counts(i, F, nvr, nvalues)?;
-        let (Some(vrs), Some(vals)) = (unsafe { slice(vr, nvr) }, unsafe { slice(value, nvr) })
-        else {
-            return i.fail(
+        let (_, table_vrs) = unsafe {
+            prologue(
+                i,
                 F,
-                "valueReferences or values is NULL while nValueReferences > 0",
-            );
+                VarType::Boolean,
+                vr,
+                nvr,
+                nvalues,
+                value.is_null(),
+                false,
+            )?
         };
-        let refs = translate(i, F, VarType::Boolean, vrs, false)?;
-        let table_vrs: Vec<u32> = refs.iter().flatten().copied().collect();
+        let vals = unsafe { slice(value, nvr) }.expect("checked non-NULL");
         i.prepare_set(F, VarType::Boolean, &table_vrs, None)?;
         i.apply_set(
             F,
@@ -489,9 +470,6 @@ pub use crate::export::{
 /// FMI 2.0's functions of the same arguments.
 pub use crate::export::{exit_initialization_mode, free_instance, reset, terminate};
 
-/// The Float64 getter and setter.
-pub type Float64 = RealValue;
-
 /// Defines the FMI 3.0 functions of the library, with `$factory` (a [`Factory`]) building
 /// models in `fmi3InstantiateCoSimulation`. Invoke once per cdylib, beside `export_fmi2!`.
 #[macro_export]
@@ -543,7 +521,7 @@ macro_rules! export_fmi3 {
                 fmi3GetFloat32(c: Fmi3Instance, vr: Vr, n: usize, _v: *mut f32, _nv: usize)
                     -> Fmi3Status => no_variables_of("fmi3GetFloat32", "Float32", true, c, vr, n);
                 fmi3GetFloat64(c: Fmi3Instance, vr: Vr, n: usize, v: *mut f64, nv: usize)
-                    -> Fmi3Status => get::<Float64>("fmi3GetFloat64", c, vr, n, v, nv);
+                    -> Fmi3Status => get_float64(c, vr, n, v, nv);
                 fmi3GetInt8(c: Fmi3Instance, vr: Vr, n: usize, _v: *mut i8, _nv: usize)
                     -> Fmi3Status => no_variables_of("fmi3GetInt8", "Int8", true, c, vr, n);
                 fmi3GetUInt8(c: Fmi3Instance, vr: Vr, n: usize, _v: *mut u8, _nv: usize)
@@ -553,7 +531,8 @@ macro_rules! export_fmi3 {
                 fmi3GetUInt16(c: Fmi3Instance, vr: Vr, n: usize, _v: *mut u16, _nv: usize)
                     -> Fmi3Status => no_variables_of("fmi3GetUInt16", "UInt16", true, c, vr, n);
                 fmi3GetInt32(c: Fmi3Instance, vr: Vr, n: usize, v: *mut i32, nv: usize)
-                    -> Fmi3Status => get_int32(c, vr, n, v, nv);
+                    -> Fmi3Status
+                    => get::<$crate::export::IntegerValue>("fmi3GetInt32", c, vr, n, v, nv);
                 fmi3GetUInt32(c: Fmi3Instance, vr: Vr, n: usize, _v: *mut u32, _nv: usize)
                     -> Fmi3Status => no_variables_of("fmi3GetUInt32", "UInt32", true, c, vr, n);
                 fmi3GetInt64(c: Fmi3Instance, vr: Vr, n: usize, _v: *mut i64, _nv: usize)
@@ -563,7 +542,8 @@ macro_rules! export_fmi3 {
                 fmi3GetBoolean(c: Fmi3Instance, vr: Vr, n: usize, v: *mut bool, nv: usize)
                     -> Fmi3Status => get_boolean(c, vr, n, v, nv);
                 fmi3GetString(c: Fmi3Instance, vr: Vr, n: usize, v: *mut Fmi3String, nv: usize)
-                    -> Fmi3Status => get_string(c, vr, n, v, nv);
+                    -> Fmi3Status
+                    => get::<$crate::export::StringValue>("fmi3GetString", c, vr, n, v, nv);
                 fmi3GetBinary(c: Fmi3Instance, vr: Vr, n: usize, _sizes: *mut usize,
                     _v: *mut *const u8, _nv: usize) -> Fmi3Status
                     => no_variables_of("fmi3GetBinary", "Binary", true, c, vr, n);
@@ -572,7 +552,8 @@ macro_rules! export_fmi3 {
                 fmi3SetFloat32(c: Fmi3Instance, vr: Vr, n: usize, _v: *const f32, _nv: usize)
                     -> Fmi3Status => no_variables_of("fmi3SetFloat32", "Float32", false, c, vr, n);
                 fmi3SetFloat64(c: Fmi3Instance, vr: Vr, n: usize, v: *const f64, nv: usize)
-                    -> Fmi3Status => set::<Float64>("fmi3SetFloat64", c, vr, n, v, nv);
+                    -> Fmi3Status
+                    => set::<$crate::export::RealValue>("fmi3SetFloat64", c, vr, n, v, nv);
                 fmi3SetInt8(c: Fmi3Instance, vr: Vr, n: usize, _v: *const i8, _nv: usize)
                     -> Fmi3Status => no_variables_of("fmi3SetInt8", "Int8", false, c, vr, n);
                 fmi3SetUInt8(c: Fmi3Instance, vr: Vr, n: usize, _v: *const u8, _nv: usize)
