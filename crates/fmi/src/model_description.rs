@@ -390,7 +390,10 @@ pub enum ModelDescriptionError {
     #[error("modelDescription.xml is not valid FMI 2.0: {0}")]
     Parse(String),
     /// Wrong version.
-    #[error("fmiVersion is `{0}`, only 2.0 is supported")]
+    #[error(
+        "fmiVersion is `{0}`: gridfmu's importer reads FMI 2.0 only (run an FMI 3.0 FMU in fmpy, \
+         docs/interop.md \"FMI 3.0\")"
+    )]
     Version(String),
     /// Elements nested deeper than [`MAX_XML_DEPTH`] (a model description needs 5 or so; a
     /// recursive parser can overflow its stack on more).
@@ -399,6 +402,15 @@ pub enum ModelDescriptionError {
     /// Two variables of one name (names are unique in FMI 2.0, §2.2.7).
     #[error("modelDescription.xml: the variable `{0}` is declared twice")]
     DuplicateName(String),
+}
+
+/// The `fmiVersion` attribute of the root element, if it has one.
+fn root_fmi_version(xml: &str) -> Option<&str> {
+    let root = &xml[xml.find("<fmiModelDescription")?..];
+    let root = &root[..root.find('>')?];
+    let v = root.split("fmiVersion=").nth(1)?;
+    let quote = v.chars().next().filter(|c| *c == '"' || *c == '\'')?;
+    v[1..].split(quote).next()
 }
 
 /// How deep a model description's elements may nest.
@@ -578,6 +590,13 @@ impl ModelDescription {
         if too_deep(xml) {
             return Err(ModelDescriptionError::TooDeep);
         }
+        // The version first: another version's description (FMI 3.0 has no `guid`) would
+        // otherwise fail on a missing field, which says nothing of the reason.
+        if let Some(v) = root_fmi_version(xml)
+            && v != "2.0"
+        {
+            return Err(ModelDescriptionError::Version(v.to_string()));
+        }
         let md: ModelDescription = quick_xml::de::from_str(xml)
             .map_err(|e| ModelDescriptionError::Parse(e.to_string()))?;
         if md.fmi_version != "2.0" {
@@ -670,5 +689,12 @@ mod tests {
             ModelDescription::from_xml(&xml),
             Err(ModelDescriptionError::Version(_))
         ));
+        // An FMI 3.0 description (no guid) is refused for its version, not a missing field.
+        let xml3 = crate::fmi3::description::to_xml(&info, &t);
+        let e = ModelDescription::from_xml(&xml3).unwrap_err().to_string();
+        assert!(
+            e.starts_with("fmiVersion is `3.0`: gridfmu's importer reads FMI 2.0 only"),
+            "{e}"
+        );
     }
 }
