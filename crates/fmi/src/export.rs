@@ -27,8 +27,7 @@ use super::variables::{Values, VarType};
 pub type Factory = fn(resources: &Path) -> Result<ModelBundle, String>;
 
 /// Addresses of live instances (and nothing else: no model state is global).
-pub(crate) static LIVE: LazyLock<RwLock<HashSet<usize>>> =
-    LazyLock::new(|| RwLock::new(HashSet::new()));
+static LIVE: LazyLock<RwLock<HashSet<usize>>> = LazyLock::new(|| RwLock::new(HashSet::new()));
 
 fn is_live(c: Fmi2Component) -> bool {
     LIVE.read()
@@ -174,12 +173,18 @@ pub unsafe fn instantiate(
             ));
             return std::ptr::null_mut();
         }
-        let inst = Box::into_raw(Box::new(Instance::new(bundle, logger)));
-        if let Ok(mut live) = LIVE.write() {
-            live.insert(inst as usize);
-        }
-        inst as Fmi2Component
+        register(Instance::new(bundle, logger))
     })
+}
+
+/// Box an instance and enter it in the registry of live instances; its address is the handle
+/// the host gets (FMI 2.0's component, FMI 3.0's instance).
+pub(crate) fn register(inst: Instance) -> *mut c_void {
+    let inst = Box::into_raw(Box::new(inst));
+    if let Ok(mut live) = LIVE.write() {
+        live.insert(inst as usize);
+    }
+    inst as *mut c_void
 }
 
 /// `fmi2FreeInstance`.

@@ -94,7 +94,9 @@ pub enum Op {
 }
 
 /// Whether `op` may be called in `phase` (the table of docs/model.md §F, after the Reference FMUs).
-pub fn allowed(op: Op, phase: Phase) -> bool {
+/// FMI 3.0 (§2.3.3, state Instantiated) also lets a host read the start values before
+/// initialisation, which FMI 2.0 does not; otherwise the two tables are the same.
+pub fn allowed(op: Op, phase: Phase, version: FmiVersion) -> bool {
     use Op as O;
     use Phase as P;
     if phase == P::Fatal {
@@ -105,6 +107,7 @@ pub fn allowed(op: Op, phase: Phase) -> bool {
         O::SetupExperiment | O::EnterInitializationMode => phase == P::Instantiated,
         O::ExitInitializationMode => phase == P::InitializationMode,
         O::Terminate => matches!(phase, P::StepComplete | P::StepFailed),
+        O::Get if version == FmiVersion::Fmi3 && phase == P::Instantiated => true,
         O::Get => matches!(
             phase,
             P::InitializationMode
@@ -247,11 +250,7 @@ impl Instance {
 
     /// Check the state table; log "<function>: Illegal call sequence." otherwise.
     pub fn check(&self, func: &str, op: Op) -> CallResult {
-        // FMI 3.0 (§2.3.3, state Instantiated) also lets a host read the start values before
-        // initialisation, which FMI 2.0 does not.
-        let fmi3_start_values =
-            self.version == FmiVersion::Fmi3 && op == Op::Get && self.phase == Phase::Instantiated;
-        if allowed(op, self.phase) || fmi3_start_values {
+        if allowed(op, self.phase, self.version) {
             Ok(())
         } else {
             let status = if self.phase == Phase::Fatal {

@@ -13,8 +13,8 @@
 use std::path::PathBuf;
 
 use crate::export::{
-    self as fmi2, BooleanValue, Factory, LIVE, RealValue, ValueType, cstr, guard, slice, slice_mut,
-    with_instance,
+    self as fmi2, BooleanValue, Factory, RealValue, ValueType, cstr, guard, register, slice,
+    slice_mut, with_instance,
 };
 use crate::instance::{Instance, Op};
 use crate::logging::Logger;
@@ -80,11 +80,7 @@ pub unsafe fn instantiate_co_simulation(
             ));
             return std::ptr::null_mut();
         }
-        let inst = Box::into_raw(Box::new(Instance::new_fmi3(bundle, logger)));
-        if let Ok(mut live) = LIVE.write() {
-            live.insert(inst as usize);
-        }
-        inst as Fmi3Instance
+        register(Instance::new_fmi3(bundle, logger))
     })
 }
 
