@@ -40,9 +40,26 @@ def test_fmpy_validates_and_simulates_each_fmi3_fmu(model, both, figures):
     md = fmpy.read_model_description(str(path))
     assert md.fmiVersion == "3.0"
     assert [v.name for v in md.modelVariables if v.causality == "independent"] == ["time"]
-    # The same variables as the FMI 2.0 description, in the same order, after `time`.
+    # The same variables as the FMI 2.0 description, in the same order, after `time`, except
+    # that the scalars X[i,j] of a matrix are FMI 3.0's one array variable X, whose start
+    # values are theirs in row-major order.
     md2 = fmpy.read_model_description(str(both / f"{model}.fmu"))
-    assert [v.name for v in md.modelVariables[1:]] == [v.name for v in md2.modelVariables]
+    arrays = {v.name: v for v in md.modelVariables if v.dimensions}
+    expected, elements = [], {}
+    for v in md2.modelVariables:
+        base = v.name.split("[")[0]
+        if base in arrays:
+            elements.setdefault(base, []).append(float(v.start))
+            if base not in expected:
+                expected.append(base)
+        else:
+            expected.append(v.name)
+    assert [v.name for v in md.modelVariables[1:]] == expected
+    if model == "RobustExcitation":
+        assert sorted(arrays) == ["Ac", "Bc", "Cc"]
+    for name, v in arrays.items():
+        assert math.prod(d.start for d in v.dimensions) == len(elements[name]), name
+        assert [float(x) for x in v.start.split()] == elements[name], name
     r3 = fmpy.simulate_fmu(str(path), stop_time=2.0, step_size=H, output_interval=H)
     r2 = fmpy.simulate_fmu(str(both / f"{model}.fmu"), stop_time=2.0, step_size=H,
                            output_interval=H)

@@ -49,7 +49,12 @@ pub(crate) fn with_instance(
     // standard forbids concurrent calls on one instance.
     let inst = unsafe { &mut *(c as *mut Instance) };
     match catch_unwind(AssertUnwindSafe(|| f(inst))) {
-        Ok(Ok(s)) | Ok(Err(s)) => s,
+        Ok(Ok(s)) | Ok(Err(s)) => {
+            if s == Fmi2Status::Error {
+                inst.after_error();
+            }
+            s
+        }
         Err(p) => {
             let what = p
                 .downcast_ref::<&str>()
@@ -958,7 +963,7 @@ mod tests {
     fn an_fmi3_instance_names_fmi3_functions() {
         let b = factory(Path::new("/")).unwrap();
         let logger = Logger::new_fmi3(std::ptr::null_mut(), None, "p", false);
-        let i = Instance::new_fmi3(b, logger);
+        let i = Instance::new_fmi3(b, logger, false);
         assert_eq!(i.func_name("fmi2DoStep"), "fmi3DoStep");
         assert_eq!(i.func_name("fmi2GetFMUstate"), "fmi3GetFMUState");
         assert_eq!(

@@ -170,6 +170,7 @@ pub struct Instance {
     /// Backing store for strings returned by fmi2GetString (valid until the next call).
     pub string_buf: Vec<std::ffi::CString>,
     version: FmiVersion,
+    early_return_allowed: bool,
 }
 
 /// The result of an instance call: a status, with the message already logged.
@@ -197,14 +198,33 @@ impl Instance {
             states: HashSet::new(),
             string_buf: Vec::new(),
             version: FmiVersion::Fmi2,
+            early_return_allowed: false,
         }
     }
 
-    /// Wrap a model bundle for an FMI 3.0 host.
-    pub fn new_fmi3(bundle: ModelBundle, logger: Logger) -> Self {
+    /// Wrap a model bundle for an FMI 3.0 host, which says in `fmi3InstantiateCoSimulation`
+    /// whether a step may return before its end (`earlyReturnAllowed`).
+    pub fn new_fmi3(bundle: ModelBundle, logger: Logger, early_return_allowed: bool) -> Self {
         Self {
             version: FmiVersion::Fmi3,
+            early_return_allowed,
             ..Self::new(bundle, logger)
+        }
+    }
+
+    /// Whether the FMI 3.0 host allowed steps to return early (false for FMI 2.0).
+    pub fn early_return_allowed(&self) -> bool {
+        self.early_return_allowed
+    }
+
+    /// What a call that returned fmi2Error/fmi3Error leaves behind. FMI 2.0 keeps the state
+    /// the call found (or the Error state the call set); FMI 3.0 (§2.3.1, super state FMU
+    /// State Settable: "If any function … returns fmi3Error, the FMU enters state
+    /// Terminated") terminates the instance, from which fmi3Get*, the FMU-state functions,
+    /// fmi3Reset and fmi3FreeInstance remain.
+    pub fn after_error(&mut self) {
+        if self.version == FmiVersion::Fmi3 && self.phase != Phase::Fatal {
+            self.phase = Phase::Terminated;
         }
     }
 

@@ -171,6 +171,43 @@ pub struct Variable {
     pub depends_on: Vec<String>,
 }
 
+/// An array variable of FMI 3.0 (standard 3.0, §2.4.7.5): consecutive scalars of the table,
+/// `name[i]` or `name[i,j]` (1-based, the last index varying fastest), seen by an FMI 3.0 host
+/// as one variable with dimensions. FMI 2.0 hosts see the scalars.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ArrayVar {
+    /// The array's name (`Ac`).
+    pub name: String,
+    /// Its dimensions (`[7, 7]`).
+    pub dims: Vec<usize>,
+    /// 0-based position of its first element in [`VariableTable::variables`].
+    pub first: usize,
+}
+
+impl ArrayVar {
+    /// Number of elements.
+    pub fn len(&self) -> usize {
+        self.dims.iter().product()
+    }
+
+    /// Whether it has no elements (never, in a built table).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The scalar name of element `k` (0-based, row-major): `Ac[1,2]`.
+    pub fn element_name(&self, k: usize) -> String {
+        let mut idx = vec![0; self.dims.len()];
+        let mut rest = k;
+        for (i, d) in self.dims.iter().enumerate().rev() {
+            idx[i] = rest % d + 1;
+            rest /= d;
+        }
+        let idx: Vec<String> = idx.iter().map(|i| i.to_string()).collect();
+        format!("{}[{}]", self.name, idx.join(","))
+    }
+}
+
 /// A unit with its SI base-unit exponents (`UnitDefinitions`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct UnitDef {
@@ -232,6 +269,14 @@ pub enum TableError {
         /// Unit.
         unit: String,
     },
+    /// An array whose elements are not what [`TableBuilder::array`] requires.
+    #[error("array `{name}`: {detail}")]
+    BadArray {
+        /// Array.
+        name: String,
+        /// What is wrong.
+        detail: String,
+    },
     /// A dependency naming something that is not an input.
     #[error("output `{name}` depends on `{dep}`, which is not an input")]
     BadDependency {
@@ -249,6 +294,9 @@ pub struct VariableTable {
     by_key: HashMap<(VarType, u32), usize>,
     by_name: HashMap<String, usize>,
     counts: [usize; 4],
+    arrays: Vec<ArrayVar>,
+    /// For each variable, the array it belongs to (index into `arrays`).
+    array_of: Vec<Option<usize>>,
 }
 
 fn type_slot(t: VarType) -> usize {
@@ -284,6 +332,25 @@ impl VariableTable {
     /// The 1-based XML index of a variable.
     pub fn index_of(&self, name: &str) -> Option<usize> {
         self.by_name.get(name).map(|i| i + 1)
+    }
+
+    /// The FMI 3.0 array variables, in declaration order.
+    pub fn arrays(&self) -> &[ArrayVar] {
+        &self.arrays
+    }
+
+    /// The array that variable `index` (0-based, as in [`Self::variables`]) is an element of.
+    pub fn array_of(&self, index: usize) -> Option<&ArrayVar> {
+        self.array_of
+            .get(index)
+            .copied()
+            .flatten()
+            .map(|a| &self.arrays[a])
+    }
+
+    /// The array of a name.
+    pub fn array_by_name(&self, name: &str) -> Option<&ArrayVar> {
+        self.arrays.iter().find(|a| a.name == name)
     }
 
     /// Number of variables of a type (value references are 0..count).
@@ -326,6 +393,11 @@ impl VariableTable {
                 v.variability.xml_name()
             ));
         }
+        // Arrays shape the FMI 3.0 interface only; tables without any keep their fingerprint.
+        for a in &self.arrays {
+            let dims: Vec<String> = a.dims.iter().map(|d| d.to_string()).collect();
+            s.push_str(&format!("array {}[{}]@{};", a.name, dims.join(","), a.first));
+        }
         s
     }
 
@@ -358,6 +430,7 @@ pub struct Values {
 pub struct TableBuilder {
     vars: Vec<Variable>,
     counts: [u32; 4],
+    arrays: Vec<ArrayVar>,
 }
 
 /// A handle to the variable just added, to refine it.
@@ -522,8 +595,81 @@ impl TableBuilder {
         )
     }
 
+    /// Declare the last `dims.iter().product()` variables added an FMI 3.0 array `name` of
+    /// these dimensions. They must be named `name[i,…]` in row-major order and share type,
+    /// causality, variability, initial and unit ([`Self::build`] checks).
+    pub fn array(&mut self, name: &str, dims: &[usize]) -> &mut Self {
+        let len: usize = dims.iter().product();
+        self.arrays.push(ArrayVar {
+            name: name.into(),
+            dims: dims.to_vec(),
+            // An impossible position if too few variables precede: `build` refuses it.
+            first: self.vars.len().checked_sub(len).unwrap_or(usize::MAX),
+        });
+        self
+    }
+
+    fn check_array(&self, a: &ArrayVar, taken: &mut [bool]) -> Result<(), TableError> {
+        let bad = |detail: String| {
+            Err(TableError::BadArray {
+                name: a.name.clone(),
+                detail,
+            })
+        };
+        if a.dims.is_empty() || a.is_empty() {
+            return bad("needs at least one dimension, none of size 0".into());
+        }
+        if a.first == usize::MAX {
+            return bad(format!("has {} elements, more than were declared", a.len()));
+        }
+        let elems = &self.vars[a.first..a.first + a.len()];
+        let head = &elems[0];
+        if head.ty == VarType::String {
+            return bad("String arrays are not offered".into());
+        }
+        for (k, v) in elems.iter().enumerate() {
+            if v.name != a.element_name(k) {
+                return bad(format!(
+                    "element {} is `{}`, expected `{}`",
+                    k + 1,
+                    v.name,
+                    a.element_name(k)
+                ));
+            }
+            if (v.ty, v.causality, v.variability, v.initial, &v.unit)
+                != (
+                    head.ty,
+                    head.causality,
+                    head.variability,
+                    head.initial,
+                    &head.unit,
+                )
+            {
+                return bad(format!(
+                    "`{}` differs from `{}` in type, causality, variability, initial or unit",
+                    v.name, head.name
+                ));
+            }
+            if std::mem::replace(&mut taken[a.first + k], true) {
+                return bad(format!("`{}` is already an element of another array", v.name));
+            }
+        }
+        if self.vars.iter().any(|v| v.name == a.name) {
+            return bad("a scalar variable has the same name".into());
+        }
+        Ok(())
+    }
+
     /// Check the table against the standard's rules and the declared units.
     pub fn build(self, units: &[UnitDef]) -> Result<VariableTable, TableError> {
+        let mut taken = vec![false; self.vars.len()];
+        let mut array_of = vec![None; self.vars.len()];
+        for (n, a) in self.arrays.iter().enumerate() {
+            self.check_array(a, &mut taken)?;
+            for slot in &mut array_of[a.first..a.first + a.len()] {
+                *slot = Some(n);
+            }
+        }
         let mut by_name = HashMap::new();
         let mut by_key = HashMap::new();
         for (i, v) in self.vars.iter().enumerate() {
@@ -560,6 +706,8 @@ impl TableBuilder {
             vars: self.vars,
             by_key,
             by_name,
+            arrays: self.arrays,
+            array_of,
         })
     }
 }

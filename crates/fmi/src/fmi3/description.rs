@@ -4,8 +4,11 @@
 //! FMI 3.0 value references are unique across types, and exactly one variable is the
 //! independent one (§2.4.7.4). gridfmu numbers them so: 0 is `time` (Float64, independent);
 //! variable k of the table (its 1-based index in the FMI 2.0 description) has value reference
-//! k. Types map Real → Float64, Integer → Int32, Boolean → Boolean, String → String; an output's
-//! `dependencies` list value references (not indices, as in FMI 2.0).
+//! k. An array of the table ([`crate::variables::ArrayVar`], §2.4.7.5: `Ac` with
+//! `<Dimension start="7"/>` twice) is one variable, with the value reference of its first
+//! element; its other elements have none. Types map Real → Float64, Integer → Int32,
+//! Boolean → Boolean, String → String; an output's `dependencies` list value references (not
+//! indices, as in FMI 2.0).
 
 use crate::variables::{Causality, Initial, ModelInfo, Start, VarType, VariableTable, format_real};
 
@@ -19,8 +22,11 @@ pub const TIME_VR: u32 = 0;
 pub enum Fmi3Ref {
     /// The independent variable.
     Time,
-    /// A variable of the table: its type and FMI 2.0 value reference.
+    /// A scalar variable of the table: its type and FMI 2.0 value reference.
     Table(VarType, u32),
+    /// An array of the table: its type, the FMI 2.0 value reference of its first element (the
+    /// others follow it) and its number of elements.
+    Array(VarType, u32, usize),
 }
 
 /// Resolve an FMI 3.0 value reference of `table`.
@@ -28,15 +34,29 @@ pub fn resolve(table: &VariableTable, vr: u32) -> Option<Fmi3Ref> {
     if vr == TIME_VR {
         return Some(Fmi3Ref::Time);
     }
-    table
-        .variables()
-        .get(vr as usize - 1)
-        .map(|v| Fmi3Ref::Table(v.ty, v.vr))
+    let k = vr as usize - 1;
+    let v = table.variables().get(k)?;
+    match table.array_of(k) {
+        None => Some(Fmi3Ref::Table(v.ty, v.vr)),
+        Some(a) if a.first == k => Some(Fmi3Ref::Array(v.ty, v.vr, a.len())),
+        Some(_) => None,
+    }
 }
 
-/// The FMI 3.0 value reference of a table variable, by name.
+/// The FMI 3.0 value reference of a variable by its FMI 3.0 name: a scalar of the table, or
+/// an array (`Ac`); an array's element (`Ac[1,2]`) has none.
 pub fn value_reference(table: &VariableTable, name: &str) -> Option<u32> {
-    table.index_of(name).map(|i| i as u32)
+    if let Some(a) = table.array_by_name(name) {
+        return Some(a.first as u32 + 1);
+    }
+    let i = table.index_of(name)?;
+    table.array_of(i - 1).is_none().then_some(i as u32)
+}
+
+/// The FMI 3.0 value reference that stands for variable `index` (0-based) of the table: its
+/// own, or its array's.
+fn vr_of_index(table: &VariableTable, index: usize) -> u32 {
+    table.array_of(index).map_or(index, |a| a.first) as u32 + 1
 }
 
 /// The FMI 3.0 name of a type.
@@ -130,9 +150,13 @@ pub fn to_xml(info: &ModelInfo, table: &VariableTable) -> String {
     attr(&mut x, "description", "Simulation time");
     x.push_str("/>\n");
     for (i, v) in table.variables().iter().enumerate() {
+        let array = table.array_of(i);
+        if array.is_some_and(|a| a.first != i) {
+            continue; // written with the array's first element
+        }
         let ty = type_name(v.ty);
         x.push_str(&format!("    <{ty}"));
-        attr(&mut x, "name", &v.name);
+        attr(&mut x, "name", array.map_or(&v.name, |a| &a.name));
         attr(&mut x, "valueReference", &(i + 1).to_string());
         if !v.description.is_empty() {
             attr(&mut x, "description", &v.description);
@@ -176,24 +200,49 @@ pub fn to_xml(info: &ModelInfo, table: &VariableTable) -> String {
                 x.push_str(&format!("/>\n    </{ty}>\n"));
                 continue;
             }
-            Some(s) => attr(&mut x, "start", &s.xml_value()),
+            Some(s) => match array {
+                None => attr(&mut x, "start", &s.xml_value()),
+                Some(a) => {
+                    let starts: Vec<String> = table.variables()[i..i + a.len()]
+                        .iter()
+                        .filter_map(|e| e.start.as_ref().map(Start::xml_value))
+                        .collect();
+                    attr(&mut x, "start", &starts.join(" "));
+                }
+            },
             None => {}
         }
-        x.push_str("/>\n");
+        match array {
+            None => x.push_str("/>\n"),
+            Some(a) => {
+                x.push_str(">\n");
+                for d in &a.dims {
+                    x.push_str("      <Dimension");
+                    attr(&mut x, "start", &d.to_string());
+                    x.push_str("/>\n");
+                }
+                x.push_str(&format!("    </{ty}>\n"));
+            }
+        }
     }
     x.push_str("  </ModelVariables>\n  <ModelStructure>\n");
+    let first_of_its_array = |i: usize| table.array_of(i).is_none_or(|a| a.first == i);
     for (i, v) in table.variables().iter().enumerate() {
-        if v.causality != Causality::Output {
+        if v.causality != Causality::Output || !first_of_its_array(i) {
             continue;
         }
         x.push_str("    <Output");
-        attr(&mut x, "valueReference", &(i + 1).to_string());
-        let deps: Vec<String> = v
-            .depends_on
-            .iter()
-            .filter_map(|d| value_reference(table, d))
-            .map(|r| r.to_string())
-            .collect();
+        attr(&mut x, "valueReference", &vr_of_index(table, i).to_string());
+        let mut deps: Vec<u32> = Vec::new();
+        for d in &v.depends_on {
+            // Inputs that are elements of one array are one dependency.
+            if let Some(r) = table.index_of(d).map(|k| vr_of_index(table, k - 1))
+                && !deps.contains(&r)
+            {
+                deps.push(r);
+            }
+        }
+        let deps: Vec<String> = deps.iter().map(|r| r.to_string()).collect();
         attr(&mut x, "dependencies", &deps.join(" "));
         x.push_str("/>\n");
     }
@@ -201,9 +250,9 @@ pub fn to_xml(info: &ModelInfo, table: &VariableTable) -> String {
         let initial_unknown = (v.causality == Causality::Output
             && matches!(v.initial, Some(Initial::Approx | Initial::Calculated)))
             || v.causality == Causality::CalculatedParameter;
-        if initial_unknown {
+        if initial_unknown && first_of_its_array(i) {
             x.push_str("    <InitialUnknown");
-            attr(&mut x, "valueReference", &(i + 1).to_string());
+            attr(&mut x, "valueReference", &vr_of_index(table, i).to_string());
             x.push_str("/>\n");
         }
     }
@@ -247,6 +296,76 @@ mod tests {
         assert_eq!(refs[4], Fmi3Ref::Table(VarType::Integer, 0));
         assert_eq!(resolve(&t, 6), None);
         assert_eq!(value_reference(&t, "G2.Vs"), Some(3));
+    }
+
+    fn with_arrays() -> (ModelInfo, VariableTable) {
+        let (info, _) = sample();
+        let mut b = TableBuilder::new();
+        b.real_input("u[1]", 0.0);
+        b.real_input("u[2]", 0.5);
+        b.array("u", &[2]);
+        for (k, name) in ["A[1,1]", "A[1,2]", "A[2,1]", "A[2,2]"].iter().enumerate() {
+            b.real_parameter(name, k as f64, false).unit("pu");
+        }
+        b.array("A", &[2, 2]);
+        b.real_output("y").depends_on(&["u[1]", "u[2]"]);
+        (info, b.build(&[UnitDef::dimensionless("pu")]).unwrap())
+    }
+
+    #[test]
+    fn an_array_is_one_variable_with_the_value_reference_of_its_first_element() {
+        let (info, t) = with_arrays();
+        assert_eq!(resolve(&t, 1), Some(Fmi3Ref::Array(VarType::Real, 0, 2)));
+        assert_eq!(resolve(&t, 2), None, "u[2] has no FMI 3.0 value reference");
+        assert_eq!(resolve(&t, 3), Some(Fmi3Ref::Array(VarType::Real, 2, 4)));
+        assert_eq!(resolve(&t, 4), None);
+        assert_eq!(resolve(&t, 7), Some(Fmi3Ref::Table(VarType::Real, 6)));
+        assert_eq!(value_reference(&t, "A"), Some(3));
+        assert_eq!(value_reference(&t, "A[1,2]"), None);
+        assert_eq!(value_reference(&t, "y"), Some(7));
+        let xml = to_xml(&info, &t);
+        assert!(xml.contains(
+            "<Float64 name=\"A\" valueReference=\"3\" causality=\"parameter\" \
+             variability=\"fixed\" initial=\"exact\" unit=\"pu\" start=\"0.0 1.0 2.0 3.0\">\n      \
+             <Dimension start=\"2\"/>\n      <Dimension start=\"2\"/>\n    </Float64>"
+        ), "{xml}");
+        assert!(!xml.contains("A[1,2]"));
+        assert!(
+            xml.contains("<Output valueReference=\"7\" dependencies=\"1\"/>"),
+            "two elements of one array are one dependency: {xml}"
+        );
+    }
+
+    #[test]
+    fn arrays_that_do_not_fit_their_elements_are_refused() {
+        let build = |f: &dyn Fn(&mut TableBuilder)| {
+            let mut b = TableBuilder::new();
+            f(&mut b);
+            b.build(&[]).unwrap_err().to_string()
+        };
+        let e = build(&|b| {
+            b.real_input("u[1]", 0.0);
+            b.array("u", &[2]);
+        });
+        assert!(e.contains("more than were declared"), "{e}");
+        let e = build(&|b| {
+            b.real_input("u[1]", 0.0);
+            b.real_input("u[3]", 0.0);
+            b.array("u", &[2]);
+        });
+        assert!(e.contains("element 2 is `u[3]`, expected `u[2]`"), "{e}");
+        let e = build(&|b| {
+            b.real_input("u[1]", 0.0);
+            b.real_parameter("u[2]", 0.0, true);
+            b.array("u", &[2]);
+        });
+        assert!(e.contains("differs from `u[1]`"), "{e}");
+        let e = build(&|b| {
+            b.real_input("u[1]", 0.0);
+            b.array("u", &[1]);
+            b.array("u", &[1]);
+        });
+        assert!(e.contains("already an element"), "{e}");
     }
 
     #[test]

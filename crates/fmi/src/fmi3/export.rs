@@ -6,9 +6,10 @@
 //! What maps onto FMI 2.0's machinery: fmi3EnterInitializationMode is fmi2SetupExperiment then
 //! fmi2EnterInitializationMode; Float64, Int32, Boolean and String values are FMI 2.0's Real,
 //! Integer, Boolean and String (value references translated, [`super::description`]); the FMU
-//! state functions are FMI 2.0's with FMI 3.0 names. Event mode, clocks, configuration mode,
-//! array variables (every variable is a scalar: nValues must equal nValueReferences) and model
-//! exchange are not offered, as modelDescription.xml declares.
+//! state functions are FMI 2.0's with FMI 3.0 names. An array variable's value reference
+//! stands for its elements, row-major, so nValues counts elements (§2.2.6.1). Event mode,
+//! clocks, configuration mode and model exchange are not offered, as modelDescription.xml
+//! declares.
 
 use std::path::PathBuf;
 
@@ -36,6 +37,7 @@ pub unsafe fn instantiate_co_simulation(
     resource_path: Fmi3String,
     logging_on: Fmi3Boolean,
     event_mode_used: Fmi3Boolean,
+    early_return_allowed: Fmi3Boolean,
     environment: Fmi3InstanceEnvironment,
     log_message: Fmi3LogMessageCallback,
 ) -> Fmi3Instance {
@@ -80,7 +82,7 @@ pub unsafe fn instantiate_co_simulation(
             ));
             return std::ptr::null_mut();
         }
-        register(Instance::new_fmi3(bundle, logger))
+        register(Instance::new_fmi3(bundle, logger, early_return_allowed))
     })
 }
 
@@ -142,8 +144,9 @@ pub unsafe fn unsupported(c: Fmi3Instance, func: &str, what: &str) -> Fmi3Status
     unsafe { fmi2::unsupported(c, func, Op::SetDebugLogging, what) as Fmi3Status }
 }
 
-/// Translate FMI 3.0 value references of one type to the FMI 2.0 ones of the table; `time`
-/// (value reference 0) is allowed where `time_ok`, and comes back as `None`.
+/// Translate FMI 3.0 value references of one type to the FMI 2.0 ones of the table, one per
+/// value (an array gives its elements); `time` (value reference 0) is allowed where `time_ok`,
+/// and comes back as `None`.
 fn translate(
     i: &Instance,
     func: &str,
@@ -153,43 +156,48 @@ fn translate(
 ) -> Result<Vec<Option<u32>>, Fmi2Status> {
     let mut out = Vec::with_capacity(vrs.len());
     for &vr in vrs {
-        match resolve(&i.table, vr) {
-            Some(Fmi3Ref::Time) if time_ok => out.push(None),
+        let (t, first, len) = match resolve(&i.table, vr) {
+            Some(Fmi3Ref::Time) if time_ok => {
+                out.push(None);
+                continue;
+            }
             Some(Fmi3Ref::Time) => {
                 return i.fail(
                     func,
                     "value reference 0 is `time`, the independent variable: it cannot be set",
                 );
             }
-            Some(Fmi3Ref::Table(t, vr2)) if t == ty => out.push(Some(vr2)),
-            Some(Fmi3Ref::Table(t, _)) => {
-                return i.fail(
-                    func,
-                    &format!(
-                        "value reference {vr} is a {} variable, not {}",
-                        type_name(t),
-                        type_name(ty)
-                    ),
-                );
-            }
+            Some(Fmi3Ref::Table(t, vr2)) => (t, vr2, 1),
+            Some(Fmi3Ref::Array(t, first, len)) => (t, first, len),
             None => {
                 return i.fail(
                     func,
                     &format!(
-                        "unknown value reference {vr} (this FMU has value references 0 to {})",
-                        i.table.variables().len()
+                        "unknown value reference {vr} (value references of this FMU: its \
+                         modelDescription.xml; an array's elements have none of their own)"
                     ),
                 );
             }
+        };
+        if t != ty {
+            return i.fail(
+                func,
+                &format!(
+                    "value reference {vr} is a {} variable, not {}",
+                    type_name(t),
+                    type_name(ty)
+                ),
+            );
         }
+        out.extend((first..first + len as u32).map(Some));
     }
     Ok(out)
 }
 
-/// What every FMI 3.0 getter and setter checks first: one value per value reference (every
-/// variable is a scalar), non-NULL arrays, value references of type `ty` (`time` where
-/// `time_ok`). Returns, per value reference, the table's (FMI 2.0) one or `None` for `time`,
-/// and the table's ones alone.
+/// What every FMI 3.0 getter and setter checks first: non-NULL arrays, value references of
+/// type `ty` (`time` where `time_ok`), and nValues equal to the number of values they stand
+/// for (one per scalar, an array's elements). Returns, per value, the table's (FMI 2.0) value
+/// reference or `None` for `time`, and the table's ones alone.
 ///
 /// # Safety
 /// `vr` holds `nvr` value references (or is NULL); `values_null` says whether the values are.
@@ -204,25 +212,31 @@ unsafe fn prologue(
     values_null: bool,
     time_ok: bool,
 ) -> Result<(Vec<Option<u32>>, Vec<u32>), Fmi2Status> {
-    if nvr != nvalues {
-        return i.fail(
-            func,
-            &format!(
-                "nValues ({nvalues}) must equal nValueReferences ({nvr}): every variable of \
-                 this FMU is a scalar"
-            ),
-        );
-    }
     let vrs = match unsafe { slice(vr, nvr) } {
-        Some(v) if !(values_null && nvr > 0) => v,
+        Some(v) if !(values_null && nvalues > 0) => v,
         _ => {
             return i.fail(
                 func,
-                "valueReferences or values is NULL while nValueReferences > 0",
+                "valueReferences or values is NULL while nValueReferences or nValues > 0",
             );
         }
     };
     let refs = translate(i, func, ty, vrs, time_ok)?;
+    if refs.len() != nvalues {
+        let arrays = if refs.len() == nvr {
+            "each of them a scalar".to_string()
+        } else {
+            "arrays count their elements".to_string()
+        };
+        return i.fail(
+            func,
+            &format!(
+                "nValues ({nvalues}) must be {}, the number of values of the {nvr} value \
+                 references ({arrays})",
+                refs.len()
+            ),
+        );
+    }
     let table_vrs = refs.iter().flatten().copied().collect();
     Ok((refs, table_vrs))
 }
@@ -245,7 +259,7 @@ pub unsafe fn get_float64(
         i.prepare_get(F, VarType::Real, &table_vrs)?;
         let mut vals = vec![0.0; table_vrs.len()];
         RealValue::write_out(i, &table_vrs, &mut vals);
-        let out = unsafe { slice_mut(value, nvr) }.expect("checked non-NULL");
+        let out = unsafe { slice_mut(value, nvalues) }.expect("checked non-NULL");
         let mut it = vals.into_iter();
         for (o, r) in out.iter_mut().zip(&refs) {
             *o = match r {
@@ -274,7 +288,7 @@ pub unsafe fn get<T: ValueType>(
         let (_, table_vrs) =
             unsafe { prologue(i, func, T::TYPE, vr, nvr, nvalues, value.is_null(), false)? };
         i.prepare_get(func, T::TYPE, &table_vrs)?;
-        let out = unsafe { slice_mut(value, nvr) }.expect("checked non-NULL");
+        let out = unsafe { slice_mut(value, nvalues) }.expect("checked non-NULL");
         T::write_out(i, &table_vrs, out);
         Ok(Fmi2Status::Ok)
     }) as Fmi3Status
@@ -295,7 +309,7 @@ pub unsafe fn set<T: ValueType>(
     with_instance(c, func, |i| {
         let (_, table_vrs) =
             unsafe { prologue(i, func, T::TYPE, vr, nvr, nvalues, value.is_null(), false)? };
-        let vals = unsafe { slice(value, nvr) }.expect("checked non-NULL");
+        let vals = unsafe { slice(value, nvalues) }.expect("checked non-NULL");
         i.prepare_set(func, T::TYPE, &table_vrs, T::as_reals(vals).as_deref())?;
         let stored = match unsafe { T::stored(vals) } {
             Ok(s) => s,
@@ -334,7 +348,7 @@ pub unsafe fn get_boolean(
         i.prepare_get(F, VarType::Boolean, &table_vrs)?;
         let mut ints = vec![0; table_vrs.len()];
         BooleanValue::write_out(i, &table_vrs, &mut ints);
-        let out = unsafe { slice_mut(value, nvr) }.expect("checked non-NULL");
+        let out = unsafe { slice_mut(value, nvalues) }.expect("checked non-NULL");
         for (o, x) in out.iter_mut().zip(ints) {
             *o = x != 0;
         }
@@ -367,7 +381,7 @@ pub unsafe fn set_boolean(
                 false,
             )?
         };
-        let vals = unsafe { slice(value, nvr) }.expect("checked non-NULL");
+        let vals = unsafe { slice(value, nvalues) }.expect("checked non-NULL");
         i.prepare_set(F, VarType::Boolean, &table_vrs, None)?;
         i.apply_set(
             F,
@@ -404,7 +418,7 @@ pub unsafe fn no_variables_of(
         let first = vrs[0];
         let what = match resolve(&i.table, first) {
             Some(Fmi3Ref::Time) => "`time`, a Float64 variable".to_string(),
-            Some(Fmi3Ref::Table(t, _)) => {
+            Some(Fmi3Ref::Table(t, _) | Fmi3Ref::Array(t, _, _)) => {
                 format!("a {} variable", super::description::type_name(t))
             }
             None => "unknown".to_string(),
@@ -416,8 +430,12 @@ pub unsafe fn no_variables_of(
     }) as Fmi3Status
 }
 
-/// `fmi3DoStep`: never asks for event handling or returns early; `terminateSimulation` is set
-/// when the model stopped (loss of synchronism: fmi3Discard), `lastSuccessfulTime` always.
+/// `fmi3DoStep` (§4.2.1). Never asks for event handling. When the model stops inside the step
+/// (the plant's loss of synchronism at t* ≤ t + h), `terminateSimulation` is true and
+/// `lastSuccessfulTime` is t*; if the host allowed early returns this is one (fmi3OK,
+/// `earlyReturn` true when t* < t + h: the standard names terminateSimulation as a reason),
+/// otherwise the step could not be completed and returns fmi3Discard. The instance then
+/// allows fmi3Get*, fmi3Terminate, the FMU-state functions and fmi3Reset, not another step.
 ///
 /// # Safety
 /// FMI 3.0 arguments.
@@ -445,15 +463,22 @@ pub unsafe fn do_step(
                 "eventHandlingNeeded, terminateSimulation, earlyReturn or lastSuccessfulTime is NULL",
             );
         }
+        let was_terminated = i.terminated();
         let r = i.do_step(t, h);
+        let stopped = i.terminated() && !was_terminated;
+        let last = i.last_successful_time();
+        let early = stopped && i.early_return_allowed() && last < t + h;
         // SAFETY: all four checked non-NULL above.
         unsafe {
             *event_handling_needed = false;
-            *early_return = false;
+            *early_return = early;
             *terminate_simulation = i.terminated();
-            *last_successful_time = i.last_successful_time();
+            *last_successful_time = last;
         }
-        r
+        match r {
+            Ok(Fmi2Status::Discard) if stopped && i.early_return_allowed() => Ok(Fmi2Status::Ok),
+            r => r,
+        }
     }) as Fmi3Status
 }
 
@@ -493,11 +518,11 @@ macro_rules! export_fmi3 {
                     => instantiate_other("fmi3InstantiateModelExchange", name, env, log);
                 fmi3InstantiateCoSimulation(name: Fmi3String, token: Fmi3String, res: Fmi3String,
                     _visible: Fmi3Boolean, logging: Fmi3Boolean, event_mode: Fmi3Boolean,
-                    _early_return: Fmi3Boolean, _required: Vr, _n_required: usize,
+                    early_return: Fmi3Boolean, _required: Vr, _n_required: usize,
                     env: Fmi3InstanceEnvironment, log: Fmi3LogMessageCallback,
                     _update: Fmi3IntermediateUpdateCallback) -> Fmi3Instance
                     => instantiate_co_simulation(FACTORY, name, token, res, logging, event_mode,
-                        env, log);
+                        early_return, env, log);
                 fmi3InstantiateScheduledExecution(name: Fmi3String, _token: Fmi3String,
                     _res: Fmi3String, _visible: Fmi3Boolean, _logging: Fmi3Boolean,
                     env: Fmi3InstanceEnvironment, log: Fmi3LogMessageCallback,

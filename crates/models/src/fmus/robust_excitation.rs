@@ -82,6 +82,7 @@ fn table(design: &DesignFile) -> Result<(VariableTable, Layout), String> {
             }
         }
     }
+    b.array("Ac", &[n, n]);
     let first = |b: &mut TableBuilder, name: &str, v: &DVector<f64>, d: &str| {
         let mut f = usize::MAX;
         for (i, &x) in v.iter().enumerate() {
@@ -101,12 +102,14 @@ fn table(design: &DesignFile) -> Result<(VariableTable, Layout), String> {
         &ctrl.vc.b,
         "observer gain acting on dVtr (Bc = L, eq. 28)",
     );
+    b.array("Bc", &[n]);
     let cc = first(
         &mut b,
         "Cc",
         &ctrl.vc.c,
         "state feedback giving Vc (Cc = K, eq. 29)",
     );
+    b.array("Cc", &[n]);
     let vc_min = b
         .real_parameter("VcMin", ctrl.vc_limits[0], true)
         .unit("pu")
