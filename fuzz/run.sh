@@ -53,8 +53,8 @@ echo "fuzz: $lib is ASan-instrumented ($n_asan __asan imports)"
 
 rm -rf "$fmus" && mkdir -p "$fmus"
 "$exporter" export --library "$lib" \
-  --design "$root/data/designs/test-diagonal-7.json" --out "$fmus" >/dev/null
-echo "fuzz: exported $(cd "$fmus" && ls *.fmu | tr '\n' ' ')"
+  --design "$root/data/designs/test-diagonal-7.json" --out "$fmus" --fmi 2,3 >/dev/null
+echo "fuzz: exported $(cd "$fmus" && ls *.fmu fmi3/*.fmu | tr '\n' ' ')"
 
 # Proof that ASan watches the FMU library itself: the self-test lies to fmi2SerializeFMUstate about
 # a buffer's size; the write inside NewEngland39.so must be reported as a heap-buffer-overflow.

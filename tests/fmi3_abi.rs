@@ -172,7 +172,10 @@ fn the_controller_runs_the_fmi3_sequence_and_answers_misuse_in_fmi3_words() {
         let set: SetF64 = u.sym("fmi3SetFloat64");
         let reset: Unary = u.sym("fmi3Reset");
         let mut start = [f64::NAN; 2];
-        assert_eq!(set(i, [vr("G4.dVtr")].as_ptr(), 1, [0.02].as_ptr(), 1), ERROR);
+        assert_eq!(
+            set(i, [vr("G4.dVtr")].as_ptr(), 1, [0.02].as_ptr(), 1),
+            ERROR
+        );
         assert_eq!(get(i, [vr("Kstab")].as_ptr(), 1, start.as_mut_ptr(), 1), OK);
         assert_eq!(reset(i), OK);
         // FMI 3.0 lets a host read start values in Instantiated (FMI 2.0 does not).
@@ -391,9 +394,10 @@ fn the_controller_matrices_are_fmi3_arrays_read_and_written_whole() {
     assert_eq!(ac.dims, [n, n]);
     let vr_ac = value_reference(&table, "Ac").unwrap();
     let vr_bc = value_reference(&table, "Bc").unwrap();
-    assert!(u.xml.contains(&format!(
-        "<Float64 name=\"Ac\" valueReference=\"{vr_ac}\""
-    )));
+    assert!(
+        u.xml
+            .contains(&format!("<Float64 name=\"Ac\" valueReference=\"{vr_ac}\""))
+    );
     assert!(!u.xml.contains("Ac[1,1]"), "no scalar elements in FMI 3.0");
     let get: GetF64 = u.sym("fmi3GetFloat64");
     let set: SetF64 = u.sym("fmi3SetFloat64");
@@ -416,11 +420,21 @@ fn the_controller_matrices_are_fmi3_arrays_read_and_written_whole() {
                 let name = format!("Ac[{},{}]", r + 1, c + 1);
                 assert_eq!(v[r * n + c], start(&name), "{name}");
             }
-            assert_eq!(v[n * n + r], start(&format!("Bc[{}]", r + 1)), "Bc[{}]", r + 1);
+            assert_eq!(
+                v[n * n + r],
+                start(&format!("Bc[{}]", r + 1)),
+                "Bc[{}]",
+                r + 1
+            );
         }
         // An element of an array has no value reference; nValues counts elements.
         assert_eq!(get(i, [vr_ac + 1].as_ptr(), 1, v.as_mut_ptr(), 1), ERROR);
-        assert!(messages(41).last().unwrap().contains("unknown value reference"));
+        assert!(
+            messages(41)
+                .last()
+                .unwrap()
+                .contains("unknown value reference")
+        );
         let free: Free = u.sym("fmi3FreeInstance");
         free(i);
         let i = u.instantiate(42, &u.token, false);

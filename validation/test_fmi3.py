@@ -1,9 +1,11 @@
 """FMI 3.0: `gridfmu export --fmi 2,3` writes FMI 3.0 co-simulation FMUs of the three models
 (OUT/fmi3/) beside the FMI 2.0 ones, from the same variable tables and the same binaries (the
 library exports both APIs). fmpy validates each with 0 problems and simulates it; a
-hand-written fmpy FMU3Slave master runs the designed pair through the paper's line 5-6 fault
-and writes the same numbers, bit for bit, as fmpy's FMU2Slave master (conftest) on the FMI 2.0
-pair of the same export, in both orderings.
+hand-written fmpy FMU3Slave master runs the pairs of the paper's eight experiment runs (those
+of test_experiment_fmpy.py: four disturbances, the designed controller, the voltage controller
+alone, design B and the IEEE baseline) and writes the same numbers, bit for bit, as fmpy's
+FMU2Slave master (conftest) on the FMI 2.0 pair of the same export (Gauss-Seidel; Jacobi too
+for the line 5-6 fault).
 """
 import math
 import subprocess
@@ -13,11 +15,11 @@ import numpy as np
 import pytest
 from fmpy.validation import validate_fmu
 
-from conftest import fmu2slave_master, pair_wiring
+from conftest import fmu2slave_master, pair_wiring, ssp_stop_time
+from test_experiment_fmpy import PLANT, RUNS
 
 MODELS = ["NewEngland39", "RobustExcitation", "Ieee421Baseline"]
 H = 0.005
-STOP = 10.0
 
 
 @pytest.fixture(scope="module")
@@ -70,11 +72,12 @@ def test_fmpy_validates_and_simulates_each_fmi3_fmu(model, both, figures):
     assert worst == 0.0, worst
 
 
-def fmu3slave_master(fmus: dict, wires, record, stop, h_step, ordering, tmp_path):
+def fmu3slave_master(fmus: dict, wires, record, stop, h_step, ordering, tmp_path, params=None):
     """conftest's FMU2Slave master, written for fmpy's FMU3Slave: the same ordering (Gauss-Seidel
     sets each FMU's inputs just before it steps and reads its outputs right after; Jacobi sets
     every input from the previous point's outputs), points t_k = k*H, every input set again
-    before recording, a stop on terminateSimulation."""
+    before recording, `params` {"inst.var": value} set before initialisation, a stop on
+    terminateSimulation."""
     from fmpy.fmi3 import FMU3Slave
 
     insts = []
@@ -86,6 +89,18 @@ def fmu3slave_master(fmus: dict, wires, record, stop, h_step, ordering, tmp_path
                       modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
         s.instantiate()
         insts.append((name, s, {v.name: v.valueReference for v in md.modelVariables}))
+        for key, value in (params or {}).items():
+            inst, var = key.split(".", 1)
+            if inst != name:
+                continue
+            ty = next(v.type for v in md.modelVariables if v.name == var)
+            vr = [insts[-1][2][var]]
+            if ty == "Boolean":
+                s.setBoolean(vr, [value != 0.0])
+            elif ty == "Int32":
+                s.setInt32(vr, [int(value)])
+            else:
+                s.setFloat64(vr, [value])
     idx = {name: i for i, (name, _, _) in enumerate(insts)}
 
     def ref(sig):
@@ -163,21 +178,52 @@ def fmu3slave_master(fmus: dict, wires, record, stop, h_step, ordering, tmp_path
     return {c: a[:, j] for j, c in enumerate(["time"] + list(record))}
 
 
-@pytest.mark.parametrize("ordering", ["gauss-seidel", "jacobi"])
-def test_the_fmi3_pair_runs_as_the_fmi2_pair(ordering, both, unzipped, tmp_path, figures):
-    wires, params = pair_wiring(both / "NewEngland39_RobustExcitation.ssp")
-    assert params == {}
-    record = ["plant.G4.Vt", "plant.G4.P", "plant.G2.Vt", "plant.G2.delta", "plant.G2.dOmega",
-              "ctrl.G4.Vc", "ctrl.G2.Vs"]
-    fmi2 = fmu2slave_master(unzipped, {"plant": both / "NewEngland39.fmu",
-                                       "ctrl": both / "RobustExcitation.fmu"},
-                            wires, record, STOP, H, ordering)
-    fmi3 = fmu3slave_master({"plant": both / "fmi3" / "NewEngland39.fmu",
-                             "ctrl": both / "fmi3" / "RobustExcitation.fmu"},
-                            wires, record, STOP, H, ordering, tmp_path)
-    assert len(fmi3["time"]) == len(fmi2["time"]) == round(STOP / H) + 1
+@pytest.fixture(scope="module")
+def exports(gridfmu_bin, design_file, tmp_path_factory):
+    """(scenario, plant-config, order) -> a folder exported with --fmi 2,3, each once."""
+    cache = {}
+
+    def get(scenario, plant_config, order):
+        key = (scenario, plant_config, order)
+        if key not in cache:
+            out = tmp_path_factory.mktemp(f"fmi3-{scenario}-{plant_config}-{order}")
+            p = subprocess.run([str(gridfmu_bin), "export", "--out", str(out), "--fmi", "2,3",
+                                "--scenario", scenario, "--plant-config", plant_config,
+                                "--design", str(design_file(order))],
+                               capture_output=True, text=True, timeout=300)
+            assert p.returncode == 0, p.stderr
+            cache[key] = out
+        return cache[key]
+
+    return get
+
+
+@pytest.mark.parametrize("scenario,config,ordering",
+                         [(s, c, "gauss-seidel") for s, c in RUNS]
+                         + [("line5-6-2lg", "designed", "jacobi")])
+def test_the_fmi3_pair_runs_as_the_fmi2_pair(scenario, config, ordering, exports, unzipped,
+                                             tmp_path, figures):
+    # The runs of test_experiment_fmpy.py: `vc` binds enablePss = false in its SSD.
+    plant_config = {"baseline": "baseline-fmu", "vc": "vc", "design-b": "designed"}.get(
+        config, "designed")
+    d = exports(scenario, plant_config, "B" if config == "design-b" else "A")
+    other, ssp = (("base", "Ieee421Baseline"), "NewEngland39_Ieee421Baseline.ssp") \
+        if config == "baseline" else (("ctrl", "RobustExcitation"),
+                                      "NewEngland39_RobustExcitation.ssp")
+    wires, params = pair_wiring(d / ssp)
+    record = PLANT + ([f"{other[0]}.G4.dEfd", f"{other[0]}.G2.Vs"] if config == "baseline"
+                      else [f"{other[0]}.G4.Vc", f"{other[0]}.G2.Vs"])
+    stop = ssp_stop_time(d / ssp)
+    fmi2 = fmu2slave_master(unzipped, {"plant": d / "NewEngland39.fmu",
+                                       other[0]: d / f"{other[1]}.fmu"},
+                            wires, record, stop, H, ordering, params)
+    fmi3 = fmu3slave_master({"plant": d / "fmi3" / "NewEngland39.fmu",
+                             other[0]: d / "fmi3" / f"{other[1]}.fmu"},
+                            wires, record, stop, H, ordering, tmp_path, params)
+    assert len(fmi3["time"]) == len(fmi2["time"]) == round(stop / H) + 1
     worst = max(float(np.max(np.abs(fmi3[s] - fmi2[s]))) for s in ["time"] + record)
-    figures(f"FMI 3.0 pair (FMU3Slave) vs FMI 2.0 pair (FMU2Slave), line 5-6 2LG, {ordering}",
-            worst)
+    figures(f"FMI 3.0 pair (FMU3Slave) vs FMI 2.0 pair (FMU2Slave), {scenario} {config}, "
+            f"{ordering}, {stop:g} s", worst)
     assert worst == 0.0, worst
-    assert np.min(fmi3["plant.G2.Vt"]) < 0.9, "the fault shows"
+    swing = float(np.ptp(fmi3["plant.G2.delta"]))
+    assert swing > 1e-3, f"the disturbance shows in G2's rotor angle ({swing} rad)"

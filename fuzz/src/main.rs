@@ -9,12 +9,16 @@
 //! - `state`: bytes into `SavedState::from_bytes` (mutations of real serialized states, with and
 //!   without a recomputed checksum);
 //! - `design`: mutations of data/designs/test-diagonal-7.json into `DesignFile::from_json`;
-//! - `case`: mutations of data/cases/ne39-pai.toml into `parse_case`.
+//! - `case`: mutations of data/cases/ne39-pai.toml into `parse_case`;
+//! - `fmi3`: the FMI 3.0 FMUs of `--fmu-dir`'s `fmi3/` folder, called through their FMI 3.0
+//!   symbols ([`fmi3`]).
 //!
 //! Invariants: no abort (the in-flight input is written to `crashes/inflight.bin` before each
 //! execution, so a dying process leaves its reproducer), every returned status is a valid
 //! fmi2Status, every Real read back with fmi2OK/fmi2Warning is finite, parsers return Ok or Err
 //! and never panic.
+
+mod fmi3;
 
 use std::ffi::{CString, c_char, c_int, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -22,11 +26,11 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use arbitrary::{Arbitrary, Unstructured};
-use gridfmu_models::control::design_file::DesignFile;
-use gridfmu_host::import::{Fmu, Instance, InstantiateOptions};
 use gridfmu_fmi::state::SavedState;
 use gridfmu_fmi::types::*;
 use gridfmu_fmi::variables::VarType;
+use gridfmu_host::import::{Fmu, Instance, InstantiateOptions};
+use gridfmu_models::control::design_file::DesignFile;
 use gridfmu_models::power::case::parse_case;
 
 // ---------------------------------------------------------------- deterministic generator ----
@@ -1126,6 +1130,7 @@ struct Stats {
 fn execute(
     input: &[u8],
     targets: &[Target],
+    targets3: &[fmi3::Target3],
     data: &Data,
     st: &mut Stats,
     sigs: &mut Vec<String>,
@@ -1134,7 +1139,13 @@ fn execute(
     let sel = u.int_in_range(0u8..=9).unwrap_or(0);
     st.execs += 1;
     if sel < 6 && !targets.is_empty() {
-        match run_fmi(&mut u, targets, &mut st.fmi_calls) {
+        // Two in six FMI executions go to the FMI 3.0 FMUs, where there are any.
+        let run = if sel >= 4 && !targets3.is_empty() {
+            fmi3::run_fmi3(&mut u, targets3, &mut st.fmi_calls)
+        } else {
+            run_fmi(&mut u, targets, &mut st.fmi_calls)
+        };
+        match run {
             Ok(tr) => {
                 for c in &tr.calls {
                     let f = c.split('(').next().unwrap_or("");
@@ -1226,6 +1237,13 @@ fn main() {
             vec![]
         }
     };
+    let targets3 = match &fmu_dir {
+        Some(d) => fmi3::load_targets3(&d.join("fmi3")).unwrap_or_else(|e| {
+            eprintln!("fuzz: {e}");
+            std::process::exit(2)
+        }),
+        None => vec![],
+    };
     if selftest {
         // Proof that ASan watches the FMU library: lie to fmi2SerializeFMUstate about the size of
         // the buffer (a host bug); under ASan this must die with a heap-buffer-overflow report.
@@ -1264,7 +1282,7 @@ fn main() {
             eprintln!("fuzz: {}: {e}", f.display());
             std::process::exit(2)
         });
-        let r = execute(&input, &targets, &data, &mut st, &mut Vec::new());
+        let r = execute(&input, &targets, &targets3, &data, &mut st, &mut Vec::new());
         match r {
             Some(m) => {
                 println!("replay {}: FAILURE\n{m}", f.display());
@@ -1325,7 +1343,7 @@ fn main() {
         };
         let _ = std::fs::write(&inflight, &input);
         let mut sigs = Vec::new();
-        let res = execute(&input, &targets, &data, &mut st, &mut sigs);
+        let res = execute(&input, &targets, &targets3, &data, &mut st, &mut sigs);
         // Coverage-less feedback: an input that produced an outcome never seen before (a function
         // returning a status it had not returned, a new parser error kind) joins the corpus.
         let mut new = false;
@@ -1358,7 +1376,7 @@ fn main() {
     }
     let _ = std::fs::remove_file(&inflight);
     println!(
-        "fuzz: {} executions, {} FMI calls, {} parser inputs, corpus of {} saved inputs, {} failures ({:.1} s, {} FMUs, seed {seed}, {} seed files, {} distinct outcomes)",
+        "fuzz: {} executions, {} FMI calls, {} parser inputs, corpus of {} saved inputs, {} failures ({:.1} s, {} FMI 2.0 + {} FMI 3.0 FMUs, seed {seed}, {} seed files, {} distinct outcomes)",
         st.execs,
         st.fmi_calls,
         st.parser_inputs,
@@ -1366,6 +1384,7 @@ fn main() {
         st.failures,
         start.elapsed().as_secs_f64(),
         targets.len(),
+        targets3.len(),
         n_seeds,
         seen.len()
     );

@@ -396,7 +396,12 @@ impl VariableTable {
         // Arrays shape the FMI 3.0 interface only; tables without any keep their fingerprint.
         for a in &self.arrays {
             let dims: Vec<String> = a.dims.iter().map(|d| d.to_string()).collect();
-            s.push_str(&format!("array {}[{}]@{};", a.name, dims.join(","), a.first));
+            s.push_str(&format!(
+                "array {}[{}]@{};",
+                a.name,
+                dims.join(","),
+                a.first
+            ));
         }
         s
     }
@@ -651,7 +656,10 @@ impl TableBuilder {
                 ));
             }
             if std::mem::replace(&mut taken[a.first + k], true) {
-                return bad(format!("`{}` is already an element of another array", v.name));
+                return bad(format!(
+                    "`{}` is already an element of another array",
+                    v.name
+                ));
             }
         }
         if self.vars.iter().any(|v| v.name == a.name) {

@@ -324,11 +324,14 @@ mod tests {
         assert_eq!(value_reference(&t, "A[1,2]"), None);
         assert_eq!(value_reference(&t, "y"), Some(7));
         let xml = to_xml(&info, &t);
-        assert!(xml.contains(
-            "<Float64 name=\"A\" valueReference=\"3\" causality=\"parameter\" \
+        assert!(
+            xml.contains(
+                "<Float64 name=\"A\" valueReference=\"3\" causality=\"parameter\" \
              variability=\"fixed\" initial=\"exact\" unit=\"pu\" start=\"0.0 1.0 2.0 3.0\">\n      \
              <Dimension start=\"2\"/>\n      <Dimension start=\"2\"/>\n    </Float64>"
-        ), "{xml}");
+            ),
+            "{xml}"
+        );
         assert!(!xml.contains("A[1,2]"));
         assert!(
             xml.contains("<Output valueReference=\"7\" dependencies=\"1\"/>"),
