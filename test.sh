@@ -74,11 +74,7 @@ step "conformance matrix: every function in every state, every FMU of the export
 cargo run --release --quiet --example conformance -- "$fmus" | tail -n 3
 
 step "conformance matrix (FMI 3.0): every function in every state, every FMI 3.0 FMU of the export"
-# TODO(merge): non-fatal until the FMU side enters Terminated after an fmi3Error (FMI 3.0 §2.3),
-# accepts fmi3Set*/fmi3DoStep after a step returned fmi3Discard and refuses a white-space
-# instanceName (docs/reliability.md, "The FMI 3.0 conformance matrix"); then drop the `|| …`.
-cargo run --release --quiet --example conformance3 -- "$fmus/fmi3" | tail -n 3 \
-    || echo "conformance matrix (FMI 3.0): mismatches (known until the FMU side is merged)" >&2
+cargo run --release --quiet --example conformance3 -- "$fmus/fmi3" | tail -n 3
 
 step "soak: plant + controller coupled for 1 hour of simulated time with four faults"
 cargo run --release --quiet --example soak -- --hours 1

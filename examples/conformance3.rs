@@ -790,7 +790,8 @@ pub enum St {
     InitializationMode,
     /// After fmi3ExitInitializationMode and a successful fmi3DoStep.
     StepMode,
-    /// Step Mode after fmi3DoStep returned fmi3Discard (the plant's loss of synchronism).
+    /// Step Mode after a step was discarded: the plant asked to stop (terminateSimulation, at
+    /// its loss of synchronism) and the next fmi3DoStep returned fmi3Discard.
     StepDiscard,
     /// After fmi3Terminate.
     Terminated,
@@ -1222,15 +1223,31 @@ impl Ctx {
                     };
                     self.apply(&inst, r)?;
                     self.init(&inst)?;
+                    // §4.2 fmi3DoStep: the plant asks to stop (terminateSimulation) at the
+                    // time it lost synchronism; the step after that cannot change anything and
+                    // is discarded ("the FMU is in the same state as before the call").
                     let mut t = 0.0;
                     while t < MAX_DISCARD_TIME {
-                        match inst.do_step(t, H_DISCARD).0 {
-                            OK => t += H_DISCARD,
-                            DISCARD => return Ok(Some(t)),
-                            x => return Err(format!("fmi3DoStep returned {}", status_name(x))),
+                        match inst.do_step(t, H_DISCARD) {
+                            (OK, o) if o.terminate_simulation => {
+                                let last = o.last_successful_time;
+                                return match inst.do_step(last, H_DISCARD).0 {
+                                    DISCARD => Ok(Some(last)),
+                                    x => Err(format!(
+                                        "fmi3DoStep after terminateSimulation returned {}",
+                                        status_name(x)
+                                    )),
+                                };
+                            }
+                            (OK, _) => t += H_DISCARD,
+                            (x, _) => {
+                                return Err(format!("fmi3DoStep returned {}", status_name(x)));
+                            }
                         }
                     }
-                    Err(format!("no fmi3Discard within {MAX_DISCARD_TIME} s"))
+                    Err(format!(
+                        "no terminateSimulation within {MAX_DISCARD_TIME} s"
+                    ))
                 }
                 St::TerminatedAfterError => {
                     let Some(r) = self.error else {

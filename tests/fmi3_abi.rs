@@ -1,8 +1,9 @@
 //! The FMI 3.0 functions of the real shared library, called as an FMI 3.0 host calls them (the
 //! symbols of an exported FMI 3.0 FMU's binary, loaded with libloading): the co-simulation
 //! sequence, value references of FMI 3.0 (`time` = 0, unique across types), misuse answered
-//! with fmi3Error and a message naming the fmi3 function, and the plant's loss of synchronism
-//! ending a step with fmi3Discard and terminateSimulation.
+//! with fmi3Error and a message naming the fmi3 function, after which the instance is
+//! Terminated), array variables, and the plant's loss of synchronism ending a step with
+//! terminateSimulation (an early return where allowed).
 
 use crate::common;
 
@@ -326,7 +327,8 @@ fn loss_of_synchronism_ends_the_fmi3_step_with_terminate_simulation() {
     let do_step: DoStep = u.sym("fmi3DoStep");
     let terminate: Unary = u.sym("fmi3Terminate");
     let free: Free = u.sym("fmi3FreeInstance");
-    // Without early returns the step cannot be completed: fmi3Discard. With them it is one.
+    // The step ends at the loss of synchronism with fmi3OK and terminateSimulation, an early
+    // return where the host allows one; the step after it is discarded.
     let mut ends = Vec::new();
     for (env, early_allowed) in [(21, false), (22, true)] {
         let i = u.instantiate_with(env, &u.token, false, early_allowed);
@@ -354,8 +356,7 @@ fn loss_of_synchronism_ends_the_fmi3_step_with_terminate_simulation() {
                 status = do_step(i, t, h, true, &mut ev, &mut term, &mut early, &mut last);
                 t += h;
             }
-            let expected = if early_allowed { OK } else { DISCARD };
-            assert_eq!(status, expected, "the plant lost synchronism before 5 s");
+            assert_eq!(status, OK, "the plant lost synchronism before 5 s");
             assert!(term, "terminateSimulation");
             assert!(!ev, "no event handling is ever asked for");
             assert_eq!(early, early_allowed, "earlyReturn only where allowed");
@@ -370,7 +371,21 @@ fn loss_of_synchronism_ends_the_fmi3_step_with_terminate_simulation() {
                         && m.contains("loss of synchronism")),
                 "{m:?}"
             );
-            // No step after the end; the time reached can be read.
+            // A further step changes nothing: fmi3Discard, terminateSimulation again.
+            let (mut ev2, mut term2, mut early2, mut last2) = (true, false, true, f64::NAN);
+            let s = do_step(
+                i,
+                last,
+                h,
+                true,
+                &mut ev2,
+                &mut term2,
+                &mut early2,
+                &mut last2,
+            );
+            assert_eq!(s, DISCARD);
+            assert!(term2 && !ev2 && !early2 && last2 == last);
+            // The time reached can be read.
             let mut now = [f64::NAN];
             assert_eq!(get(i, [TIME_VR].as_ptr(), 1, now.as_mut_ptr(), 1), OK);
             assert_eq!(now[0], last, "time is lastSuccessfulTime");

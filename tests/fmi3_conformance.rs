@@ -31,9 +31,6 @@ fn export_fmi3() -> std::path::PathBuf {
 }
 
 #[test]
-#[ignore = "TODO(merge): the FMU does not yet enter Terminated after an fmi3Error (FMI 3.0 §2.3), \
-            and refuses fmi3Set*/fmi3DoStep after a step returned fmi3Discard and accepts an \
-            instanceName of white space; un-ignore once the FMU side is merged"]
 fn every_exported_fmi3_fmu_passes_the_conformance_matrix() {
     let dir = export_fmi3();
     let found = conformance3::fmi3_fmus(&dir).expect("list");

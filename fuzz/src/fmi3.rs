@@ -296,9 +296,10 @@ const UNTYPED: [&str; 18] = [
     "fmi3SetUInt64",
     "fmi3SetClock",
 ];
-/// Refused functions whose arguments after the instance are pointers or integers (a NULL or 0
-/// for each is a valid call in the C ABI: integer and pointer arguments travel in the same
-/// registers; fmi3SetTime's double is not among them).
+/// Functions whose arguments after the instance are pointers or integers, called with a NULL or
+/// 0 for each (in the C ABI integer and pointer arguments travel in the same registers;
+/// fmi3SetTime's double is not among them): all refused, except Get/SetBinary of no value
+/// reference.
 const REFUSED: [&str; 23] = [
     "fmi3GetBinary",
     "fmi3SetBinary",
@@ -808,7 +809,8 @@ pub fn run_fmi3(
                 15 => {
                     let (n, func) = api.refused[u.choose_index(api.refused.len())?];
                     let r = func(inst, 0, 0, 0, 0, 0, 0, 0, 0);
-                    if ours && r != 3 && r != 4 {
+                    // Get/SetBinary of no value reference is a valid call (no Binary variable).
+                    if ours && r != 3 && r != 4 && !n.ends_with("Binary") {
                         tr.failure = Some(format!("{n} with NULL arguments returned {r}"));
                     }
                     (format!("{n}({cn}, NULL…)"), r, false)

@@ -176,8 +176,12 @@ fn real(u: &mut Unstructured) -> arbitrary::Result<f64> {
     })
 }
 
+/// A communication step size: tiny, zero, negative, NaN, infinite, random or usual. Finite
+/// steps longer than 2 s become 2 s: the FMUs accept any positive step, and the plant
+/// integrates about 2 ms of wall time per simulated second (10 times that under ASan), so a
+/// step of 1e6 s would hold one execution for hours and tests nothing a 2 s step does not.
 fn step_size(u: &mut Unstructured) -> arbitrary::Result<f64> {
-    Ok(match u.int_in_range(0..=9)? {
+    let h = match u.int_in_range(0..=9)? {
         0 => 1e-300,
         1 => 0.0,
         2 => -0.01,
@@ -186,7 +190,8 @@ fn step_size(u: &mut Unstructured) -> arbitrary::Result<f64> {
         5 => f64::INFINITY,
         6 => real(u)?,
         _ => [1e-3, 1e-2, 0.05, 1e-4][u.int_in_range(0..=3)? as usize],
-    })
+    };
+    Ok(if h.is_finite() && h > 2.0 { 2.0 } else { h })
 }
 
 /// One FMI execution: what was called, for the report of a failure.

@@ -94,8 +94,12 @@ pub enum Op {
 }
 
 /// Whether `op` may be called in `phase` (the table of docs/model.md §F, after the Reference FMUs).
-/// FMI 3.0 (§2.3.3, state Instantiated) also lets a host read the start values before
-/// initialisation, which FMI 2.0 does not; otherwise the two tables are the same.
+/// FMI 3.0 differs in two rows: it lets a host read the start values in Instantiated (§2.3.3),
+/// and it has no StepFailed state: a step that returned fmi3Discard leaves the FMU in Step Mode
+/// (§2.2.4: "the FMU is in the same state as before the call"), where inputs and tunable
+/// parameters may be set and a step called (which, the model having stopped, is discarded
+/// again: [`Instance::do_step`]). The third difference, an fmi3Error terminating the instance,
+/// is [`Instance::after_error`].
 pub fn allowed(op: Op, phase: Phase, version: FmiVersion) -> bool {
     use Op as O;
     use Phase as P;
@@ -117,6 +121,7 @@ pub fn allowed(op: Op, phase: Phase, version: FmiVersion) -> bool {
                 | P::Terminated
                 | P::Error
         ),
+        O::Set if version == FmiVersion::Fmi3 && phase == P::StepFailed => true,
         O::Set | O::SetInputDerivatives => matches!(
             phase,
             P::Instantiated | P::InitializationMode | P::StepComplete
@@ -125,6 +130,9 @@ pub fn allowed(op: Op, phase: Phase, version: FmiVersion) -> bool {
             phase,
             P::StepComplete | P::StepFailed | P::StepCanceled | P::Terminated | P::Error
         ),
+        O::DoStep if version == FmiVersion::Fmi3 => {
+            matches!(phase, P::StepComplete | P::StepFailed)
+        }
         O::DoStep => phase == P::StepComplete,
         O::CancelStep => phase == P::StepInProgress,
         O::GetStatus => matches!(
@@ -418,7 +426,7 @@ impl Instance {
             .table
             .get(ty, vr)
             .ok_or_else(|| format!("unknown value reference {vr} for type {}", ty.xml_name()))?;
-        let after_init = self.phase == Phase::StepComplete;
+        let after_init = matches!(self.phase, Phase::StepComplete | Phase::StepFailed);
         let ok = match (v.causality, v.variability) {
             (_, Variability::Constant) => false,
             (Causality::Input, _) => true,
@@ -498,7 +506,7 @@ impl Instance {
         store: fn(&mut Values) -> &mut Vec<T>,
     ) -> CallResult {
         self.outputs_stale = true;
-        let retune = self.phase == Phase::StepComplete
+        let retune = matches!(self.phase, Phase::StepComplete | Phase::StepFailed)
             && vrs.iter().any(|&vr| {
                 self.table
                     .get(ty, vr)
@@ -557,6 +565,21 @@ impl Instance {
                 &format!("a step from {t} by {h} goes past the stop time {stop}"),
             );
         }
+        if self.phase == Phase::StepFailed {
+            // FMI 3.0 only (the state table refuses it for FMI 2.0): the model has stopped,
+            // so the step is discarded again, changing nothing.
+            self.logger.log(
+                Fmi2Status::Discard,
+                Category::Error,
+                &format!(
+                    "{}: the simulation ended at t = {} s (terminateSimulation); the step is \
+                     discarded",
+                    self.func_name(F),
+                    self.last_successful_time
+                ),
+            );
+            return Ok(Fmi2Status::Discard);
+        }
         // No refresh before the step: the step writes every output at its end.
         let mut msgs = Messages::default();
         let out = self.model.do_step(&mut self.values, t, h, &mut msgs);
@@ -581,8 +604,14 @@ impl Instance {
                 self.last_successful_time = time;
                 self.terminated = true;
                 self.phase = Phase::StepFailed;
+                // FMI 2.0 returns fmi2Discard; FMI 3.0's glue turns it into fmi3OK with
+                // terminateSimulation, so the message is a warning there.
+                let level = match self.version {
+                    FmiVersion::Fmi2 => Fmi2Status::Discard,
+                    FmiVersion::Fmi3 => Fmi2Status::Warning,
+                };
                 self.logger.log(
-                    Fmi2Status::Discard,
+                    level,
                     Category::Error,
                     &format!(
                         "{}: simulation terminated at t = {time} s: {reason}",

@@ -45,8 +45,11 @@ pub unsafe fn instantiate_co_simulation(
         const F: &str = "fmi3InstantiateCoSimulation";
         let name = unsafe { cstr(instance_name) }.unwrap_or("");
         let logger = Logger::new_fmi3(environment, log_message, name, logging_on);
-        if name.is_empty() {
-            logger.error(&format!("{F}: instanceName must be a non-empty string"));
+        // §2.3.1: "must have at least one character that is not a white space".
+        if name.trim().is_empty() {
+            logger.error(&format!(
+                "{F}: instanceName must have a character that is not white space, got {name:?}"
+            ));
             return std::ptr::null_mut();
         }
         if event_mode_used {
@@ -431,11 +434,12 @@ pub unsafe fn no_variables_of(
 }
 
 /// `fmi3DoStep` (§4.2.1). Never asks for event handling. When the model stops inside the step
-/// (the plant's loss of synchronism at t* ≤ t + h), `terminateSimulation` is true and
-/// `lastSuccessfulTime` is t*; if the host allowed early returns this is one (fmi3OK,
-/// `earlyReturn` true when t* < t + h: the standard names terminateSimulation as a reason),
-/// otherwise the step could not be completed and returns fmi3Discard. The instance then
-/// allows fmi3Get*, fmi3Terminate, the FMU-state functions and fmi3Reset, not another step.
+/// (the plant's loss of synchronism at t* ≤ t + h) the step returns fmi3OK with
+/// `terminateSimulation` true ("the FMU requests to stop the simulation") and
+/// `lastSuccessfulTime` t*, an early return (`earlyReturn` true when t* < t + h, the standard
+/// naming terminateSimulation as a reason) if the host allowed one. Not fmi3Discard: that says
+/// the FMU is in the same state as before the call, and the plant has moved on to t*. A step
+/// after that is discarded (fmi3Discard, `terminateSimulation` again): nothing can change.
 ///
 /// # Safety
 /// FMI 3.0 arguments.
@@ -476,7 +480,7 @@ pub unsafe fn do_step(
             *last_successful_time = last;
         }
         match r {
-            Ok(Fmi2Status::Discard) if stopped && i.early_return_allowed() => Ok(Fmi2Status::Ok),
+            Ok(Fmi2Status::Discard) if stopped => Ok(Fmi2Status::Ok),
             r => r,
         }
     }) as Fmi3Status
