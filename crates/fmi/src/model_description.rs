@@ -391,8 +391,7 @@ pub enum ModelDescriptionError {
     Parse(String),
     /// Wrong version.
     #[error(
-        "fmiVersion is `{0}`: gridfmu's importer reads FMI 2.0 only (run an FMI 3.0 FMU in fmpy, \
-         docs/interop.md \"FMI 3.0\")"
+        "fmiVersion is `{0}`: not an FMI 2.0 description (read FMI 3.0 with gridfmu_fmi::fmi3::model_description)"
     )]
     Version(String),
     /// Elements nested deeper than [`MAX_XML_DEPTH`] (a model description needs 5 or so; a
@@ -404,8 +403,9 @@ pub enum ModelDescriptionError {
     DuplicateName(String),
 }
 
-/// The `fmiVersion` attribute of the root element, if it has one.
-fn root_fmi_version(xml: &str) -> Option<&str> {
+/// The `fmiVersion` attribute of the root element, if it has one (a text scan: which parser to
+/// use is decided before any of them runs).
+pub fn root_fmi_version(xml: &str) -> Option<&str> {
     let root = &xml[xml.find("<fmiModelDescription")?..];
     let root = &root[..root.find('>')?];
     let v = root.split("fmiVersion=").nth(1)?;
@@ -418,7 +418,7 @@ pub const MAX_XML_DEPTH: usize = 64;
 
 /// Whether the elements of `xml` nest deeper than [`MAX_XML_DEPTH`] (an iterative scan, before
 /// any parser that could recurse sees the text; malformed XML is left to the parser's message).
-fn too_deep(xml: &str) -> bool {
+pub(crate) fn too_deep(xml: &str) -> bool {
     use quick_xml::events::Event;
     let mut reader = quick_xml::Reader::from_str(xml);
     let mut depth = 0usize;
@@ -689,11 +689,13 @@ mod tests {
             ModelDescription::from_xml(&xml),
             Err(ModelDescriptionError::Version(_))
         ));
-        // An FMI 3.0 description (no guid) is refused for its version, not a missing field.
+        // An FMI 3.0 description (no guid) is refused for its version, not a missing field
+        // (the importer reads it with the FMI 3.0 parser, fmi3::model_description).
         let xml3 = crate::fmi3::description::to_xml(&info, &t);
+        assert_eq!(root_fmi_version(&xml3), Some("3.0"));
         let e = ModelDescription::from_xml(&xml3).unwrap_err().to_string();
         assert!(
-            e.starts_with("fmiVersion is `3.0`: gridfmu's importer reads FMI 2.0 only"),
+            e.starts_with("fmiVersion is `3.0`: not an FMI 2.0 description"),
             "{e}"
         );
     }
