@@ -16,7 +16,7 @@ use std::path::{Path, PathBuf};
 use std::ptr::{null, null_mut};
 use std::sync::Arc;
 
-use gridfmu::fmi::import::{Fmu, Instance, InstantiateOptions};
+use gridfmu::fmi::import::{Api, Fmu, Instance, InstantiateOptions};
 use gridfmu::fmi::model_description::ModelDescription;
 use gridfmu::fmi::types::*;
 use gridfmu::fmi::variables::VarType;
@@ -181,8 +181,8 @@ struct Extra {
 }
 
 impl Extra {
-    fn new(f: &Fmu) -> Self {
-        let o = f.api.others;
+    fn new(api: &Api) -> Self {
+        let o = api.others;
         // SAFETY: the importer resolved these six symbols in this order
         // (ALL_FUNCTIONS[28..]); the types are those of the FMI 2.0 headers (SetRealInput-
         // Derivatives takes a const value array, the same ABI as the mutable one; the status
@@ -236,6 +236,8 @@ const MAX_DISCARD_TIME: f64 = 30.0;
 
 struct Ctx {
     fmu: Arc<Fmu>,
+    /// Its FMI 2.0 functions (the matrix is FMI 2.0's).
+    api: Api,
     x: Extra,
     vars: Vec<Var>,
     can_state: bool,
@@ -271,7 +273,14 @@ enum Reach {
 impl Ctx {
     fn new(path: &Path, foreign: Option<&Path>) -> Result<Self, String> {
         let fmu = Fmu::load(path).map_err(|e| e.to_string())?;
-        let vars = fmu
+        let fmi2 = fmu.fmi2().ok_or_else(|| {
+            format!(
+                "{}: an FMI 3.0 FMU; the conformance matrix covers FMI 2.0's functions",
+                path.display()
+            )
+        })?;
+        let api = fmi2.api;
+        let vars = fmi2
             .description
             .model_variables
             .variables
@@ -288,7 +297,7 @@ impl Ctx {
                 })
             })
             .collect::<Vec<_>>();
-        let cs = fmu.description.co_simulation.as_ref();
+        let cs = fmi2.description.co_simulation.as_ref();
         let can_state = cs
             .and_then(|c| c.can_get_and_set_fmu_state)
             .unwrap_or(false)
@@ -308,7 +317,8 @@ impl Ctx {
             None => None,
         };
         Ok(Self {
-            x: Extra::new(&fmu),
+            x: Extra::new(&api),
+            api,
             fmu,
             vars,
             can_state,
@@ -384,7 +394,7 @@ impl Ctx {
                     self.apply(&inst, r)?;
                     inst.setup_experiment(0.0, None).map_err(e)?;
                     inst.enter_initialization_mode().map_err(e)?;
-                    let raw = unsafe { (self.fmu.api.exit_initialization_mode)(inst.raw()) };
+                    let raw = unsafe { (self.api.exit_initialization_mode)(inst.raw()) };
                     if st(raw) != Fmi2Status::Error {
                         return Err(format!(
                             "ExitInitializationMode with {r:?} returned {} instead of fmi2Error",
@@ -470,7 +480,7 @@ impl Ctx {
     fn call(&self, func: &str, r: Reached, s: St) -> (Option<Fmi2Status>, Option<Reached>) {
         let i = &r.inst;
         let c = i.raw();
-        let api = &self.fmu.api;
+        let api = &self.api;
         let mut buf_r = [0.0f64; 1];
         let mut buf_i = [0 as c_int; 1];
         let mut buf_s: [Fmi2String; 1] = [null()];
@@ -777,18 +787,18 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         true,
         |c, r| unsafe {
             let mut b = [0.0];
-            (c.fmu.api.get_real)(r.inst.raw(), null(), 1, b.as_mut_ptr())
+            (c.api.get_real)(r.inst.raw(), null(), 1, b.as_mut_ptr())
         },
     );
     add(
         "GetReal(value = NULL, n = 1)",
         StepComplete,
         true,
-        |c, r| unsafe { (c.fmu.api.get_real)(r.inst.raw(), &0, 1, null_mut()) },
+        |c, r| unsafe { (c.api.get_real)(r.inst.raw(), &0, 1, null_mut()) },
     );
     add("GetReal(unknown vr)", StepComplete, true, |c, r| unsafe {
         let mut b = [0.0];
-        (c.fmu.api.get_real)(r.inst.raw(), &u32::MAX, 1, b.as_mut_ptr())
+        (c.api.get_real)(r.inst.raw(), &u32::MAX, 1, b.as_mut_ptr())
     });
     add(
         "GetInteger(unknown vr)",
@@ -796,7 +806,7 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         true,
         |c, r| unsafe {
             let mut b = [0];
-            (c.fmu.api.get_integer)(r.inst.raw(), &u32::MAX, 1, b.as_mut_ptr())
+            (c.api.get_integer)(r.inst.raw(), &u32::MAX, 1, b.as_mut_ptr())
         },
     );
     add(
@@ -805,7 +815,7 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         true,
         |c, r| unsafe {
             let mut b = [0];
-            (c.fmu.api.get_integer)(r.inst.raw(), null(), 1, b.as_mut_ptr())
+            (c.api.get_integer)(r.inst.raw(), null(), 1, b.as_mut_ptr())
         },
     );
     add(
@@ -814,18 +824,18 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         true,
         |c, r| unsafe {
             let mut b = [0];
-            (c.fmu.api.get_boolean)(r.inst.raw(), &u32::MAX, 1, b.as_mut_ptr())
+            (c.api.get_boolean)(r.inst.raw(), &u32::MAX, 1, b.as_mut_ptr())
         },
     );
     add(
         "GetBoolean(value = NULL, n = 1)",
         StepComplete,
         true,
-        |c, r| unsafe { (c.fmu.api.get_boolean)(r.inst.raw(), &0, 1, null_mut()) },
+        |c, r| unsafe { (c.api.get_boolean)(r.inst.raw(), &0, 1, null_mut()) },
     );
     add("GetString(unknown vr)", StepComplete, true, |c, r| unsafe {
         let mut b = [null()];
-        (c.fmu.api.get_string)(r.inst.raw(), &u32::MAX, 1, b.as_mut_ptr())
+        (c.api.get_string)(r.inst.raw(), &u32::MAX, 1, b.as_mut_ptr())
     });
     add(
         "GetString(vr = NULL, n = 1)",
@@ -833,14 +843,14 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         true,
         |c, r| unsafe {
             let mut b = [null()];
-            (c.fmu.api.get_string)(r.inst.raw(), null(), 1, b.as_mut_ptr())
+            (c.api.get_string)(r.inst.raw(), null(), 1, b.as_mut_ptr())
         },
     );
     add(
         "SetReal(vr = NULL, n = 1)",
         StepComplete,
         true,
-        |c, r| unsafe { (c.fmu.api.set_real)(r.inst.raw(), null(), 1, [0.0].as_ptr()) },
+        |c, r| unsafe { (c.api.set_real)(r.inst.raw(), null(), 1, [0.0].as_ptr()) },
     );
     add(
         "SetReal(value = NULL, n = 1)",
@@ -848,24 +858,24 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         true,
         |c, r| unsafe {
             let vr = c.settable(VarType::Real, StepComplete).map_or(0, |v| v.vr);
-            (c.fmu.api.set_real)(r.inst.raw(), &vr, 1, null())
+            (c.api.set_real)(r.inst.raw(), &vr, 1, null())
         },
     );
     add("SetReal(unknown vr)", StepComplete, true, |c, r| unsafe {
-        (c.fmu.api.set_real)(r.inst.raw(), &u32::MAX, 1, [0.0].as_ptr())
+        (c.api.set_real)(r.inst.raw(), &u32::MAX, 1, [0.0].as_ptr())
     });
     if ctx.settable(VarType::Real, StepComplete).is_some() {
         let nan: Misuse = |c, r| unsafe {
             let vr = c.settable(VarType::Real, StepComplete).map_or(0, |v| v.vr);
-            (c.fmu.api.set_real)(r.inst.raw(), &vr, 1, [f64::NAN].as_ptr())
+            (c.api.set_real)(r.inst.raw(), &vr, 1, [f64::NAN].as_ptr())
         };
         let pinf: Misuse = |c, r| unsafe {
             let vr = c.settable(VarType::Real, StepComplete).map_or(0, |v| v.vr);
-            (c.fmu.api.set_real)(r.inst.raw(), &vr, 1, [f64::INFINITY].as_ptr())
+            (c.api.set_real)(r.inst.raw(), &vr, 1, [f64::INFINITY].as_ptr())
         };
         let ninf: Misuse = |c, r| unsafe {
             let vr = c.settable(VarType::Real, StepComplete).map_or(0, |v| v.vr);
-            (c.fmu.api.set_real)(r.inst.raw(), &vr, 1, [f64::NEG_INFINITY].as_ptr())
+            (c.api.set_real)(r.inst.raw(), &vr, 1, [f64::NEG_INFINITY].as_ptr())
         };
         for (name, f) in [
             ("SetReal(NaN)", nan),
@@ -879,7 +889,7 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
     if ctx.output(VarType::Real).is_some() {
         add("SetReal(an output)", StepComplete, true, |c, r| unsafe {
             let vr = c.output(VarType::Real).map_or(0, |v| v.vr);
-            (c.fmu.api.set_real)(r.inst.raw(), &vr, 1, [0.0].as_ptr())
+            (c.api.set_real)(r.inst.raw(), &vr, 1, [0.0].as_ptr())
         });
     }
     if ctx
@@ -906,7 +916,7 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
                     .as_deref()
                     .and_then(|s| s.parse().ok())
                     .unwrap_or(0.0)];
-                (c.fmu.api.set_real)(r.inst.raw(), &v.vr, 1, x.as_ptr())
+                (c.api.set_real)(r.inst.raw(), &v.vr, 1, x.as_ptr())
             },
         );
     }
@@ -914,40 +924,40 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         "SetInteger(unknown vr)",
         Instantiated,
         true,
-        |c, r| unsafe { (c.fmu.api.set_integer)(r.inst.raw(), &u32::MAX, 1, [0].as_ptr()) },
+        |c, r| unsafe { (c.api.set_integer)(r.inst.raw(), &u32::MAX, 1, [0].as_ptr()) },
     );
     add(
         "SetInteger(vr = NULL, n = 1)",
         Instantiated,
         true,
-        |c, r| unsafe { (c.fmu.api.set_integer)(r.inst.raw(), null(), 1, [0].as_ptr()) },
+        |c, r| unsafe { (c.api.set_integer)(r.inst.raw(), null(), 1, [0].as_ptr()) },
     );
     add(
         "SetBoolean(unknown vr)",
         Instantiated,
         true,
-        |c, r| unsafe { (c.fmu.api.set_boolean)(r.inst.raw(), &u32::MAX, 1, [0].as_ptr()) },
+        |c, r| unsafe { (c.api.set_boolean)(r.inst.raw(), &u32::MAX, 1, [0].as_ptr()) },
     );
     add(
         "SetBoolean(value = NULL, n = 1)",
         Instantiated,
         true,
-        |c, r| unsafe { (c.fmu.api.set_boolean)(r.inst.raw(), &0, 1, null()) },
+        |c, r| unsafe { (c.api.set_boolean)(r.inst.raw(), &0, 1, null()) },
     );
     add("SetString(unknown vr)", Instantiated, true, |c, r| unsafe {
-        (c.fmu.api.set_string)(r.inst.raw(), &u32::MAX, 1, [c"x".as_ptr()].as_ptr())
+        (c.api.set_string)(r.inst.raw(), &u32::MAX, 1, [c"x".as_ptr()].as_ptr())
     });
     add(
         "SetString(vr = NULL, n = 1)",
         Instantiated,
         true,
-        |c, r| unsafe { (c.fmu.api.set_string)(r.inst.raw(), null(), 1, [c"x".as_ptr()].as_ptr()) },
+        |c, r| unsafe { (c.api.set_string)(r.inst.raw(), null(), 1, [c"x".as_ptr()].as_ptr()) },
     );
     add(
         "SetDebugLogging(categories = NULL, n = 1)",
         StepComplete,
         true,
-        |c, r| unsafe { (c.fmu.api.set_debug_logging)(r.inst.raw(), 1, 1, null()) },
+        |c, r| unsafe { (c.api.set_debug_logging)(r.inst.raw(), 1, 1, null()) },
     );
     add(
         "SetDebugLogging(unknown category)",
@@ -955,7 +965,7 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         true,
         |c, r| unsafe {
             let cats = [c"logNoSuchCategory".as_ptr()];
-            (c.fmu.api.set_debug_logging)(r.inst.raw(), 1, 1, cats.as_ptr())
+            (c.api.set_debug_logging)(r.inst.raw(), 1, 1, cats.as_ptr())
         },
     );
     add(
@@ -964,62 +974,62 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         true,
         |c, r| unsafe {
             let cats = [null()];
-            (c.fmu.api.set_debug_logging)(r.inst.raw(), 1, 1, cats.as_ptr())
+            (c.api.set_debug_logging)(r.inst.raw(), 1, 1, cats.as_ptr())
         },
     );
     add(
         "SetupExperiment(startTime NaN)",
         Instantiated,
         true,
-        |c, r| unsafe { (c.fmu.api.setup_experiment)(r.inst.raw(), 0, 0.0, f64::NAN, 0, 0.0) },
+        |c, r| unsafe { (c.api.setup_experiment)(r.inst.raw(), 0, 0.0, f64::NAN, 0, 0.0) },
     );
     add(
         "SetupExperiment(stopTime < startTime)",
         Instantiated,
         true,
-        |c, r| unsafe { (c.fmu.api.setup_experiment)(r.inst.raw(), 0, 0.0, 1.0, 1, 0.5) },
+        |c, r| unsafe { (c.api.setup_experiment)(r.inst.raw(), 0, 0.0, 1.0, 1, 0.5) },
     );
     add(
         "SetupExperiment(stopTime inf)",
         Instantiated,
         true,
-        |c, r| unsafe { (c.fmu.api.setup_experiment)(r.inst.raw(), 0, 0.0, 0.0, 1, f64::INFINITY) },
+        |c, r| unsafe { (c.api.setup_experiment)(r.inst.raw(), 0, 0.0, 0.0, 1, f64::INFINITY) },
     );
     add("DoStep(h = 0)", StepComplete, true, |c, r| unsafe {
-        (c.fmu.api.do_step)(r.inst.raw(), r.time, 0.0, 1)
+        (c.api.do_step)(r.inst.raw(), r.time, 0.0, 1)
     });
     add("DoStep(h < 0)", StepComplete, true, |c, r| unsafe {
-        (c.fmu.api.do_step)(r.inst.raw(), r.time, -H, 1)
+        (c.api.do_step)(r.inst.raw(), r.time, -H, 1)
     });
     add("DoStep(h NaN)", StepComplete, true, |c, r| unsafe {
-        (c.fmu.api.do_step)(r.inst.raw(), r.time, f64::NAN, 1)
+        (c.api.do_step)(r.inst.raw(), r.time, f64::NAN, 1)
     });
     add("DoStep(h inf)", StepComplete, true, |c, r| unsafe {
-        (c.fmu.api.do_step)(r.inst.raw(), r.time, f64::INFINITY, 1)
+        (c.api.do_step)(r.inst.raw(), r.time, f64::INFINITY, 1)
     });
     add(
         "DoStep(t ahead: discontinuous)",
         StepComplete,
         true,
-        |c, r| unsafe { (c.fmu.api.do_step)(r.inst.raw(), r.time + 1.0, H, 1) },
+        |c, r| unsafe { (c.api.do_step)(r.inst.raw(), r.time + 1.0, H, 1) },
     );
     add(
         "DoStep(t behind: discontinuous)",
         StepComplete,
         true,
-        |c, r| unsafe { (c.fmu.api.do_step)(r.inst.raw(), r.time - H, H, 1) },
+        |c, r| unsafe { (c.api.do_step)(r.inst.raw(), r.time - H, H, 1) },
     );
     add("DoStep(t NaN)", StepComplete, true, |c, r| unsafe {
-        (c.fmu.api.do_step)(r.inst.raw(), f64::NAN, H, 1)
+        (c.api.do_step)(r.inst.raw(), f64::NAN, H, 1)
     });
     add(
         "GetFMUstate(FMUstate* = NULL)",
         StepComplete,
         true,
-        |c, r| unsafe { (c.fmu.api.get_fmu_state)(r.inst.raw(), null_mut()) },
+        |c, r| unsafe { (c.api.get_fmu_state)(r.inst.raw(), null_mut()) },
     );
     add("SetFMUstate(NULL)", StepComplete, true, |c, r| unsafe {
-        (c.fmu.api.set_fmu_state)(r.inst.raw(), null_mut())
+        (c.api.set_fmu_state)(r.inst.raw(), null_mut())
     });
     add(
         "SetFMUstate(foreign pointer)",
@@ -1027,7 +1037,7 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         true,
         |c, r| unsafe {
             let mut junk = [0u64; 32];
-            (c.fmu.api.set_fmu_state)(r.inst.raw(), junk.as_mut_ptr() as Fmi2FmuState)
+            (c.api.set_fmu_state)(r.inst.raw(), junk.as_mut_ptr() as Fmi2FmuState)
         },
     );
     add(
@@ -1039,9 +1049,9 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
                 return Fmi2Status::Ok as c_int; // reported as a mismatch
             };
             let mut p: Fmi2FmuState = null_mut();
-            (c.fmu.api.get_fmu_state)(other.raw(), &mut p);
-            let s = (c.fmu.api.set_fmu_state)(r.inst.raw(), p);
-            (c.fmu.api.free_fmu_state)(other.raw(), &mut p);
+            (c.api.get_fmu_state)(other.raw(), &mut p);
+            let s = (c.api.set_fmu_state)(r.inst.raw(), p);
+            (c.api.free_fmu_state)(other.raw(), &mut p);
             s
         },
     );
@@ -1049,7 +1059,7 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         "FreeFMUstate(FMUstate* = NULL)",
         StepComplete,
         true,
-        |c, r| unsafe { (c.fmu.api.free_fmu_state)(r.inst.raw(), null_mut()) },
+        |c, r| unsafe { (c.api.free_fmu_state)(r.inst.raw(), null_mut()) },
     );
     add(
         "FreeFMUstate(foreign pointer)",
@@ -1058,7 +1068,7 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         |c, r| unsafe {
             let mut junk = [0u64; 32];
             let mut p = junk.as_mut_ptr() as Fmi2FmuState;
-            (c.fmu.api.free_fmu_state)(r.inst.raw(), &mut p)
+            (c.api.free_fmu_state)(r.inst.raw(), &mut p)
         },
     );
     add(
@@ -1067,10 +1077,10 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         true,
         |c, r| unsafe {
             let mut p: Fmi2FmuState = null_mut();
-            (c.fmu.api.get_fmu_state)(r.inst.raw(), &mut p);
+            (c.api.get_fmu_state)(r.inst.raw(), &mut p);
             r.inst.clear_log();
-            let s = (c.fmu.api.serialized_fmu_state_size)(r.inst.raw(), p, null_mut());
-            (c.fmu.api.free_fmu_state)(r.inst.raw(), &mut p);
+            let s = (c.api.serialized_fmu_state_size)(r.inst.raw(), p, null_mut());
+            (c.api.free_fmu_state)(r.inst.raw(), &mut p);
             s
         },
     );
@@ -1081,7 +1091,7 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         |c, r| unsafe {
             let mut junk = [0u64; 32];
             let mut n = 0usize;
-            (c.fmu.api.serialized_fmu_state_size)(
+            (c.api.serialized_fmu_state_size)(
                 r.inst.raw(),
                 junk.as_mut_ptr() as Fmi2FmuState,
                 &mut n,
@@ -1094,7 +1104,7 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         true,
         |c, r| unsafe {
             let mut p: Fmi2FmuState = null_mut();
-            let api = &c.fmu.api;
+            let api = &c.api;
             (api.get_fmu_state)(r.inst.raw(), &mut p);
             let mut n = 0usize;
             (api.serialized_fmu_state_size)(r.inst.raw(), p, &mut n);
@@ -1116,7 +1126,7 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         true,
         |c, r| unsafe {
             let mut p: Fmi2FmuState = null_mut();
-            let api = &c.fmu.api;
+            let api = &c.api;
             (api.get_fmu_state)(r.inst.raw(), &mut p);
             r.inst.clear_log();
             let s = (api.serialize_fmu_state)(r.inst.raw(), p, null_mut(), 1 << 20);
@@ -1131,7 +1141,7 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         |c, r| unsafe {
             let mut junk = [0u64; 32];
             let mut b = [0u8; 64];
-            (c.fmu.api.serialize_fmu_state)(
+            (c.api.serialize_fmu_state)(
                 r.inst.raw(),
                 junk.as_mut_ptr() as Fmi2FmuState,
                 b.as_mut_ptr() as *mut c_char,
@@ -1143,7 +1153,7 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         let mut q: Fmi2FmuState = null_mut();
         // SAFETY: live instance, `bytes` valid for its length.
         unsafe {
-            let s = (c.fmu.api.deserialize_fmu_state)(
+            let s = (c.api.deserialize_fmu_state)(
                 r.inst.raw(),
                 if bytes.is_empty() {
                     null()
@@ -1154,7 +1164,7 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
                 &mut q,
             );
             if !q.is_null() {
-                (c.fmu.api.free_fmu_state)(r.inst.raw(), &mut q);
+                (c.api.free_fmu_state)(r.inst.raw(), &mut q);
             }
             s
         }
@@ -1207,7 +1217,7 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         true,
         |c, r| unsafe {
             let mut q: Fmi2FmuState = null_mut();
-            (c.fmu.api.deserialize_fmu_state)(r.inst.raw(), null(), 100, &mut q)
+            (c.api.deserialize_fmu_state)(r.inst.raw(), null(), 100, &mut q)
         },
     );
     add(
@@ -1216,7 +1226,7 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         true,
         |c, r| unsafe {
             let b = good_bytes(r);
-            (c.fmu.api.deserialize_fmu_state)(
+            (c.api.deserialize_fmu_state)(
                 r.inst.raw(),
                 b.as_ptr() as *const c_char,
                 b.len(),
@@ -1238,7 +1248,7 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         true,
         |c, r| unsafe {
             let mut x = 0.0;
-            (c.fmu.api.get_real_status)(r.inst.raw(), FMI2_DO_STEP_STATUS, &mut x)
+            (c.api.get_real_status)(r.inst.raw(), FMI2_DO_STEP_STATUS, &mut x)
         },
     );
     add(
@@ -1247,7 +1257,7 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         true,
         |c, r| unsafe {
             let mut x = 0.0;
-            (c.fmu.api.get_real_status)(r.inst.raw(), 99, &mut x)
+            (c.api.get_real_status)(r.inst.raw(), 99, &mut x)
         },
     );
     add(
@@ -1255,7 +1265,7 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         StepComplete,
         true,
         |c, r| unsafe {
-            (c.fmu.api.get_real_status)(r.inst.raw(), FMI2_LAST_SUCCESSFUL_TIME, null_mut())
+            (c.api.get_real_status)(r.inst.raw(), FMI2_LAST_SUCCESSFUL_TIME, null_mut())
         },
     );
     add(
@@ -1264,14 +1274,14 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         true,
         |c, r| unsafe {
             let mut x = 0;
-            (c.fmu.api.get_boolean_status)(r.inst.raw(), FMI2_LAST_SUCCESSFUL_TIME, &mut x)
+            (c.api.get_boolean_status)(r.inst.raw(), FMI2_LAST_SUCCESSFUL_TIME, &mut x)
         },
     );
     add(
         "GetBooleanStatus(value = NULL)",
         StepFailed,
         true,
-        |c, r| unsafe { (c.fmu.api.get_boolean_status)(r.inst.raw(), FMI2_TERMINATED, null_mut()) },
+        |c, r| unsafe { (c.api.get_boolean_status)(r.inst.raw(), FMI2_TERMINATED, null_mut()) },
     );
     add(
         "GetStatus(value = NULL)",
@@ -1296,7 +1306,7 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         "DoStep(component = NULL)",
         StepComplete,
         false,
-        |c, _| unsafe { (c.fmu.api.do_step)(null_mut(), 0.0, H, 1) },
+        |c, _| unsafe { (c.api.do_step)(null_mut(), 0.0, H, 1) },
     );
     add(
         "GetReal(component = NULL)",
@@ -1304,14 +1314,14 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         false,
         |c, _| unsafe {
             let mut b = [0.0];
-            (c.fmu.api.get_real)(null_mut(), &0, 1, b.as_mut_ptr())
+            (c.api.get_real)(null_mut(), &0, 1, b.as_mut_ptr())
         },
     );
     add(
         "Reset(component = NULL)",
         StepComplete,
         false,
-        |c, _| unsafe { (c.fmu.api.reset)(null_mut()) },
+        |c, _| unsafe { (c.api.reset)(null_mut()) },
     );
     add(
         "GetFMUstate(component = NULL)",
@@ -1319,7 +1329,7 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         false,
         |c, _| unsafe {
             let mut p: Fmi2FmuState = null_mut();
-            (c.fmu.api.get_fmu_state)(null_mut(), &mut p)
+            (c.api.get_fmu_state)(null_mut(), &mut p)
         },
     );
     add(
@@ -1328,7 +1338,7 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
         false,
         |c, _| unsafe {
             let mut junk = [0u64; 64];
-            (c.fmu.api.do_step)(junk.as_mut_ptr() as Fmi2Component, 0.0, H, 1)
+            (c.api.do_step)(junk.as_mut_ptr() as Fmi2Component, 0.0, H, 1)
         },
     );
     add(
@@ -1341,7 +1351,7 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
             };
             let raw = i.raw();
             drop(i);
-            (c.fmu.api.terminate)(raw)
+            (c.api.terminate)(raw)
         },
     );
     v
@@ -1350,7 +1360,7 @@ fn misuses(ctx: &Ctx) -> Vec<(String, St, bool, Misuse)> {
 /// Instantiate with bad arguments: NULL and a log message expected.
 fn instantiate_misuse(ctx: &Ctx, rep: &mut Report, lines: &mut Vec<String>) {
     let f = &ctx.fmu;
-    let guid = f.description.guid.clone();
+    let guid = f.instantiation_token().to_string();
     let cases: [(&str, Result<Instance, gridfmu::fmi::import::ImportError>); 3] = [
         (
             "Instantiate(wrong GUID)",

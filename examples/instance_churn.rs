@@ -5,6 +5,7 @@
 //! Usage: instance_churn FMU [CYCLES]
 
 use gridfmu::fmi::import::{Fmu, Instance, InstantiateOptions};
+use gridfmu::fmi::variables::VarType;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
@@ -12,11 +13,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let cycles: usize = args.next().map(|s| s.parse()).transpose()?.unwrap_or(1000);
     let fmu = Fmu::load(std::path::Path::new(&path))?;
     let inputs: Vec<u32> = fmu
-        .description
-        .model_variables
-        .variables
+        .variables()
         .iter()
-        .filter(|v| v.causality.as_deref() == Some("input") && v.real.is_some())
+        .filter(|v| v.causality == "input" && v.ty == Some(VarType::Real))
         .map(|v| v.value_reference)
         .collect();
     for k in 0..cycles {

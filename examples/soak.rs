@@ -37,6 +37,7 @@ use std::time::Instant;
 use gridfmu::control::design_file::DesignFile;
 use gridfmu::fmi::import::{Fmu, Instance, InstantiateOptions};
 use gridfmu::fmi::types::Fmi2Status;
+use gridfmu::fmi::variables::VarType;
 use gridfmu::fmus::new_england39::PlantFmuConfig;
 use gridfmu::fmus::{self, FmuConfig, TEST_DESIGN};
 use gridfmu::power::case::load_case;
@@ -264,11 +265,9 @@ fn run() -> Result<bool, Error> {
         &(1..=10).map(|g| format!("G{g}.dOmega")).collect::<Vec<_>>(),
     )?;
     let all_out: Vec<u32> = pf
-        .description
-        .model_variables
-        .variables
+        .variables()
         .iter()
-        .filter(|v| v.causality.as_deref() == Some("output") && v.real.is_some())
+        .filter(|v| v.causality == "output" && v.ty == Some(VarType::Real))
         .map(|v| v.value_reference)
         .collect();
 

@@ -17,6 +17,7 @@ use std::path::Path;
 use std::sync::Arc;
 
 use gridfmu::fmi::import::{Fmu, Instance, InstantiateOptions};
+use gridfmu::fmi::variables::VarType;
 
 /// Communication step (s): the paper experiments' step (docs/experiments.md).
 const STEP: f64 = 0.005;
@@ -24,11 +25,9 @@ const STEP: f64 = 0.005;
 type Result<T> = std::result::Result<T, Box<dyn std::error::Error>>;
 
 fn reals(fmu: &Fmu, causality: &str) -> Vec<(String, u32)> {
-    fmu.description
-        .model_variables
-        .variables
+    fmu.variables()
         .iter()
-        .filter(|v| v.causality.as_deref() == Some(causality) && v.real.is_some())
+        .filter(|v| v.causality == causality && v.ty == Some(VarType::Real))
         .map(|v| (v.name.clone(), v.value_reference))
         .collect()
 }

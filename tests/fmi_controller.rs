@@ -147,7 +147,7 @@ fn limits_switches_and_feedthrough() {
     i.set_by_name("VcMax", 0.25).unwrap();
     assert_eq!(i.get_real(&[vc]).unwrap()[0], 0.25);
     let vcs = fmu.variable("G2.Vs").unwrap();
-    assert_eq!(vcs.causality.as_deref(), Some("output"));
+    assert_eq!(vcs.causality, "output");
 }
 
 fn trajectory(i: &Instance, t0: f64, n: usize, vrs: &[u32]) -> Vec<f64> {
@@ -303,7 +303,7 @@ fn guid_follows_the_interface_not_the_numbers() {
     let dir = common::temp_dir("guid");
     let g = |d: &gridfmu::control::design_file::DesignFile, sub: &str| {
         let p = common::export_controller(d, &dir.join(sub));
-        Fmu::load(&p).unwrap().description.guid.clone()
+        Fmu::load(&p).unwrap().instantiation_token().to_string()
     };
     let a = g(&common::first_order_design(1.0, 2.0, 3.0), "a");
     let b = g(&common::first_order_design(4.0, 5.0, 6.0), "b");

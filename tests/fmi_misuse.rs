@@ -15,6 +15,11 @@ fn fmu() -> Arc<Fmu> {
     Fmu::load(&common::controller_fmu()).unwrap()
 }
 
+/// The FMI 2.0 functions of an FMI 2.0 FMU (these tests call them directly).
+fn api(f: &Fmu) -> &gridfmu::fmi::import::Api {
+    &f.fmi2().expect("an FMI 2.0 FMU").api
+}
+
 fn last_error(i: &Instance) -> String {
     i.log()
         .iter()
@@ -42,7 +47,7 @@ fn instantiate_refuses_wrong_guid_empty_name_model_exchange_and_null_callbacks()
         .unwrap()
         .to_string();
     assert!(e.contains("instanceName"), "{e}");
-    let guid = f.description.guid.clone();
+    let guid = f.instantiation_token().to_string();
     let e = Instance::instantiate_as(&f, "me", &guid, FMI2_MODEL_EXCHANGE, Default::default())
         .err()
         .unwrap()
@@ -53,7 +58,7 @@ fn instantiate_refuses_wrong_guid_empty_name_model_exchange_and_null_callbacks()
     let uri = CString::new(f.resource_uri()).unwrap();
     // SAFETY: deliberate NULL callbacks; the FMU must return NULL without touching them.
     let c = unsafe {
-        (f.api.instantiate)(
+        (api(&f).instantiate)(
             name.as_ptr(),
             FMI2_CO_SIMULATION,
             g.as_ptr(),
@@ -67,7 +72,7 @@ fn instantiate_refuses_wrong_guid_empty_name_model_exchange_and_null_callbacks()
     // A resource location that is not a file URI, or that holds no resources.
     let bad = CString::new("http://example.invalid/x").unwrap();
     let c = unsafe {
-        (f.api.instantiate)(
+        (api(&f).instantiate)(
             name.as_ptr(),
             FMI2_CO_SIMULATION,
             g.as_ptr(),
@@ -102,7 +107,7 @@ fn wrong_call_order_is_an_illegal_call_sequence() {
     assert!(last_error(&i).contains("Illegal call sequence."));
     // CancelStep outside an asynchronous step; unsupported functions log and fail.
     assert_eq!(
-        unsafe { (f.api.cancel_step)(i.raw()) },
+        unsafe { (api(&f).cancel_step)(i.raw()) },
         Fmi2Status::Error as i32
     );
     i.do_step(0.0, 0.5).unwrap();
@@ -184,15 +189,15 @@ fn value_references_values_and_settability_are_checked() {
     assert!(i.set_by_name("order", 3.0).is_err());
     // NULL arrays with n > 0.
     let mut buf = [0.0f64; 1];
-    let r = unsafe { (f.api.get_real)(i.raw(), null(), 1, buf.as_mut_ptr()) };
+    let r = unsafe { (api(&f).get_real)(i.raw(), null(), 1, buf.as_mut_ptr()) };
     assert_eq!(r, Fmi2Status::Error as i32);
-    let r = unsafe { (f.api.set_real)(i.raw(), &dvtr, 1, null()) };
+    let r = unsafe { (api(&f).set_real)(i.raw(), &dvtr, 1, null()) };
     assert_eq!(r, Fmi2Status::Error as i32);
     // A NULL or foreign component is refused without being dereferenced.
-    let r = unsafe { (f.api.do_step)(null_mut(), 0.0, 1.0, 0) };
+    let r = unsafe { (api(&f).do_step)(null_mut(), 0.0, 1.0, 0) };
     assert_eq!(r, Fmi2Status::Error as i32);
     let mut junk = [0u8; 64];
-    let r = unsafe { (f.api.do_step)(junk.as_mut_ptr() as Fmi2Component, 0.0, 1.0, 0) };
+    let r = unsafe { (api(&f).do_step)(junk.as_mut_ptr() as Fmi2Component, 0.0, 1.0, 0) };
     assert_eq!(r, Fmi2Status::Error as i32);
     // Still fine.
     i.do_step(0.0, 1e-3).unwrap();
@@ -264,7 +269,7 @@ fn corrupted_foreign_and_truncated_states_are_refused_and_change_nothing() {
     assert!((i.last_successful_time().unwrap() - 0.5).abs() < 1e-15);
     i.do_step(0.5, 0.5).unwrap();
     // FMU-state pointers not made by this instance are refused.
-    let r = unsafe { (f.api.set_fmu_state)(i.raw(), 0x1234 as Fmi2FmuState) };
+    let r = unsafe { (api(&f).set_fmu_state)(i.raw(), 0x1234 as Fmi2FmuState) };
     assert_eq!(r, Fmi2Status::Error as i32);
 }
 
@@ -278,11 +283,11 @@ fn debug_logging_categories_are_checked_and_honoured() {
     let i = Instance::new(&f, "log", opts).unwrap();
     let bad = CString::new("logNoSuchThing").unwrap();
     let cats = [bad.as_ptr()];
-    let r = unsafe { (f.api.set_debug_logging)(i.raw(), 1, 1, cats.as_ptr()) };
+    let r = unsafe { (api(&f).set_debug_logging)(i.raw(), 1, 1, cats.as_ptr()) };
     assert_eq!(r, Fmi2Status::Error as i32);
     assert!(last_error(&i).contains("logNoSuchThing"));
     // With logging off, events are not sent but errors still are.
-    let r = unsafe { (f.api.set_debug_logging)(i.raw(), 0, 0, null()) };
+    let r = unsafe { (api(&f).set_debug_logging)(i.raw(), 0, 0, null()) };
     assert_eq!(r, Fmi2Status::Ok as i32);
     i.clear_log();
     i.setup_experiment(0.0, None).unwrap();
@@ -296,7 +301,7 @@ fn debug_logging_categories_are_checked_and_honoured() {
     // Turning logEvents on brings events back; a '%' in a message arrives intact.
     let ev = CString::new("logEvents").unwrap();
     let cats = [ev.as_ptr()];
-    unsafe { (f.api.set_debug_logging)(i.raw(), 1, 1, cats.as_ptr()) };
+    unsafe { (api(&f).set_debug_logging)(i.raw(), 1, 1, cats.as_ptr()) };
     i.restore_serialized(&st).unwrap();
     assert!(i.log().iter().any(|m| m.category == "logEvents"));
 }

@@ -51,7 +51,7 @@ fn build_c_fmu() -> Option<PathBuf> {
 fn master_runs_a_c_fmu_built_with_gcc() {
     let Some(path) = build_c_fmu() else { return };
     let fmu = Fmu::load(&path).unwrap();
-    assert_eq!(fmu.description.model_name, "FirstOrderLag");
+    assert_eq!(fmu.name(), "FirstOrderLag");
     let mut m = Master::new();
     m.add_instance("lag", &fmu, InstantiateOptions::default())
         .unwrap();

@@ -17,6 +17,7 @@ use std::sync::{Arc, OnceLock};
 
 use gridfmu::fmi::import::{Fmu, Instance, InstantiateOptions};
 use gridfmu::fmi::types::Fmi2Status;
+use gridfmu::fmi::variables::VarType;
 use gridfmu::fmus::new_england39::PlantFmuConfig;
 use gridfmu::fmus::{self, FmuConfig};
 use gridfmu::power::case::load_case;
@@ -83,11 +84,9 @@ fn refs(fmu: &Fmu, names: &[&str]) -> Vec<u32> {
 
 /// Value references of every Real output.
 fn real_outputs(fmu: &Fmu) -> Vec<u32> {
-    fmu.description
-        .model_variables
-        .variables
+    fmu.variables()
         .iter()
-        .filter(|v| v.causality.as_deref() == Some("output") && v.real.is_some())
+        .filter(|v| v.causality == "output" && v.ty == Some(VarType::Real))
         .map(|v| v.value_reference)
         .collect()
 }
@@ -209,11 +208,9 @@ fn plant_instances_on_several_threads_agree_bit_for_bit_with_a_lone_one() {
 /// Instantiate / set up / initialise / a few steps (inputs moving) / save+restore / free.
 fn churn(fmu: &Arc<Fmu>, cycles: usize, params: &[(&str, f64)]) {
     let inputs: Vec<u32> = fmu
-        .description
-        .model_variables
-        .variables
+        .variables()
         .iter()
-        .filter(|v| v.causality.as_deref() == Some("input") && v.real.is_some())
+        .filter(|v| v.causality == "input" && v.ty == Some(VarType::Real))
         .map(|v| v.value_reference)
         .collect();
     for k in 0..cycles {

@@ -9,6 +9,7 @@ use std::sync::OnceLock;
 use gridfmu::fmi::import::{Fmu, Instance, InstantiateOptions};
 use gridfmu::fmi::master::{Experiment, Master, Ordering, RunEnd};
 use gridfmu::fmi::types::Fmi2Status;
+use gridfmu::fmi::variables::VarType;
 use gridfmu::fmus::new_england39::PlantFmuConfig;
 use gridfmu::fmus::{self, FmuConfig};
 use gridfmu::power::case::load_case;
@@ -127,11 +128,9 @@ fn field_voltage_follows_its_inputs_at_once() {
 fn an_uncleared_fault_ends_in_discard_with_the_terminated_flag_and_no_nan() {
     let (fmu, i) = ready(&pai_fault16(), &[("event[1].clearTime", 1000.0)]);
     let names: Vec<String> = fmu
-        .description
-        .model_variables
-        .variables
+        .variables()
         .iter()
-        .filter(|v| v.causality.as_deref() == Some("output") && v.real.is_some())
+        .filter(|v| v.causality == "output" && v.ty == Some(VarType::Real))
         .map(|v| v.name.clone())
         .collect();
     let vrs: Vec<u32> = names.iter().map(|n| fmu.reference(n).unwrap().1).collect();

@@ -101,9 +101,9 @@ fn load_targets(dir: &Path) -> Result<Vec<Target>, String> {
         let fmu = Fmu::load(&p).map_err(|e| e.to_string())?;
         let (mut reals, mut integers, mut booleans, mut strings) = (vec![], vec![], vec![], vec![]);
         let mut max_vr = 0;
-        for v in &fmu.description.model_variables.variables {
+        for v in fmu.variables() {
             max_vr = max_vr.max(v.value_reference);
-            match v.type_and_attrs().map(|(t, _)| t) {
+            match v.ty {
                 Some(VarType::Real) => reals.push(v.value_reference),
                 Some(VarType::Integer) => integers.push(v.value_reference),
                 Some(VarType::Boolean) => booleans.push(v.value_reference),
@@ -257,9 +257,9 @@ fn run_fmi(
         failure: None,
     };
     let t = &targets[u.choose_index(targets.len())?];
-    let api = t.fmu.api;
+    let api = t.fmu.fmi2().expect("the harness fuzzes FMI 2.0 FMUs").api;
     let kind = u.int_in_range(0..=19)?;
-    let good_guid = t.fmu.description.guid.clone();
+    let good_guid = t.fmu.instantiation_token().to_string();
     let logging = u.ratio(1, 3)?;
     tr.calls
         .push(format!("FMU {} ({})", t.fmu.name(), t.fmu.path.display()));
@@ -1235,7 +1235,7 @@ fn main() {
         });
         let inst =
             Instance::new(&t.fmu, "selftest", InstantiateOptions::default()).expect("instantiate");
-        let api = t.fmu.api;
+        let api = t.fmu.fmi2().expect("the harness fuzzes FMI 2.0 FMUs").api;
         let mut s: Fmi2FmuState = std::ptr::null_mut();
         let mut size = 0usize;
         unsafe {

@@ -190,6 +190,41 @@ pub mod fmi3_fn {
     /// `fmi3SetInt32TYPE`.
     pub type SetInt32 =
         unsafe extern "C" fn(Fmi3Instance, *const u32, usize, *const i32, usize) -> Fmi3Status;
+    /// `fmi3GetInt32TYPE`.
+    pub type GetInt32 =
+        unsafe extern "C" fn(Fmi3Instance, *const u32, usize, *mut i32, usize) -> Fmi3Status;
+    /// `fmi3GetBooleanTYPE`.
+    pub type GetBoolean = unsafe extern "C" fn(
+        Fmi3Instance,
+        *const u32,
+        usize,
+        *mut Fmi3Boolean,
+        usize,
+    ) -> Fmi3Status;
+    /// `fmi3SetBooleanTYPE`.
+    pub type SetBoolean = unsafe extern "C" fn(
+        Fmi3Instance,
+        *const u32,
+        usize,
+        *const Fmi3Boolean,
+        usize,
+    ) -> Fmi3Status;
+    /// `fmi3GetStringTYPE`.
+    pub type GetString =
+        unsafe extern "C" fn(Fmi3Instance, *const u32, usize, *mut Fmi3String, usize) -> Fmi3Status;
+    /// `fmi3SetStringTYPE`.
+    pub type SetString = unsafe extern "C" fn(
+        Fmi3Instance,
+        *const u32,
+        usize,
+        *const Fmi3String,
+        usize,
+    ) -> Fmi3Status;
+    /// `fmi3SetDebugLoggingTYPE`.
+    pub type SetDebugLogging =
+        unsafe extern "C" fn(Fmi3Instance, Fmi3Boolean, usize, *const Fmi3String) -> Fmi3Status;
+    /// `fmi3GetVersionTYPE`.
+    pub type GetVersion = unsafe extern "C" fn() -> Fmi3String;
     /// `fmi3DoStepTYPE`.
     pub type DoStep = unsafe extern "C" fn(
         Fmi3Instance,

@@ -1,14 +1,16 @@
-//! A fixed-step co-simulation master for FMI 2.0 CS FMUs (ours or anyone's): instances
-//! connected by variable names, stepped in Gauss–Seidel or Jacobi order, outputs exchanged once
-//! after initialisation, chosen variables recorded.
+//! A fixed-step co-simulation master for FMI 2.0 and FMI 3.0 CS FMUs (ours or anyone's, of
+//! either version or a mix): instances connected by variable names, stepped in Gauss–Seidel or
+//! Jacobi order, outputs exchanged once after initialisation, chosen variables recorded.
 //!
 //! Signals are named `<instance>.<variable>` (the instance name has no dot; the variable name may:
-//! `ctrl.G4.Vc`). Connections are Real → Real.
+//! `ctrl.G4.Vc`). Connections are Real → Real (FMI 3.0: Float64 → Float64) between scalar
+//! variables; an FMI 3.0 array variable can only be set whole as a parameter
+//! ([`Master::set_parameter_array`]).
 
 use std::path::Path;
 use std::sync::Arc;
 
-use crate::import::{Fmu, ImportError, Instance, InstantiateOptions};
+use crate::import::{FmiVersion, Fmu, ImportError, Instance, InstantiateOptions};
 use gridfmu_fmi::types::Fmi2Status;
 use gridfmu_fmi::variables::VarType;
 
@@ -89,7 +91,8 @@ pub struct Experiment {
 pub enum RunEnd {
     /// Reached the stop time.
     Completed,
-    /// An FMU returned fmi2Discard with the terminated flag.
+    /// An FMU ended the run: fmi2Discard (with the terminated flag) in FMI 2.0; fmi3Discard or
+    /// terminateSimulation = true from fmi3DoStep in FMI 3.0.
     Terminated {
         /// Instance.
         instance: String,
@@ -141,7 +144,8 @@ struct Recorded {
 #[derive(Default)]
 pub struct Master {
     instances: Vec<Instance>,
-    parameters: Vec<(usize, String, f64)>,
+    /// Instance, variable, values (one for a scalar; an array's all).
+    parameters: Vec<(usize, String, Vec<f64>)>,
     wires: Vec<((usize, u32), (usize, u32))>,
     inputs: Vec<(usize, u32, InputSeries)>,
     recorded: Vec<Recorded>,
@@ -208,21 +212,65 @@ impl Master {
                 ))
             })?;
         let (ty, vr) = self.instances[i].fmu.reference(var)?;
-        let causality = self.instances[i]
-            .fmu
-            .variable(var)?
-            .causality
-            .clone()
-            .unwrap_or_else(|| "local".into());
+        let causality = self.instances[i].fmu.variable(var)?.causality.clone();
         Ok((i, ty, vr, causality))
     }
 
-    /// Set a start value or parameter (applied before initialisation).
+    /// Set a start value or parameter of a scalar variable (applied before initialisation).
     pub fn set_parameter(&mut self, signal: &str, value: f64) -> Result<(), MasterError> {
+        if let Some((i, var)) = self.array_variable(signal)? {
+            let n = self.instances[i].fmu.variable(&var)?.count;
+            return Err(MasterError::Wiring(format!(
+                "{signal} is an array of {n} values: set it whole (set_parameter_array; \
+                 gridfmu cosim --param '{signal}=v1 v2 …')"
+            )));
+        }
         let (i, _, _, _) = self.resolve(signal)?;
         let var = signal.split_once('.').map(|x| x.1).unwrap_or_default();
-        self.parameters.push((i, var.to_string(), value));
+        self.parameters.push((i, var.to_string(), vec![value]));
         Ok(())
+    }
+
+    /// Set every value of an FMI 3.0 array parameter, in its order (applied before
+    /// initialisation; as many values as the array holds). A scalar takes one value.
+    pub fn set_parameter_array(&mut self, signal: &str, values: &[f64]) -> Result<(), MasterError> {
+        let Some((i, var)) = self.array_variable(signal)? else {
+            return match values {
+                [v] => self.set_parameter(signal, *v),
+                _ => Err(MasterError::Wiring(format!(
+                    "{signal} is a scalar: it takes one value, not {}",
+                    values.len()
+                ))),
+            };
+        };
+        let v = self.instances[i].fmu.variable(&var)?;
+        if v.ty.is_none() || v.ty == Some(VarType::String) {
+            return Err(MasterError::Wiring(format!(
+                "{signal} is an array of {}: only Float64, Int32 and Boolean arrays are set",
+                v.type_name
+            )));
+        }
+        if values.len() != v.count {
+            return Err(MasterError::Wiring(format!(
+                "{signal} holds {} values, {} given",
+                v.count,
+                values.len()
+            )));
+        }
+        self.parameters.push((i, var, values.to_vec()));
+        Ok(())
+    }
+
+    /// The instance and variable of `signal` if it is an array variable.
+    fn array_variable(&self, signal: &str) -> Result<Option<(usize, String)>, MasterError> {
+        let Some((inst, var)) = signal.split_once('.') else {
+            return Ok(None);
+        };
+        let Some(i) = self.instances.iter().position(|x| x.name == inst) else {
+            return Ok(None);
+        };
+        let v = self.instances[i].fmu.variable(var)?;
+        Ok(v.is_array().then(|| (i, var.to_string())))
     }
 
     /// Connect an output to an input: `from` → `to`.
@@ -298,8 +346,13 @@ impl Master {
     pub fn record_all_outputs(&mut self) -> Result<(), MasterError> {
         let mut names = Vec::new();
         for inst in &self.instances {
-            for v in &inst.fmu.description.model_variables.variables {
-                if v.causality.as_deref() == Some("output") && v.string.is_none() {
+            // Scalar outputs of the types the importer reads (an FMI 3.0 Float32 output, say,
+            // is left out); FMI 3.0's `time` is independent, not an output.
+            for v in inst.fmu.variables() {
+                if v.causality == "output"
+                    && !v.is_array()
+                    && v.ty.is_some_and(|t| t != VarType::String)
+                {
                     names.push(format!("{}.{}", inst.name, v.name));
                 }
             }
@@ -371,8 +424,13 @@ impl Master {
         for inst in &self.instances {
             inst.setup_experiment(exp.start, Some(exp.stop))?;
         }
-        for (i, name, value) in &self.parameters {
-            self.instances[*i].set_by_name(name, *value)?;
+        for (i, name, values) in &self.parameters {
+            match values.as_slice() {
+                [v] if !self.instances[*i].fmu.variable(name)?.is_array() => {
+                    self.instances[*i].set_by_name(name, *v)?
+                }
+                vs => self.instances[*i].set_array_by_name(name, vs)?,
+            };
         }
         for inst in &self.instances {
             inst.enter_initialization_mode()?;
@@ -428,7 +486,7 @@ impl Master {
                     self.set_inputs(i, t, &in_vrs, &in_from, &out, &mut inbuf)?;
                 }
                 let status = self.instances[i].do_step(t, h)?;
-                if status == Fmi2Status::Discard {
+                if status == Fmi2Status::Discard || self.instances[i].step_requested_termination() {
                     let inst = &self.instances[i];
                     let time = inst.last_successful_time().unwrap_or(t);
                     let reason = inst
@@ -437,7 +495,18 @@ impl Master {
                         .rev()
                         .find(|m| m.status >= Fmi2Status::Discard)
                         .map(|m| m.message.clone())
-                        .unwrap_or_else(|| "fmi2DoStep returned fmi2Discard".into());
+                        .unwrap_or_else(|| match inst.fmu.version() {
+                            FmiVersion::Fmi2 => "fmi2DoStep returned fmi2Discard".into(),
+                            FmiVersion::Fmi3 => format!(
+                                "fmi3DoStep returned {} with terminateSimulation = {}",
+                                if status == Fmi2Status::Discard {
+                                    "fmi3Discard"
+                                } else {
+                                    "fmi3OK"
+                                },
+                                inst.step_requested_termination()
+                            ),
+                        });
                     let _ = self.sample(time, &mut rec);
                     return Ok((
                         rec,

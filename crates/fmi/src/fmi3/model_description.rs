@@ -671,9 +671,8 @@ mod tests {
 
     #[test]
     fn reads_arrays_every_type_and_ignores_unknown_elements() {
-        let xml = format!(
-            r#"<?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="A" instantiationToken="{{t}}" vendorAttribute="x">
+        let xml = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="A" instantiationToken="{t}" vendorAttribute="x">
   <CoSimulation modelIdentifier="A" canGetAndSetFMUState="true" canSerializeFMUState="false" hasEventMode="true" fixedInternalStepSize="0.001"/>
   <UnitDefinitions><Unit name="K"><BaseUnit K="1"/><DisplayUnit name="degC" offset="-273.15"/></Unit></UnitDefinitions>
   <TypeDefinitions><Float64Type name="T" unit="K"/></TypeDefinitions>
@@ -709,9 +708,8 @@ mod tests {
     <InitialUnknown valueReference="20"/>
   </ModelStructure>
 </fmiModelDescription>
-"#
-        );
-        let md = ModelDescription::from_xml(&xml).unwrap();
+"#;
+        let md = ModelDescription::from_xml(xml).unwrap();
         let types: Vec<&str> = md
             .model_variables
             .variables
