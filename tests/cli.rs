@@ -354,3 +354,99 @@ fn reproduce_runs_the_design_and_the_experiments_through_the_fmus() {
         assert_eq!(judged, lost, "{sup}");
     }
 }
+
+#[test]
+fn cosim_writes_the_same_csv_for_fmi3_fmus_as_for_fmi2_ones() {
+    use gridfmu::fmi::instance::FmiVersion;
+    use gridfmu::fmi::package::Binaries;
+    use gridfmu::power::disturbance::Scenario;
+    use gridfmu::power::plant::Configuration;
+    use gridfmu::studies::pairs::{export_controller, export_plant_as};
+    let dir = common::temp_dir("cli-cosim-fmi3");
+    let case = gridfmu::power::case::load_case("ne39-paper").unwrap();
+    let lib = Binaries::host(common::library());
+    let mut fmus = vec![];
+    for v in [FmiVersion::Fmi2, FmiVersion::Fmi3] {
+        let d = dir.join(format!("{v:?}"));
+        let plant = export_plant_as(
+            &case,
+            Configuration::Designed,
+            &Scenario::line5_6_2lg(),
+            &lib,
+            v,
+            &d,
+        )
+        .unwrap();
+        let ctrl = export_controller(&common::test_design(), &lib, v, &d).unwrap();
+        fmus.push((plant, ctrl));
+    }
+    let cosim = |plant: &std::path::Path, ctrl: &std::path::Path, out: &str| {
+        let out = dir.join(out);
+        let (p, c) = (
+            format!("plant={}", plant.display()),
+            format!("ctrl={}", ctrl.display()),
+        );
+        let (ok, stdout, err) = run(&[
+            "cosim",
+            "--fmu",
+            &p,
+            "--fmu",
+            &c,
+            "--connect",
+            "plant.G4.dVtr",
+            "ctrl.G4.dVtr",
+            "--connect",
+            "plant.G2.dOmega",
+            "ctrl.G2.dOmega",
+            "--connect",
+            "ctrl.G4.Vc",
+            "plant.G4.Vc",
+            "--connect",
+            "ctrl.G2.Vs",
+            "plant.G2.Vs",
+            "--param",
+            "ctrl.VcMax=0.2",
+            "--stop-time",
+            "2",
+            "--step",
+            "0.005",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(ok, "{err}");
+        assert!(stdout.contains("401 rows"), "{stdout}");
+        std::fs::read(&out).unwrap()
+    };
+    let csv2 = cosim(&fmus[0].0, &fmus[0].1, "fmi2.csv");
+    let csv3 = cosim(&fmus[1].0, &fmus[1].1, "fmi3.csv");
+    let text = String::from_utf8_lossy(&csv3);
+    let header = text.lines().next().unwrap();
+    // Every output of both instances (FMI 3.0's `time` variable is independent, not recorded).
+    assert!(header.starts_with("time,plant."), "{header}");
+    assert!(header.ends_with(",ctrl.G4.Vc,ctrl.G2.Vs"), "{header}");
+    assert!(header.split(',').count() > 100, "{header}");
+    assert!(csv2 == csv3, "the FMI 3.0 CSV differs from the FMI 2.0 one");
+    // The versions mixed.
+    assert!(cosim(&fmus[1].0, &fmus[0].1, "mixed.csv") == csv2);
+    // An array-valued --param on a scalar says so.
+    let (p, c) = (
+        format!("plant={}", fmus[1].0.display()),
+        format!("ctrl={}", fmus[1].1.display()),
+    );
+    let out = dir.join("bad.csv");
+    let (ok, _, err) = run(&[
+        "cosim",
+        "--fmu",
+        &p,
+        "--fmu",
+        &c,
+        "--param",
+        "ctrl.VcMax=0.1 0.2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        !ok && err.contains("ctrl.VcMax is a scalar: it takes one value, not 2"),
+        "{err}"
+    );
+}

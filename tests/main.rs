@@ -11,6 +11,7 @@ mod cli_input;
 mod control_design;
 mod control_minimax;
 mod fmi3_abi;
+mod fmi3_host;
 mod fmi_conformance;
 mod fmi_controller;
 mod fmi_misuse;

@@ -1,4 +1,5 @@
-//! `gridfmu cosim`: run FMUs (any FMI 2.0 CS FMUs) together in gridfmu's master.
+//! `gridfmu cosim`: run FMUs (any FMI 2.0 or FMI 3.0 CS FMUs, versions mixed as they come)
+//! together in gridfmu's master.
 
 use std::path::PathBuf;
 
@@ -9,13 +10,15 @@ use gridfmu::fmi::master::{Experiment, Master, Ordering, RunEnd, read_input_csv}
 /// Arguments of `gridfmu cosim`.
 #[derive(Debug, Clone, clap::Args)]
 pub struct CosimArgs {
-    /// An FMU to load, as NAME=PATH (NAME is the instance name used in signal names).
+    /// An FMU to load (FMI 2.0 or 3.0), as NAME=PATH (NAME is the instance name used in signal
+    /// names).
     #[arg(long = "fmu", value_name = "NAME=PATH", required = true)]
     pub fmus: Vec<String>,
     /// Connect an output to an input: --connect FROM TO, e.g. --connect plant.G4.dVtr ctrl.G4.dVtr.
     #[arg(long, num_args = 2, value_names = ["FROM", "TO"])]
     pub connect: Vec<String>,
-    /// Set a parameter or start value before initialisation: INSTANCE.VARIABLE=VALUE.
+    /// Set a parameter or start value before initialisation: INSTANCE.VARIABLE=VALUE; an FMI 3.0
+    /// array variable whole: INSTANCE.VARIABLE='V1 V2 …' (its values in order).
     #[arg(long = "param", value_name = "SIGNAL=VALUE")]
     pub params: Vec<String>,
     /// Drive inputs from a CSV file (time column, then INSTANCE.VARIABLE columns; held between rows).
@@ -69,14 +72,21 @@ pub fn run(a: &CosimArgs) -> anyhow::Result<()> {
         let Some((sig, val)) = p.rsplit_once('=') else {
             bail!("--param `{p}` must read INSTANCE.VARIABLE=VALUE");
         };
-        let v: f64 = match val.trim() {
-            "true" => 1.0,
-            "false" => 0.0,
-            x => x
-                .parse()
-                .with_context(|| format!("--param {p}: `{x}` is not a number"))?,
-        };
-        m.set_parameter(sig, v)?;
+        let values = val
+            .split_ascii_whitespace()
+            .map(|x| match x {
+                "true" => Ok(1.0),
+                "false" => Ok(0.0),
+                x => x
+                    .parse::<f64>()
+                    .with_context(|| format!("--param {p}: `{x}` is not a number")),
+            })
+            .collect::<anyhow::Result<Vec<f64>>>()?;
+        if values.is_empty() {
+            bail!("--param `{p}` has no value");
+        }
+        // One value sets a scalar; an array takes all of its values.
+        m.set_parameter_array(sig, &values)?;
     }
     if let Some(f) = &a.input {
         for s in read_input_csv(f)? {
