@@ -350,3 +350,242 @@ fn a_partial_fmi3_abi_and_other_versions_are_refused_by_name() {
     );
     assert!(e.contains("share the value reference 3"), "{e}");
 }
+
+/// A third-party FMI 3.0 FMU in C (built with gcc): `y = k[0]·u + k[1] + k[2]·time` with `k` a
+/// Float64 array parameter of 3 values (fixed dimension) and `w` one whose extent is the
+/// structural parameter `n`; it ends the simulation at `stopAt` with fmi3OK and
+/// terminateSimulation = true.
+const GAIN3_C: &str = r#"
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdlib.h>
+#include <string.h>
+typedef struct { double time, k[3], w[2], u, y, stop_at; } M;
+typedef void (*Log)(void *, int, const char *, const char *);
+typedef struct { M m; void *env; Log log; } I;
+const char *fmi3GetVersion(void) { return "3.0"; }
+int fmi3SetDebugLogging(void *i, bool on, size_t n, const char *const c[]) { return 0; }
+void *fmi3InstantiateCoSimulation(const char *name, const char *token, const char *res,
+    bool visible, bool logging, bool event, bool early, const unsigned *req, size_t nreq,
+    void *env, Log log, void *update) {
+    if (strcmp(token, "{gain3}") != 0 || res == NULL || res[strlen(res) - 1] != '/') {
+        if (log) log(env, 3, "logStatusError", "bad token or resource path");
+        return NULL;
+    }
+    I *i = calloc(1, sizeof(I));
+    i->m.k[0] = 1; i->m.w[0] = 1; i->m.w[1] = 2; i->m.stop_at = 1e9;
+    i->env = env; i->log = log;
+    return i;
+}
+void fmi3FreeInstance(void *i) { free(i); }
+int fmi3EnterInitializationMode(void *i, bool td, double tol, double start, bool sd, double stop) {
+    ((I *)i)->m.time = start; return 0;
+}
+static void out(M *m) { m->y = m->k[0] * m->u + m->k[1] + m->k[2] * m->time; }
+int fmi3ExitInitializationMode(void *i) { out(&((I *)i)->m); return 0; }
+int fmi3Terminate(void *i) { return 0; }
+int fmi3Reset(void *i) { return 0; }
+static double *slot(M *m, unsigned vr, size_t *n) {
+    *n = 1;
+    switch (vr) {
+    case 0: return &m->time;
+    case 1: *n = 3; return m->k;
+    case 3: *n = 2; return m->w;
+    case 4: return &m->u;
+    case 5: return &m->y;
+    case 6: return &m->stop_at;
+    default: return NULL;
+    }
+}
+int fmi3GetFloat64(void *i, const unsigned vr[], size_t nvr, double v[], size_t nv) {
+    size_t at = 0, n;
+    for (size_t k = 0; k < nvr; k++) {
+        double *s = slot(&((I *)i)->m, vr[k], &n);
+        if (s == NULL || at + n > nv) return 3;
+        memcpy(v + at, s, n * sizeof(double)); at += n;
+    }
+    return at == nv ? 0 : 3;
+}
+int fmi3SetFloat64(void *i, const unsigned vr[], size_t nvr, const double v[], size_t nv) {
+    size_t at = 0, n;
+    for (size_t k = 0; k < nvr; k++) {
+        double *s = slot(&((I *)i)->m, vr[k], &n);
+        if (s == NULL || vr[k] == 0 || vr[k] == 5 || at + n > nv) return 3;
+        memcpy(s, v + at, n * sizeof(double)); at += n;
+    }
+    if (at != nv) return 3;
+    out(&((I *)i)->m);
+    return 0;
+}
+int fmi3GetInt32(void *i, const unsigned vr[], size_t nvr, int v[], size_t nv) { return 3; }
+int fmi3SetInt32(void *i, const unsigned vr[], size_t nvr, const int v[], size_t nv) { return 3; }
+int fmi3GetBoolean(void *i, const unsigned vr[], size_t nvr, bool v[], size_t nv) { return 3; }
+int fmi3SetBoolean(void *i, const unsigned vr[], size_t nvr, const bool v[], size_t nv) { return 3; }
+int fmi3GetString(void *i, const unsigned vr[], size_t nvr, const char *v[], size_t nv) { return 3; }
+int fmi3SetString(void *i, const unsigned vr[], size_t nvr, const char *const v[], size_t nv) { return 3; }
+int fmi3GetFMUState(void *i, void **s) {
+    M *c = malloc(sizeof(M)); *c = ((I *)i)->m; *s = c; return 0;
+}
+int fmi3SetFMUState(void *i, void *s) { ((I *)i)->m = *(M *)s; return 0; }
+int fmi3FreeFMUState(void *i, void **s) { free(*s); *s = NULL; return 0; }
+int fmi3SerializedFMUStateSize(void *i, void *s, size_t *n) { *n = sizeof(M); return 0; }
+int fmi3SerializeFMUState(void *i, void *s, unsigned char b[], size_t n) {
+    memcpy(b, s, sizeof(M)); return 0;
+}
+int fmi3DeserializeFMUState(void *i, const unsigned char b[], size_t n, void **s) {
+    if (n != sizeof(M)) return 3;
+    M *c = malloc(sizeof(M)); memcpy(c, b, n); *s = c; return 0;
+}
+int fmi3DoStep(void *i, double t, double h, bool noSet, bool *ev, bool *term, bool *early,
+    double *last) {
+    M *m = &((I *)i)->m;
+    m->time = t + h; out(m);
+    *ev = false; *early = false; *last = m->time;
+    *term = m->time >= m->stop_at - 1e-12;
+    return 0;
+}
+"#;
+
+/// Its description, as another exporter might write it (type definitions, annotations, a
+/// Float32 variable the importer does not read).
+const GAIN3_XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="Gain3" instantiationToken="{gain3}" generationTool="hand">
+  <CoSimulation modelIdentifier="Gain3" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true"/>
+  <TypeDefinitions><Float64Type name="Gain" unit="1"/></TypeDefinitions>
+  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.1"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" causality="independent" variability="continuous"/>
+    <Float64 name="k" valueReference="1" causality="parameter" variability="tunable" start="1 0 0" declaredType="Gain">
+      <Dimension start="3"/>
+      <Annotations><Annotation type="org.example"><x/></Annotation></Annotations>
+    </Float64>
+    <UInt64 name="n" valueReference="2" causality="structuralParameter" variability="fixed" start="2"/>
+    <Float64 name="w" valueReference="3" causality="parameter" variability="tunable" start="1 2">
+      <Dimension valueReference="2"/>
+    </Float64>
+    <Float64 name="u" valueReference="4" causality="input" start="0"/>
+    <Float64 name="y" valueReference="5" causality="output"/>
+    <Float64 name="stopAt" valueReference="6" causality="parameter" variability="tunable" start="1e9"/>
+    <Float32 name="f" valueReference="7" causality="output"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="5" dependencies="4"/>
+    <Output valueReference="7"/>
+  </ModelStructure>
+</fmiModelDescription>
+"#;
+
+#[test]
+fn a_third_party_fmi3_fmu_with_array_parameters_runs_in_the_master() {
+    use gridfmu::fmi::master::InputSeries;
+    let dir = common::temp_dir("fmi3-host-gain3");
+    let c = dir.join("gain3.c");
+    std::fs::write(&c, GAIN3_C).unwrap();
+    let so = dir.join("Gain3.so");
+    let ok = std::process::Command::new("gcc")
+        .args(["-shared", "-fPIC", "-O1", "-o"])
+        .arg(&so)
+        .arg(&c)
+        .status()
+        .expect("gcc");
+    assert!(ok.success());
+    let fmu = dir.join("Gain3.fmu");
+    gridfmu::fmi::package::write_zip(
+        &fmu,
+        &[
+            ("modelDescription.xml".into(), GAIN3_XML.as_bytes().to_vec()),
+            (
+                "binaries/x86_64-linux/Gain3.so".into(),
+                std::fs::read(&so).unwrap(),
+            ),
+        ],
+    )
+    .unwrap();
+    let f = Fmu::load(&fmu).unwrap();
+    let k = f.variable("k").unwrap();
+    assert_eq!((k.is_array(), k.count, k.start.len()), (true, 3, 3));
+    assert_eq!(f.variable("w").unwrap().count, 2, "extent from `n`");
+
+    let mut m = Master::new();
+    m.add_instance("g", &f, InstantiateOptions::default())
+        .unwrap();
+    // An array where a scalar is needed: refused with its size.
+    let e = m.set_parameter("g.k", 1.0).unwrap_err().to_string();
+    assert!(
+        e.contains("g.k is an array of 3 values: set it whole"),
+        "{e}"
+    );
+    let e = m.record("g.k").unwrap_err().to_string();
+    assert!(e.contains("it is an array of 3 values"), "{e}");
+    let e = m
+        .set_parameter_array("g.k", &[1.0, 2.0])
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("g.k holds 3 values, 2 given"), "{e}");
+    // A type the importer does not read, by name.
+    let e = m.record("g.f").unwrap_err().to_string();
+    assert!(e.contains("it is a Float32"), "{e}");
+    m.set_parameter_array("g.k", &[2.0, 1.0, 0.5]).unwrap();
+    m.set_parameter_array("g.w", &[3.0, 4.0]).unwrap();
+    m.set_parameter("g.stopAt", 0.55).unwrap();
+    m.drive(InputSeries {
+        target: "g.u".into(),
+        times: vec![0.0, 0.25],
+        values: vec![1.0, 3.0],
+    })
+    .unwrap();
+    m.record("g.y").unwrap();
+    // Every readable scalar output: y (f is a Float32, left out).
+    let mut all = Master::new();
+    all.add_instance("g", &f, InstantiateOptions::default())
+        .unwrap();
+    all.record_all_outputs().unwrap();
+    let (r, _) = all
+        .run(&Experiment {
+            start: 0.0,
+            stop: 0.2,
+            step: 0.1,
+            ordering: Ordering::GaussSeidel,
+            record_every: 1,
+        })
+        .unwrap();
+    assert_eq!(r.columns, ["time", "g.y"]);
+
+    let (rec, end) = m
+        .run(&Experiment {
+            start: 0.0,
+            stop: 1.0,
+            step: 0.1,
+            ordering: Ordering::GaussSeidel,
+            record_every: 1,
+        })
+        .unwrap();
+    // fmi3OK with terminateSimulation = true ends the run as fmi3Discard does.
+    let RunEnd::Terminated {
+        instance,
+        time,
+        reason,
+    } = end
+    else {
+        panic!("{end:?}");
+    };
+    assert_eq!(instance, "g");
+    assert!((time - 0.6).abs() < 1e-12, "{time}");
+    assert!(reason.contains("terminateSimulation = true"), "{reason}");
+    let (t, y) = (rec.column("time").unwrap(), rec.column("g.y").unwrap());
+    for (t, y) in t.iter().zip(&y) {
+        let u = if *t >= 0.25 - 1e-12 { 3.0 } else { 1.0 };
+        assert!(
+            (y - (2.0 * u + 1.0 + 0.5 * t)).abs() < 1e-12,
+            "t = {t}: y = {y}"
+        );
+    }
+    // The array values are the ones set; a state round-trips.
+    let i = &m.instances()[0];
+    assert_eq!(i.get_array_by_name("k").unwrap(), [2.0, 1.0, 0.5]);
+    assert_eq!(i.get_array_by_name("w").unwrap(), [3.0, 4.0]);
+    let s = i.serialize_state().unwrap();
+    i.set_array_by_name("k", &[0.0, 0.0, 0.0]).unwrap();
+    i.restore_serialized(&s).unwrap();
+    assert_eq!(i.get_array_by_name("k").unwrap(), [2.0, 1.0, 0.5]);
+}
