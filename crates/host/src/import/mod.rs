@@ -281,7 +281,7 @@ pub struct Variable {
     pub variability: Option<String>,
     /// The start value(s) as written: one for a scalar, an array's in order.
     pub start: Vec<String>,
-    /// Dimensions (FMI 3.0 arrays; empty for a scalar).
+    /// How many dimensions it has (an FMI 3.0 array's; 0 for a scalar).
     pub dimensions: usize,
     /// How many values it holds (1 for a scalar; the product of the extents for an array).
     pub count: usize,
@@ -933,8 +933,9 @@ fn status_name(version: FmiVersion, s: Fmi2Status) -> &'static str {
             Fmi2Status::Warning => "fmi3Warning",
             Fmi2Status::Discard => "fmi3Discard",
             Fmi2Status::Error => "fmi3Error",
-            // fmi3Status has no Pending: the code is not one of its statuses.
-            Fmi2Status::Fatal | Fmi2Status::Pending => "fmi3Fatal",
+            Fmi2Status::Fatal => "fmi3Fatal",
+            // fmi3Status has no Pending (5): a code outside its statuses.
+            Fmi2Status::Pending => "a status code outside fmi3Status",
         },
     }
 }
