@@ -12,6 +12,7 @@ mod control_design;
 mod control_minimax;
 mod fmi3_abi;
 mod fmi3_conformance;
+mod fmi3_host;
 mod fmi_conformance;
 mod fmi_controller;
 mod fmi_misuse;

@@ -52,8 +52,9 @@ pub struct ExportArgs {
     pub platforms: Option<Vec<gridfmu::fmi::platform::Platform>>,
     /// The FMI versions to export, comma-separated: 2 (the .fmu files in OUT, and the SSP
     /// package) and 3 (FMI 3.0 co-simulation FMUs of the same three models in OUT/fmi3/, from
-    /// the same variable tables and binaries). Default 2: FMI 3.0 is not yet covered by the
-    /// conformance matrix and the fuzzing (docs/interop.md, "FMI 3.0").
+    /// the same variable tables and binaries, with Ac, Bc, Cc as array variables). Default 2:
+    /// what every engine of docs/interop.md imports and the SSP package references (SSP 1.0
+    /// names FMI 2.0 types).
     #[arg(long, value_delimiter = ',', value_name = "LIST", default_value = "2")]
     pub fmi: Vec<FmiArg>,
     /// Also write the FMI cross-check files of the three FMUs (`_in.csv`, `_ref.csv`, `_ref.opt`,
