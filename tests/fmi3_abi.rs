@@ -333,6 +333,11 @@ fn loss_of_synchronism_ends_the_fmi3_step_with_terminate_simulation() {
     for (env, early_allowed) in [(21, false), (22, true)] {
         let i = u.instantiate_with(env, &u.token, false, early_allowed);
         assert!(!i.is_null());
+        let debug: unsafe extern "C" fn(*mut c_void, bool, usize, *const *const c_char) -> i32 =
+            u.sym("fmi3SetDebugLogging");
+        let warn = CString::new("logStatusWarning").unwrap();
+        // SAFETY: a live instance, one category name.
+        assert_eq!(unsafe { debug(i, true, 1, &warn.as_ptr()) }, OK);
         let (mut ev, mut term, mut early, mut last) = (false, false, false, 0.0);
         // SAFETY: as in the test above.
         unsafe {

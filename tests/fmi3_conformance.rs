@@ -47,34 +47,6 @@ fn every_exported_fmi3_fmu_passes_the_conformance_matrix() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// What the matrix finds on this branch, pinned until the FMU side is merged: every
-/// mismatch is one of the three known kinds, and no status comes without its log message.
-#[test]
-fn the_fmi3_matrix_finds_only_the_known_gaps() {
-    let dir = export_fmi3();
-    let rep = conformance3::check_dir(&dir).expect("conformance run");
-    println!("{}", rep.summary());
-    assert!(rep.calls > 2000, "{}", rep.summary());
-    assert_eq!(rep.unlogged, 0, "{}", rep.problems.join("\n"));
-    let known = |p: &str| {
-        p.contains("the FMU is in Terminated")
-            || p.contains("in StepDiscard: expected OK")
-            || p.contains("Instantiate(instanceName of white space)")
-    };
-    let unknown: Vec<&String> = rep.problems.iter().filter(|p| !known(p)).collect();
-    assert!(
-        unknown.is_empty(),
-        "{}\n{}",
-        rep.summary(),
-        unknown
-            .iter()
-            .map(|s| s.as_str())
-            .collect::<Vec<_>>()
-            .join("\n")
-    );
-    let _ = std::fs::remove_dir_all(&dir);
-}
-
 #[test]
 fn the_fmi3_expected_table_follows_the_standard() {
     use conformance3::{Caps, DISCARD, ERROR, Expect, OK, St, expected};

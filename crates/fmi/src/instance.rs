@@ -605,14 +605,16 @@ impl Instance {
                 self.terminated = true;
                 self.phase = Phase::StepFailed;
                 // FMI 2.0 returns fmi2Discard; FMI 3.0's glue turns it into fmi3OK with
-                // terminateSimulation, so the message is a warning there.
-                let level = match self.version {
-                    FmiVersion::Fmi2 => Fmi2Status::Discard,
-                    FmiVersion::Fmi3 => Fmi2Status::Warning,
+                // terminateSimulation, so there the message is a warning (logged only where
+                // the host enabled logStatusWarning: FMI 3.0 §2.3.1 allows messages with logging
+                // off only for fmi3Error and fmi3Fatal).
+                let (level, category) = match self.version {
+                    FmiVersion::Fmi2 => (Fmi2Status::Discard, Category::Error),
+                    FmiVersion::Fmi3 => (Fmi2Status::Warning, Category::Warning),
                 };
                 self.logger.log(
                     level,
-                    Category::Error,
+                    category,
                     &format!(
                         "{}: simulation terminated at t = {time} s: {reason}",
                         self.func_name(F)

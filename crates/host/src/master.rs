@@ -489,11 +489,16 @@ impl Master {
                 if status == Fmi2Status::Discard || self.instances[i].step_requested_termination() {
                     let inst = &self.instances[i];
                     let time = inst.last_successful_time().unwrap_or(t);
+                    // FMI 3.0 ends with fmi3OK and terminateSimulation: its reason is a warning.
+                    let least = match inst.fmu.version() {
+                        FmiVersion::Fmi2 => Fmi2Status::Discard,
+                        FmiVersion::Fmi3 => Fmi2Status::Warning,
+                    };
                     let reason = inst
                         .log()
                         .iter()
                         .rev()
-                        .find(|m| m.status >= Fmi2Status::Discard)
+                        .find(|m| m.status >= least)
                         .map(|m| m.message.clone())
                         .unwrap_or_else(|| match inst.fmu.version() {
                             FmiVersion::Fmi2 => "fmi2DoStep returned fmi2Discard".into(),

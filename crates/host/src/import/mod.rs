@@ -1059,6 +1059,20 @@ impl Instance {
                         std::ptr::null(),
                     )
                 };
+                // With logging off an FMI 3.0 FMU may only log errors (§2.3.1), so a step's
+                // warnings, such as why it asked to stop (terminateSimulation), would be lost:
+                // where the FMU declares the category logStatusWarning, record it (echoed only
+                // with `echo`).
+                let warn = CString::new("logStatusWarning").expect("no NUL");
+                let declares = f
+                    .description
+                    .log_categories
+                    .as_ref()
+                    .is_some_and(|c| c.categories.iter().any(|k| k.name == "logStatusWarning"));
+                if !comp.is_null() && !opts.logging_on && declares {
+                    // SAFETY: a live instance, one category name.
+                    unsafe { (f.api.set_debug_logging)(comp, true, 1, &warn.as_ptr()) };
+                }
                 (comp, None)
             }
         };
