@@ -10,6 +10,7 @@
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
     </Unit>
     <Unit name="deg">
       <BaseUnit rad="1" factor="0.017453292519943295"/>
@@ -121,7 +122,7 @@
       <Real unit="pu" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="G1.delta" valueReference="30" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="G1.omega" valueReference="31" description="rotor speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="pu"/>
@@ -160,7 +161,7 @@
       <Real unit="pu"/>
     </ScalarVariable>
     <ScalarVariable name="G2.delta" valueReference="43" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="G2.omega" valueReference="44" description="rotor speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="pu"/>
@@ -199,7 +200,7 @@
       <Real unit="pu"/>
     </ScalarVariable>
     <ScalarVariable name="G3.delta" valueReference="56" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="G3.omega" valueReference="57" description="rotor speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="pu"/>
@@ -238,7 +239,7 @@
       <Real unit="pu"/>
     </ScalarVariable>
     <ScalarVariable name="G4.delta" valueReference="69" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="G4.omega" valueReference="70" description="rotor speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="pu"/>
@@ -277,7 +278,7 @@
       <Real unit="pu"/>
     </ScalarVariable>
     <ScalarVariable name="G5.delta" valueReference="82" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="G5.omega" valueReference="83" description="rotor speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="pu"/>
@@ -316,7 +317,7 @@
       <Real unit="pu"/>
     </ScalarVariable>
     <ScalarVariable name="G6.delta" valueReference="95" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="G6.omega" valueReference="96" description="rotor speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="pu"/>
@@ -355,7 +356,7 @@
       <Real unit="pu"/>
     </ScalarVariable>
     <ScalarVariable name="G7.delta" valueReference="108" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="G7.omega" valueReference="109" description="rotor speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="pu"/>
@@ -394,7 +395,7 @@
       <Real unit="pu"/>
     </ScalarVariable>
     <ScalarVariable name="G8.delta" valueReference="121" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="G8.omega" valueReference="122" description="rotor speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="pu"/>
@@ -433,7 +434,7 @@
       <Real unit="pu"/>
     </ScalarVariable>
     <ScalarVariable name="G9.delta" valueReference="134" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="G9.omega" valueReference="135" description="rotor speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="pu"/>
@@ -472,7 +473,7 @@
       <Real unit="pu"/>
     </ScalarVariable>
     <ScalarVariable name="G10.delta" valueReference="147" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="G10.omega" valueReference="148" description="rotor speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="pu"/>

@@ -10,6 +10,7 @@
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
     </Unit>
     <Unit name="deg">
       <BaseUnit rad="1" factor="0.017453292519943295"/>
@@ -61,7 +62,7 @@
     <Float64 name="G10.Vc" valueReference="28" description="supplementary voltage-control signal (mode external_vc)" causality="input" variability="continuous" unit="pu" start="0.0"/>
     <Float64 name="G10.Vs" valueReference="29" description="stabiliser signal added at the exciter input (modes avr, external_vc)" causality="input" variability="continuous" unit="pu" start="0.0"/>
     <Float64 name="G10.dEfd" valueReference="30" description="field-voltage deviation (mode external_efd)" causality="input" variability="continuous" unit="pu" start="0.0"/>
-    <Float64 name="G1.delta" valueReference="31" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="G1.delta" valueReference="31" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
     <Float64 name="G1.omega" valueReference="32" description="rotor speed" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G1.Vt" valueReference="33" description="terminal voltage magnitude" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G1.Vtr" valueReference="34" description="transducer output (measured terminal voltage)" causality="output" variability="continuous" initial="calculated" unit="pu"/>
@@ -74,7 +75,7 @@
     <Float64 name="G1.dVt" valueReference="41" description="Vt - Vt0" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G1.dOmega" valueReference="42" description="omega - 1" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G1.dIfd" valueReference="43" description="Ifd - Ifd0" causality="output" variability="continuous" initial="calculated" unit="pu"/>
-    <Float64 name="G2.delta" valueReference="44" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="G2.delta" valueReference="44" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
     <Float64 name="G2.omega" valueReference="45" description="rotor speed" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G2.Vt" valueReference="46" description="terminal voltage magnitude" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G2.Vtr" valueReference="47" description="transducer output (measured terminal voltage)" causality="output" variability="continuous" initial="calculated" unit="pu"/>
@@ -87,7 +88,7 @@
     <Float64 name="G2.dVt" valueReference="54" description="Vt - Vt0" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G2.dOmega" valueReference="55" description="omega - 1" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G2.dIfd" valueReference="56" description="Ifd - Ifd0" causality="output" variability="continuous" initial="calculated" unit="pu"/>
-    <Float64 name="G3.delta" valueReference="57" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="G3.delta" valueReference="57" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
     <Float64 name="G3.omega" valueReference="58" description="rotor speed" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G3.Vt" valueReference="59" description="terminal voltage magnitude" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G3.Vtr" valueReference="60" description="transducer output (measured terminal voltage)" causality="output" variability="continuous" initial="calculated" unit="pu"/>
@@ -100,7 +101,7 @@
     <Float64 name="G3.dVt" valueReference="67" description="Vt - Vt0" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G3.dOmega" valueReference="68" description="omega - 1" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G3.dIfd" valueReference="69" description="Ifd - Ifd0" causality="output" variability="continuous" initial="calculated" unit="pu"/>
-    <Float64 name="G4.delta" valueReference="70" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="G4.delta" valueReference="70" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
     <Float64 name="G4.omega" valueReference="71" description="rotor speed" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G4.Vt" valueReference="72" description="terminal voltage magnitude" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G4.Vtr" valueReference="73" description="transducer output (measured terminal voltage)" causality="output" variability="continuous" initial="calculated" unit="pu"/>
@@ -113,7 +114,7 @@
     <Float64 name="G4.dVt" valueReference="80" description="Vt - Vt0" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G4.dOmega" valueReference="81" description="omega - 1" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G4.dIfd" valueReference="82" description="Ifd - Ifd0" causality="output" variability="continuous" initial="calculated" unit="pu"/>
-    <Float64 name="G5.delta" valueReference="83" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="G5.delta" valueReference="83" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
     <Float64 name="G5.omega" valueReference="84" description="rotor speed" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G5.Vt" valueReference="85" description="terminal voltage magnitude" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G5.Vtr" valueReference="86" description="transducer output (measured terminal voltage)" causality="output" variability="continuous" initial="calculated" unit="pu"/>
@@ -126,7 +127,7 @@
     <Float64 name="G5.dVt" valueReference="93" description="Vt - Vt0" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G5.dOmega" valueReference="94" description="omega - 1" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G5.dIfd" valueReference="95" description="Ifd - Ifd0" causality="output" variability="continuous" initial="calculated" unit="pu"/>
-    <Float64 name="G6.delta" valueReference="96" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="G6.delta" valueReference="96" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
     <Float64 name="G6.omega" valueReference="97" description="rotor speed" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G6.Vt" valueReference="98" description="terminal voltage magnitude" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G6.Vtr" valueReference="99" description="transducer output (measured terminal voltage)" causality="output" variability="continuous" initial="calculated" unit="pu"/>
@@ -139,7 +140,7 @@
     <Float64 name="G6.dVt" valueReference="106" description="Vt - Vt0" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G6.dOmega" valueReference="107" description="omega - 1" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G6.dIfd" valueReference="108" description="Ifd - Ifd0" causality="output" variability="continuous" initial="calculated" unit="pu"/>
-    <Float64 name="G7.delta" valueReference="109" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="G7.delta" valueReference="109" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
     <Float64 name="G7.omega" valueReference="110" description="rotor speed" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G7.Vt" valueReference="111" description="terminal voltage magnitude" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G7.Vtr" valueReference="112" description="transducer output (measured terminal voltage)" causality="output" variability="continuous" initial="calculated" unit="pu"/>
@@ -152,7 +153,7 @@
     <Float64 name="G7.dVt" valueReference="119" description="Vt - Vt0" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G7.dOmega" valueReference="120" description="omega - 1" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G7.dIfd" valueReference="121" description="Ifd - Ifd0" causality="output" variability="continuous" initial="calculated" unit="pu"/>
-    <Float64 name="G8.delta" valueReference="122" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="G8.delta" valueReference="122" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
     <Float64 name="G8.omega" valueReference="123" description="rotor speed" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G8.Vt" valueReference="124" description="terminal voltage magnitude" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G8.Vtr" valueReference="125" description="transducer output (measured terminal voltage)" causality="output" variability="continuous" initial="calculated" unit="pu"/>
@@ -165,7 +166,7 @@
     <Float64 name="G8.dVt" valueReference="132" description="Vt - Vt0" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G8.dOmega" valueReference="133" description="omega - 1" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G8.dIfd" valueReference="134" description="Ifd - Ifd0" causality="output" variability="continuous" initial="calculated" unit="pu"/>
-    <Float64 name="G9.delta" valueReference="135" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="G9.delta" valueReference="135" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
     <Float64 name="G9.omega" valueReference="136" description="rotor speed" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G9.Vt" valueReference="137" description="terminal voltage magnitude" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G9.Vtr" valueReference="138" description="transducer output (measured terminal voltage)" causality="output" variability="continuous" initial="calculated" unit="pu"/>
@@ -178,7 +179,7 @@
     <Float64 name="G9.dVt" valueReference="145" description="Vt - Vt0" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G9.dOmega" valueReference="146" description="omega - 1" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G9.dIfd" valueReference="147" description="Ifd - Ifd0" causality="output" variability="continuous" initial="calculated" unit="pu"/>
-    <Float64 name="G10.delta" valueReference="148" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="G10.delta" valueReference="148" description="rotor angle relative to the centre of inertia" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
     <Float64 name="G10.omega" valueReference="149" description="rotor speed" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G10.Vt" valueReference="150" description="terminal voltage magnitude" causality="output" variability="continuous" initial="calculated" unit="pu"/>
     <Float64 name="G10.Vtr" valueReference="151" description="transducer output (measured terminal voltage)" causality="output" variability="continuous" initial="calculated" unit="pu"/>

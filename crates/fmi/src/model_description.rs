@@ -169,6 +169,23 @@ pub struct UnitXml {
     /// SI exponents.
     #[serde(rename = "BaseUnit", default, skip_serializing_if = "Option::is_none")]
     pub base_unit: Option<BaseUnit>,
+    /// Display units.
+    #[serde(rename = "DisplayUnit", default, skip_serializing_if = "Vec::is_empty")]
+    pub display_units: Vec<DisplayUnitXml>,
+}
+
+/// `<DisplayUnit>`.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq, Default)]
+pub struct DisplayUnitXml {
+    /// Name.
+    #[serde(rename = "@name")]
+    pub name: String,
+    /// Factor.
+    #[serde(rename = "@factor", default, skip_serializing_if = "Option::is_none")]
+    pub factor: Option<String>,
+    /// Offset.
+    #[serde(rename = "@offset", default, skip_serializing_if = "Option::is_none")]
+    pub offset: Option<String>,
 }
 
 /// `<BaseUnit>`: exponents of the SI base units, and a factor.
@@ -334,6 +351,13 @@ pub struct TypeAttrs {
     /// Unit.
     #[serde(rename = "@unit", default, skip_serializing_if = "Option::is_none")]
     pub unit: Option<String>,
+    /// Default display unit.
+    #[serde(
+        rename = "@displayUnit",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub display_unit: Option<String>,
     /// Minimum.
     #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]
     pub min: Option<String>,
@@ -448,6 +472,7 @@ impl ModelDescription {
                     let attrs = TypeAttrs {
                         declared_type: None,
                         unit: v.unit.clone(),
+                        display_unit: v.display_unit.clone(),
                         min: v.min.map(format_real),
                         max: v.max.map(format_real),
                         start: v.start.as_ref().map(|s| s.xml_value()),
@@ -546,6 +571,15 @@ impl ModelDescription {
                         UnitXml {
                             name: u.name.clone(),
                             base_unit: Some(b),
+                            display_units: u
+                                .display
+                                .iter()
+                                .map(|d| DisplayUnitXml {
+                                    name: d.name.clone(),
+                                    factor: Some(format_real(d.factor)),
+                                    offset: (d.offset != 0.0).then(|| format_real(d.offset)),
+                                })
+                                .collect(),
                         }
                     })
                     .collect(),
@@ -676,6 +710,34 @@ mod tests {
         assert!(p("<LogCategories") < p("<DefaultExperiment"));
         assert!(p("<DefaultExperiment") < p("<ModelVariables"));
         assert!(p("<ModelVariables") < p("<ModelStructure"));
+    }
+
+    #[test]
+    fn display_units_are_written_and_read_back() {
+        let units = vec![UnitDef::dimensionless("rad").with_display(
+            "deg",
+            180.0 / std::f64::consts::PI,
+            0.0,
+        )];
+        let mut b = TableBuilder::new();
+        b.real_output("delta").unit("rad").display_unit("deg");
+        let t = b.build(&units).unwrap();
+        let info = ModelInfo {
+            model_name: "M".into(),
+            model_identifier: "M".into(),
+            description: "test".into(),
+            default_experiment: None,
+            units,
+            can_get_set_state: false,
+        };
+        let xml = ModelDescription::from_table(&info, &t).to_xml();
+        assert!(
+            xml.contains("<DisplayUnit name=\"deg\" factor=\"57.29577951308232\"/>"),
+            "{xml}"
+        );
+        assert!(xml.contains("displayUnit=\"deg\""), "{xml}");
+        let back = ModelDescription::from_xml(&xml).unwrap();
+        assert_eq!(back, ModelDescription::from_table(&info, &t));
     }
 
     #[test]

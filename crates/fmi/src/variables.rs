@@ -159,6 +159,8 @@ pub struct Variable {
     pub initial: Option<Initial>,
     /// Unit name (must be declared in the model's unit definitions).
     pub unit: Option<String>,
+    /// Default display unit (one of its unit's display units).
+    pub display_unit: Option<String>,
     /// Start value (required for inputs and exact/approx variables).
     pub start: Option<Start>,
     /// Lower bound (Real/Integer); values below it are refused by `fmi2Set*`.
@@ -209,7 +211,7 @@ impl ArrayVar {
 }
 
 /// A unit with its SI base-unit exponents (`UnitDefinitions`).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct UnitDef {
     /// Name, e.g. `pu`, `rad`, `s`, `Hz`, `MW`.
     pub name: String,
@@ -217,6 +219,20 @@ pub struct UnitDef {
     pub base: Vec<(&'static str, i32)>,
     /// Factor to SI (e.g. MW: 1e6).
     pub factor: f64,
+    /// Display units a tool may show values of this unit in.
+    pub display: Vec<DisplayUnit>,
+}
+
+/// A display unit (`<DisplayUnit>`, FMI 2.0 §2.2.2 and FMI 3.0 §2.4.3): a value `x` of the unit
+/// shows as `factor · x + offset` of it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DisplayUnit {
+    /// Name, e.g. `deg`.
+    pub name: String,
+    /// Factor (rad → deg: 180/π).
+    pub factor: f64,
+    /// Offset.
+    pub offset: f64,
 }
 
 impl UnitDef {
@@ -226,7 +242,18 @@ impl UnitDef {
             name: name.into(),
             base: vec![],
             factor: 1.0,
+            display: vec![],
         }
+    }
+
+    /// The same unit, with a display unit `name` showing `factor · x + offset`.
+    pub fn with_display(mut self, name: &str, factor: f64, offset: f64) -> Self {
+        self.display.push(DisplayUnit {
+            name: name.into(),
+            factor,
+            offset,
+        });
+        self
     }
 }
 
@@ -449,6 +476,11 @@ impl VarBuilder<'_> {
         self.var.unit = Some(u.into());
         self
     }
+    /// Set the default display unit (declared with the variable's unit).
+    pub fn display_unit(self, u: &str) -> Self {
+        self.var.display_unit = Some(u.into());
+        self
+    }
     /// Set the description.
     pub fn describe(self, d: &str) -> Self {
         self.var.description = d.into();
@@ -497,6 +529,7 @@ impl TableBuilder {
             variability,
             initial,
             unit: None,
+            display_unit: None,
             start,
             min: None,
             max: None,
@@ -694,6 +727,18 @@ impl TableBuilder {
                     unit: u.clone(),
                 });
             }
+            if let Some(d) = &v.display_unit {
+                let declared = units
+                    .iter()
+                    .filter(|u| Some(&u.name) == v.unit.as_ref())
+                    .any(|u| u.display.iter().any(|x| &x.name == d));
+                if !declared {
+                    return Err(TableError::UndeclaredUnit {
+                        name: v.name.clone(),
+                        unit: format!("{d} (a display unit of {:?})", v.unit),
+                    });
+                }
+            }
         }
         for v in &self.vars {
             for d in &v.depends_on {
@@ -779,6 +824,21 @@ mod tests {
         assert_eq!(t.vr("on"), Some(0));
         assert_eq!(t.count(VarType::Real), 2);
         assert_eq!(t.index_of("y"), Some(3));
+    }
+
+    #[test]
+    fn a_display_unit_must_belong_to_the_unit() {
+        let units = vec![
+            UnitDef::dimensionless("rad").with_display("deg", 57.3, 0.0),
+            UnitDef::dimensionless("pu"),
+        ];
+        let mut b = TableBuilder::new();
+        b.real_output("x").unit("pu").display_unit("deg");
+        let err = b.build(&units).unwrap_err();
+        assert!(matches!(err, TableError::UndeclaredUnit { .. }), "{err}");
+        let mut b = TableBuilder::new();
+        b.real_output("x").unit("rad").display_unit("deg");
+        assert!(b.build(&units).is_ok());
     }
 
     #[test]

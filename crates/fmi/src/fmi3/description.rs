@@ -124,7 +124,17 @@ pub fn to_xml(info: &ModelInfo, table: &VariableTable) -> String {
             if u.factor != 1.0 {
                 attr(&mut x, "factor", &format_real(u.factor));
             }
-            x.push_str("/>\n    </Unit>\n");
+            x.push_str("/>\n");
+            for d in &u.display {
+                x.push_str("      <DisplayUnit");
+                attr(&mut x, "name", &d.name);
+                attr(&mut x, "factor", &format_real(d.factor));
+                if d.offset != 0.0 {
+                    attr(&mut x, "offset", &format_real(d.offset));
+                }
+                x.push_str("/>\n");
+            }
+            x.push_str("    </Unit>\n");
         }
         x.push_str("  </UnitDefinitions>\n");
     }
@@ -168,6 +178,9 @@ pub fn to_xml(info: &ModelInfo, table: &VariableTable) -> String {
         }
         if let Some(u) = &v.unit {
             attr(&mut x, "unit", u);
+        }
+        if let Some(d) = &v.display_unit {
+            attr(&mut x, "displayUnit", d);
         }
         let int = |m: f64| (m as i64).to_string();
         if let Some(m) = v.min {

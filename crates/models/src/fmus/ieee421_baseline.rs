@@ -377,11 +377,13 @@ fn units() -> Vec<UnitDef> {
             name: "s".into(),
             base: vec![("s", 1)],
             factor: 1.0,
+            display: vec![],
         },
         UnitDef {
             name: "s2".into(),
             base: vec![("s", 2)],
             factor: 1.0,
+            display: vec![],
         },
     ]
 }

@@ -147,26 +147,33 @@ fn units() -> Vec<UnitDef> {
             name: "s".into(),
             base: vec![("s", 1)],
             factor: 1.0,
+            display: vec![],
         },
+        // Angles in rad, shown in degrees: deg = (180/π) · rad.
         UnitDef {
             name: "rad".into(),
             base: vec![("rad", 1)],
             factor: 1.0,
-        },
+            display: vec![],
+        }
+        .with_display("deg", 180.0 / std::f64::consts::PI, 0.0),
         UnitDef {
             name: "deg".into(),
             base: vec![("rad", 1)],
             factor: std::f64::consts::PI / 180.0,
+            display: vec![],
         },
         UnitDef {
             name: "MW".into(),
             base: vec![("kg", 1), ("m", 2), ("s", -3)],
             factor: 1e6,
+            display: vec![],
         },
         UnitDef {
             name: "Mvar".into(),
             base: vec![("kg", 1), ("m", 2), ("s", -3)],
             factor: 1e6,
+            display: vec![],
         },
     ]
 }
@@ -236,7 +243,11 @@ fn table(cfg: &PlantFmuConfig, plant: &Plant) -> Result<(VariableTable, Layout),
             }
             "motorStalled" => stalled = b.boolean_output(&name).describe("at least one motor has stalled").vr() as usize,
             _ => {
-                let mut v = b.real_output(&name).unit(unit_of(&name)).describe(describe(&name));
+                let unit = unit_of(&name);
+                let mut v = b.real_output(&name).unit(unit).describe(describe(&name));
+                if unit == "rad" {
+                    v = v.display_unit("deg");
+                }
                 if let Some(g) = name.strip_suffix(".Efd") {
                     let deps = [format!("{g}.Vc"), format!("{g}.Vs"), format!("{g}.dEfd")];
                     let d: Vec<&str> = deps.iter().map(|s| s.as_str()).collect();

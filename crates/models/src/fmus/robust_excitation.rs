@@ -175,11 +175,13 @@ fn units() -> Vec<UnitDef> {
             name: "s".into(),
             base: vec![("s", 1)],
             factor: 1.0,
+            display: vec![],
         },
         UnitDef {
             name: "1/s".into(),
             base: vec![("s", -1)],
             factor: 1.0,
+            display: vec![],
         },
     ]
 }
