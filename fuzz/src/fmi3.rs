@@ -10,7 +10,7 @@
 //! fmi3ExitInitializationMode, fmi3DoStep and every fmi3Set* return fmi3Error.
 
 use std::ffi::{CString, c_char, c_void};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use arbitrary::{Arbitrary, Unstructured};
 use gridfmu_fmi::types::fmi3_fn::*;
@@ -37,8 +37,6 @@ pub struct Target3 {
     bools: Vec<Var3>,
     strings: Vec<Var3>,
     max_vr: u32,
-    /// Kept for the lifetime of the library (it is loaded from here).
-    _dir: PathBuf,
 }
 
 fn attr<'a>(line: &'a str, name: &str) -> Option<&'a str> {
@@ -97,25 +95,19 @@ fn scan_variables(xml: &str) -> Vec<(String, Var3)> {
 }
 
 /// Load every FMI 3.0 `.fmu` of `dir` (none if it does not exist).
+/// Load the unpacked FMI 3.0 FMUs of `dir` (none when it does not exist).
 pub fn load_targets3(dir: &Path) -> Result<Vec<Target3>, String> {
-    let Ok(rd) = std::fs::read_dir(dir) else {
+    if !dir.is_dir() {
         return Ok(vec![]);
-    };
-    let mut paths: Vec<PathBuf> = rd
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "fmu"))
-        .collect();
-    paths.sort();
+    }
     let mut out = Vec::new();
-    for p in paths {
-        let name = p
-            .file_stem()
+    for d in crate::unpacked_fmus(dir)? {
+        let p = d.clone();
+        let name = d
+            .file_name()
             .and_then(|s| s.to_str())
             .unwrap_or("fmu")
             .to_string();
-        let d = std::env::temp_dir().join(format!("gridfmu-fuzz3-{}-{name}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&d);
-        gridfmu_fmi::package::extract_zip(&p, &d).map_err(|e| format!("{}: {e}", p.display()))?;
         let xml = std::fs::read_to_string(d.join("modelDescription.xml"))
             .map_err(|e| format!("{}: {e}", p.display()))?;
         let token = attr(&xml, "instantiationToken").ok_or("no instantiationToken")?;
@@ -146,16 +138,9 @@ pub fn load_targets3(dir: &Path) -> Result<Vec<Target3>, String> {
             bools,
             strings,
             max_vr,
-            _dir: d,
         });
     }
     Ok(out)
-}
-
-impl Drop for Target3 {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self._dir);
-    }
 }
 
 unsafe extern "C" fn log3(_env: *mut c_void, _status: i32, cat: *const c_char, msg: *const c_char) {

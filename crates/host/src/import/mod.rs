@@ -345,6 +345,88 @@ fn fmi3_variable(md: &Fmi3Description, v: &Fmi3Variable) -> Result<Variable, Str
     })
 }
 
+// Short-lived: the sizes of the two do not matter.
+#[allow(clippy::large_enum_variant)]
+enum Parsed {
+    Fmi2(ModelDescription),
+    Fmi3(Fmi3Description),
+}
+
+/// A modelDescription.xml of FMI 2.0 or 3.0 read as the importer reads it, before it looks for
+/// the binary: the version decides the parser, a co-simulation interface must be there, every
+/// variable must map to the importer's view of it.
+pub struct Description {
+    parsed: Parsed,
+    /// The co-simulation `modelIdentifier` (the binary's name).
+    pub model_identifier: String,
+    /// The variables, as [`Fmu::variables`] gives them.
+    pub variables: Vec<Variable>,
+}
+
+impl Description {
+    /// Read a modelDescription.xml's text; the error says what is wrong with it.
+    pub fn read(xml: &str) -> Result<Self, String> {
+        // Without an fmiVersion the FMI 2.0 parser says what is missing.
+        let fmi3 = match root_fmi_version(xml) {
+            None | Some("2.0") => false,
+            Some(v) if is_fmi3(v) => true,
+            Some(v) => {
+                return Err(format!(
+                    "fmiVersion is `{v}`: gridfmu's importer reads FMI 2.0 and FMI 3.0 FMUs"
+                ));
+            }
+        };
+        let no_cs = || "the FMU does not support co-simulation (no <CoSimulation> element)";
+        if fmi3 {
+            let d = Fmi3Description::from_xml(xml).map_err(|e| e.to_string())?;
+            let model_identifier = d
+                .co_simulation
+                .as_ref()
+                .ok_or_else(no_cs)?
+                .model_identifier
+                .clone();
+            let variables = d
+                .model_variables
+                .variables
+                .iter()
+                .map(|v| fmi3_variable(&d, v))
+                .collect::<Result<Vec<_>, _>>()?;
+            Ok(Self {
+                parsed: Parsed::Fmi3(d),
+                model_identifier,
+                variables,
+            })
+        } else {
+            let d = ModelDescription::from_xml(xml).map_err(|e| e.to_string())?;
+            let model_identifier = d
+                .co_simulation
+                .as_ref()
+                .ok_or_else(no_cs)?
+                .model_identifier
+                .clone();
+            let variables = d
+                .model_variables
+                .variables
+                .iter()
+                .map(fmi2_variable)
+                .collect();
+            Ok(Self {
+                parsed: Parsed::Fmi2(d),
+                model_identifier,
+                variables,
+            })
+        }
+    }
+
+    /// The FMI version it declares ("2.0" or "3.0").
+    pub fn fmi_version(&self) -> &'static str {
+        match self.parsed {
+            Parsed::Fmi2(_) => "2.0",
+            Parsed::Fmi3(_) => "3.0",
+        }
+    }
+}
+
 static UNPACK_COUNTER: AtomicU64 = AtomicU64::new(0);
 
 /// A loaded FMU of FMI 2.0 or 3.0: unpacked files, parsed description, opened library.
@@ -436,45 +518,12 @@ impl Fmu {
         }
         let xml = std::fs::read_to_string(&md_path)
             .map_err(|e| desc_err(format!("no readable modelDescription.xml ({e})")))?;
-        // The version decides the parser; without an fmiVersion the FMI 2.0 parser says what
-        // is missing.
-        let fmi3 = match root_fmi_version(&xml) {
-            None | Some("2.0") => false,
-            Some(v) if is_fmi3(v) => true,
-            Some(v) => {
-                return Err(desc_err(format!(
-                    "fmiVersion is `{v}`: gridfmu's importer reads FMI 2.0 and FMI 3.0 FMUs"
-                )));
-            }
-        };
-        let no_cs = || {
-            desc_err("the FMU does not support co-simulation (no <CoSimulation> element)".into())
-        };
-        // Short-lived: the sizes of the two do not matter.
-        #[allow(clippy::large_enum_variant)]
-        enum Parsed {
-            Fmi2(ModelDescription),
-            Fmi3(Fmi3Description),
-        }
-        let (description, model_identifier) = if fmi3 {
-            let d = Fmi3Description::from_xml(&xml).map_err(|e| desc_err(e.to_string()))?;
-            let id = d
-                .co_simulation
-                .as_ref()
-                .ok_or_else(no_cs)?
-                .model_identifier
-                .clone();
-            (Parsed::Fmi3(d), id)
-        } else {
-            let d = ModelDescription::from_xml(&xml).map_err(|e| desc_err(e.to_string()))?;
-            let id = d
-                .co_simulation
-                .as_ref()
-                .ok_or_else(no_cs)?
-                .model_identifier
-                .clone();
-            (Parsed::Fmi2(d), id)
-        };
+        let Description {
+            parsed: description,
+            model_identifier,
+            variables,
+        } = Description::read(&xml).map_err(desc_err)?;
+        let fmi3 = matches!(description, Parsed::Fmi3(_));
         // The binary of the platform this importer runs on (FMI 2.0 §2.1: binaries/<platform>/;
         // FMI 3.0 §2.5.1.4: binaries/<arch>-<sys>/).
         let Some(platform) = Platform::host() else {
@@ -518,28 +567,15 @@ impl Fmu {
         // SAFETY: loading a shared library runs its initialisers; that is what importing an FMU means.
         let lib = unsafe { Library::new(&lib_path) }
             .map_err(|e| ImportError::Binary(format!("cannot load {}: {e}", lib_path.display())))?;
-        let (kind, variables) = match description {
-            Parsed::Fmi2(description) => {
-                let api = resolve(&lib, &lib_path)?;
-                let vars = description
-                    .model_variables
-                    .variables
-                    .iter()
-                    .map(fmi2_variable)
-                    .collect();
-                (Kind::Fmi2(Fmi2 { description, api }), vars)
-            }
-            Parsed::Fmi3(description) => {
-                let api = resolve3(&lib, &lib_path)?;
-                let vars = description
-                    .model_variables
-                    .variables
-                    .iter()
-                    .map(|v| fmi3_variable(&description, v))
-                    .collect::<Result<Vec<_>, _>>()
-                    .map_err(desc_err)?;
-                (Kind::Fmi3(Fmi3 { description, api }), vars)
-            }
+        let kind = match description {
+            Parsed::Fmi2(description) => Kind::Fmi2(Fmi2 {
+                description,
+                api: resolve(&lib, &lib_path)?,
+            }),
+            Parsed::Fmi3(description) => Kind::Fmi3(Fmi3 {
+                description,
+                api: resolve3(&lib, &lib_path)?,
+            }),
         };
         let by_name = variables
             .iter()
@@ -1705,5 +1741,52 @@ fn format_log(env: &LogEnv) -> String {
             ": {}",
             errs.into_iter().rev().collect::<Vec<_>>().join("; ")
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn checked_in(rel: &str) -> String {
+        let p = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../modelDescription")
+            .join(rel);
+        std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+    }
+
+    #[test]
+    fn a_description_of_either_version_is_read_with_its_variables() {
+        let d2 = Description::read(&checked_in("RobustExcitation.xml")).unwrap();
+        let d3 = Description::read(&checked_in("fmi3/RobustExcitation.xml")).unwrap();
+        assert_eq!((d2.fmi_version(), d3.fmi_version()), ("2.0", "3.0"));
+        assert_eq!(d2.model_identifier, "RobustExcitation");
+        // FMI 3.0 has Ac, Bc, Cc as arrays where FMI 2.0 has their scalars, and `time`.
+        let ac = d3.variables.iter().find(|v| v.name == "Ac").unwrap();
+        let n = d2
+            .variables
+            .iter()
+            .filter(|v| v.name.starts_with("Ac["))
+            .count();
+        assert!(
+            ac.is_array() && ac.count == n && n > 1,
+            "{} vs {n}",
+            ac.count
+        );
+        assert!(d2.variables.iter().all(|v| !v.is_array()));
+    }
+
+    #[test]
+    fn a_description_the_importer_cannot_take_says_why() {
+        let e = Description::read(r#"<fmiModelDescription fmiVersion="1.0"/>"#)
+            .err()
+            .unwrap();
+        assert!(e.contains("fmiVersion is `1.0`"), "{e}");
+        let no_cs = checked_in("Ieee421Baseline.xml").replace("<CoSimulation", "<ModelExchange");
+        let e = Description::read(&no_cs).err().unwrap();
+        assert!(
+            e.contains("co-simulation") || e.contains("ModelExchange"),
+            "{e}"
+        );
     }
 }

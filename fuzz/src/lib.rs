@@ -1,27 +1,19 @@
-//! `fuzz-calls`: a deterministic, coverage-less fuzz driver of gridfmu's FMUs and parsers that
-//! runs on the stable toolchain (see ../README.md). Every execution is a byte string (from a
-//! seeded splitmix64 generator, or a mutated seed-corpus file) read through
-//! `arbitrary::Unstructured`; the same bytes always replay the same execution (`--replay FILE`).
+//! gridfmu's fuzz harness: what the libFuzzer targets of `fuzz_targets/` run (see ../README.md).
 //!
-//! Targets (chosen by the first bytes of the input):
-//! - `fmi`: instantiate one of the loaded FMUs (sometimes wrongly) and issue up to 40 random
-//!   calls among the 34 FMI functions through the raw function pointers of the importer's `Api`;
-//! - `state`: bytes into `SavedState::from_bytes` (mutations of real serialized states, with and
-//!   without a recomputed checksum);
-//! - `design`: mutations of data/designs/test-diagonal-7.json into `DesignFile::from_json`;
-//! - `case`: mutations of data/cases/ne39-pai.toml into `parse_case`;
-//! - `fmi3`: the FMI 3.0 FMUs of `--fmu-dir`'s `fmi3/` folder, called through their FMI 3.0
-//!   symbols ([`fmi3`]).
+//! - [`run_fmi`]: instantiate one of the loaded FMI 2.0 FMUs (sometimes wrongly) and issue up to
+//!   40 calls among the 34 FMI functions, with hostile arguments, through the raw function
+//!   pointers of the importer's `Api`; [`fmi3::run_fmi3`]: the same for FMI 3.0 and its 75
+//!   functions. Invariants: every returned status is a valid status, every Real read back with
+//!   OK/Warning is finite, FMI 3.0's Terminated-after-error rule; a broken one is a [`Trace`]
+//!   failure, which the target turns into a panic (libFuzzer reports it as a crash).
+//! - [`parse_state`], [`parse_case_text`], [`parse_design_text`], [`read_description`],
+//!   [`open_archive`]: the parsers, as the FMUs and the importer call them.
 //!
-//! Invariants: no abort (the in-flight input is written to `crashes/inflight.bin` before each
-//! execution, so a dying process leaves its reproducer), every returned status is a valid
-//! fmi2Status, every Real read back with fmi2OK/fmi2Warning is finite, parsers return Ok or Err
-//! and never panic.
+//! The bytes decide everything: libFuzzer's input replays exactly (`cargo fuzz run T FILE`).
 
-mod fmi3;
+pub mod fmi3;
 
 use std::ffi::{CString, c_char, c_int, c_void};
-use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -30,29 +22,28 @@ use gridfmu_fmi::state::SavedState;
 use gridfmu_fmi::types::*;
 use gridfmu_fmi::variables::VarType;
 use gridfmu_host::import::{Fmu, Instance, InstantiateOptions};
-use gridfmu_models::control::design_file::DesignFile;
-use gridfmu_models::power::case::parse_case;
 
-// ---------------------------------------------------------------- deterministic generator ----
+/// Where the FMI targets find the unpacked FMUs (`fmi2/<Name>/`, `fmi3/<Name>/`):
+/// `$GRIDFMU_FUZZ_FMUS`, else `fuzz/target/fuzz-fmus` (where run.sh puts them).
+pub fn fmu_dir() -> PathBuf {
+    std::env::var_os("GRIDFMU_FUZZ_FMUS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fuzz-fmus"))
+}
 
-struct SplitMix(u64);
-impl SplitMix {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-    fn bytes(&mut self, n: usize) -> Vec<u8> {
-        (0..n).map(|_| self.next() as u8).collect()
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
+/// Turn a broken invariant into a panic, which libFuzzer reports as a crash with the input.
+pub fn check(tr: arbitrary::Result<Trace>) {
+    if let Ok(Trace {
+        failure: Some(f),
+        calls,
+    }) = tr
+    {
+        panic!("{f}\ncall sequence:\n  {}", calls.join("\n  "));
     }
 }
 
-fn fnv1a(bytes: &[u8]) -> u64 {
+/// FNV-1a, the checksum of gridfmu's serialized FMU states (`gridfmu_fmi::state`).
+pub fn fnv1a(bytes: &[u8]) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     for &b in bytes {
         h ^= b as u64;
@@ -79,7 +70,7 @@ type FnGetOutDer =
 type FnStatus = unsafe extern "C" fn(Fmi2Component, c_int, *mut c_void) -> c_int;
 
 /// A loaded FMU and what the fuzzer needs of it.
-struct Target {
+pub struct Target {
     fmu: Arc<Fmu>,
     reals: Vec<u32>,
     integers: Vec<u32>,
@@ -90,19 +81,27 @@ struct Target {
     state_seed: Vec<u8>,
 }
 
-fn load_targets(dir: &Path) -> Result<Vec<Target>, String> {
+/// The unpacked FMUs (folders holding a modelDescription.xml) in `dir`, sorted by name.
+pub fn unpacked_fmus(dir: &Path) -> Result<Vec<PathBuf>, String> {
     let mut paths: Vec<PathBuf> = std::fs::read_dir(dir)
-        .map_err(|e| format!("--fmu-dir {}: {e}", dir.display()))?
+        .map_err(|e| format!("{}: {e}", dir.display()))?
         .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "fmu"))
+        .filter(|p| p.join("modelDescription.xml").is_file())
         .collect();
     paths.sort();
     if paths.is_empty() {
-        return Err(format!("no .fmu files in {}", dir.display()));
+        return Err(format!("no unpacked FMUs in {}", dir.display()));
     }
+    Ok(paths)
+}
+
+/// Load the unpacked FMI 2.0 FMUs of `dir` (run.sh unpacks them: loading from a fixed folder
+/// leaves nothing behind in the temp dir when libFuzzer exits without dropping statics).
+pub fn load_targets(dir: &Path) -> Result<Vec<Target>, String> {
+    let paths = unpacked_fmus(dir)?;
     let mut out = Vec::new();
     for p in paths {
-        let fmu = Fmu::load(&p).map_err(|e| e.to_string())?;
+        let fmu = Fmu::load_unpacked(&p).map_err(|e| e.to_string())?;
         let (mut reals, mut integers, mut booleans, mut strings) = (vec![], vec![], vec![], vec![]);
         let mut max_vr = 0;
         for v in fmu.variables() {
@@ -150,7 +149,7 @@ enum RealKind {
     NegZero,
 }
 
-fn real(u: &mut Unstructured) -> arbitrary::Result<f64> {
+pub(crate) fn real(u: &mut Unstructured) -> arbitrary::Result<f64> {
     Ok(match RealKind::arbitrary(u)? {
         RealKind::Normal(x) => x,
         RealKind::Small(k) => k as f64 * 0.125,
@@ -180,7 +179,7 @@ fn real(u: &mut Unstructured) -> arbitrary::Result<f64> {
 /// steps longer than 2 s become 2 s: the FMUs accept any positive step, and the plant
 /// integrates about 2 ms of wall time per simulated second (10 times that under ASan), so a
 /// step of 1e6 s would hold one execution for hours and tests nothing a 2 s step does not.
-fn step_size(u: &mut Unstructured) -> arbitrary::Result<f64> {
+pub(crate) fn step_size(u: &mut Unstructured) -> arbitrary::Result<f64> {
     let h = match u.int_in_range(0..=9)? {
         0 => 1e-300,
         1 => 0.0,
@@ -195,9 +194,11 @@ fn step_size(u: &mut Unstructured) -> arbitrary::Result<f64> {
 }
 
 /// One FMI execution: what was called, for the report of a failure.
-struct Trace {
-    calls: Vec<String>,
-    failure: Option<String>,
+pub struct Trace {
+    /// The calls made, with their statuses.
+    pub calls: Vec<String>,
+    /// The first invariant broken, if any.
+    pub failure: Option<String>,
 }
 
 impl Trace {
@@ -256,7 +257,8 @@ fn len_for<T>(u: &mut Unstructured, p: *const T, v: &[T]) -> arbitrary::Result<u
     })
 }
 
-fn run_fmi(
+/// One FMI 2.0 execution on one of `targets`.
+pub fn run_fmi(
     u: &mut Unstructured,
     targets: &[Target],
     fmi_calls: &mut u64,
@@ -938,462 +940,112 @@ fn mutate_state(u: &mut Unstructured, b: &mut Vec<u8>) -> arbitrary::Result<()> 
 
 // ----------------------------------------------------------------------------- parsers ----
 
-fn mutate_text(u: &mut Unstructured, text: &str, is_toml: bool) -> arbitrary::Result<String> {
-    let mut lines: Vec<String> = text.lines().map(String::from).collect();
-    for _ in 0..u.int_in_range(1..=6)? {
-        if lines.is_empty() {
-            break;
-        }
-        let i = u.choose_index(lines.len())?;
-        match u.int_in_range(0..=7)? {
-            0 => {
-                lines.remove(i);
-            }
-            1 => {
-                // Replace one number of the line.
-                let l = &lines[i];
-                let starts: Vec<usize> = l
-                    .char_indices()
-                    .filter(|(k, ch)| {
-                        (ch.is_ascii_digit() || *ch == '-')
-                            && (*k == 0
-                                || !l.as_bytes()[k - 1].is_ascii_alphanumeric()
-                                    && l.as_bytes()[k - 1] != b'.')
-                    })
-                    .map(|(k, _)| k)
-                    .collect();
-                if let Some(&s) = u.choose(&starts).ok() {
-                    let e = l[s + 1..]
-                        .find(|ch: char| {
-                            !(ch.is_ascii_digit()
-                                || ch == '.'
-                                || ch == 'e'
-                                || ch == 'E'
-                                || ch == '-'
-                                || ch == '+')
-                        })
-                        .map_or(l.len(), |k| s + 1 + k);
-                    let rep = *u.choose(if is_toml {
-                        &[
-                            "nan",
-                            "-nan",
-                            "inf",
-                            "-inf",
-                            "-1.0",
-                            "1e308",
-                            "-1e308",
-                            "0",
-                            "-0.0",
-                            "1e-320",
-                            "99999999999999999999",
-                            "4294967296",
-                            "-7",
-                            "0.5",
-                        ][..]
-                    } else {
-                        &[
-                            "NaN",
-                            "null",
-                            "-1.0",
-                            "1e308",
-                            "-1e308",
-                            "0",
-                            "1e999",
-                            "1e-320",
-                            "99999999999999999999",
-                            "-7",
-                            "\"x\"",
-                            "[]",
-                            "{}",
-                        ][..]
-                    })?;
-                    lines[i] = format!("{}{}{}", &l[..s], rep, &l[e..]);
-                }
-            }
-            2 => {
-                let l = lines[i].clone();
-                let k = u.choose_index(lines.len())?;
-                lines.insert(k, l);
-            }
-            3 => {
-                // Duplicate a block (a section / a run of lines).
-                let n = u.int_in_range(1..=20)?.min(lines.len() - i);
-                let block: Vec<String> = lines[i..i + n].to_vec();
-                let k = u.choose_index(lines.len())?;
-                for (j, l) in block.into_iter().enumerate() {
-                    lines.insert(k + j, l);
-                }
-            }
-            4 => {
-                let l = &mut lines[i];
-                let cut = u.choose_index(l.len().max(1))?.min(l.len());
-                while !l.is_char_boundary(cut.min(l.len())) {
-                    l.pop();
-                }
-                l.truncate(cut.min(l.len()));
-            }
-            5 => {
-                let n = u.int_in_range(1..=40)?.min(lines.len() - i);
-                lines.drain(i..i + n);
-            }
-            6 => lines[i] = String::from_utf8_lossy(&Vec::<u8>::arbitrary(u)?).into_owned(),
-            _ => {
-                let j = u.choose_index(lines.len())?;
-                lines.swap(i, j);
-            }
-        }
+/// `SavedState::from_bytes` on `data`; when the first byte is odd, the rest gets a valid
+/// checksum (the FNV-1a of all but its last 8 bytes), so that the parser gets past it.
+pub fn parse_state(data: &[u8]) -> bool {
+    let Some((&first, rest)) = data.split_first() else {
+        return false;
+    };
+    let mut b = rest.to_vec();
+    if first & 1 == 1 && b.len() >= 16 {
+        let n = b.len() - 8;
+        let h = fnv1a(&b[..n]);
+        b[n..].copy_from_slice(&h.to_le_bytes());
     }
-    Ok(lines.join("\n"))
+    SavedState::from_bytes(&b).is_ok()
 }
 
-enum ParserInput {
-    State(Vec<u8>),
-    Design(String),
-    Case(String),
-}
-
-fn parser_input(
-    u: &mut Unstructured,
-    data: &Data,
-    targets: &[Target],
-    which: u8,
-) -> arbitrary::Result<ParserInput> {
-    Ok(match which {
-        0 => {
-            let mut b = if targets.is_empty() || u.ratio(1, 4)? {
-                Vec::<u8>::arbitrary(u)?
-            } else {
-                targets[u.choose_index(targets.len())?].state_seed.clone()
-            };
-            mutate_state(u, &mut b)?;
-            ParserInput::State(b)
-        }
-        1 => ParserInput::Design(if u.ratio(1, 10)? {
-            String::arbitrary(u)?
-        } else {
-            mutate_text(u, &data.design, false)?
-        }),
-        _ => ParserInput::Case(if u.ratio(1, 20)? {
-            String::arbitrary(u)?
-        } else {
-            mutate_text(u, &data.case, true)?
-        }),
-    })
-}
-
-/// Run one parser input: `Ok` with a coarse signature of the outcome (for the corpus), `Err`
-/// with the panic message if it panicked.
-fn run_parser(p: &ParserInput) -> Result<String, String> {
-    fn sig(prefix: &str, e: Option<String>) -> String {
-        format!(
-            "{prefix}:{}",
-            e.map_or("ok".to_string(), |e| e
-                .chars()
-                .filter(|c| c.is_alphabetic() || *c == ' ')
-                .take(24)
-                .collect::<String>())
-        )
+/// A case file's text through `parse_case` and, if it parses, `Case::validate`.
+pub fn parse_case_text(text: &str) -> bool {
+    match gridfmu_models::power::case::parse_case(text, "fuzz") {
+        Ok(c) => c.validate().is_ok(),
+        Err(_) => false,
     }
-    catch_unwind(AssertUnwindSafe(|| match p {
-        ParserInput::State(b) => sig(
-            "state",
-            SavedState::from_bytes(b).err().map(|e| e.to_string()),
-        ),
-        ParserInput::Design(s) => sig(
-            "design",
-            DesignFile::from_json(s).err().map(|e| e.to_string()),
-        ),
-        ParserInput::Case(s) => match parse_case(s, "fuzz") {
-            Ok(c) => sig("case-valid", c.validate().err().map(|e| e.to_string())),
-            Err(e) => sig("case", Some(e.to_string())),
-        },
-    }))
-    .map_err(|e| {
-        e.downcast_ref::<&str>()
-            .map(|s| s.to_string())
-            .or_else(|| e.downcast_ref::<String>().cloned())
-            .unwrap_or_else(|| "panic".into())
-    })
 }
 
-struct Data {
-    design: String,
-    case: String,
+/// A design file's text through `DesignFile::from_json`.
+pub fn parse_design_text(text: &str) -> bool {
+    gridfmu_models::control::design_file::DesignFile::from_json(text).is_ok()
 }
 
-// -------------------------------------------------------------------------------- driver ----
-
-struct Stats {
-    execs: u64,
-    fmi_calls: u64,
-    parser_inputs: u64,
-    failures: u64,
+/// A modelDescription.xml's text, read as the importer reads it (either version).
+pub fn read_description(xml: &str) -> bool {
+    gridfmu_host::import::Description::read(xml).is_ok()
 }
 
-/// Execute one input (the whole input is the execution: replaying it repeats it). Outcome
-/// signatures (function and status of every FMI call, parser result kinds) go into `sigs`.
-fn execute(
-    input: &[u8],
-    targets: &[Target],
-    targets3: &[fmi3::Target3],
-    data: &Data,
-    st: &mut Stats,
-    sigs: &mut Vec<String>,
-) -> Option<String> {
-    let mut u = Unstructured::new(input);
-    let sel = u.int_in_range(0u8..=9).unwrap_or(0);
-    st.execs += 1;
-    if sel < 6 && !targets.is_empty() {
-        // Two in six FMI executions go to the FMI 3.0 FMUs, where there are any.
-        let run = if sel >= 4 && !targets3.is_empty() {
-            fmi3::run_fmi3(&mut u, targets3, &mut st.fmi_calls)
-        } else {
-            run_fmi(&mut u, targets, &mut st.fmi_calls)
+/// Limits of the archive target: small, so that an execution stays fast (the importer's defaults
+/// are 2 GiB and 65 536 entries; the checks are the same code).
+pub const ARCHIVE_LIMITS: gridfmu_fmi::package::ExtractLimits =
+    gridfmu_fmi::package::ExtractLimits {
+        max_total_bytes: 8 << 20,
+        max_entries: 256,
+    };
+
+/// Bytes taken for a whole `.fmu` archive, as the importer takes one before it loads the binary:
+/// unpacked into a fresh folder under `scratch` within [`ARCHIVE_LIMITS`], its
+/// modelDescription.xml read ([`read_description`]), and the same file read straight from the
+/// archive as the SSP writer does (`ssp::read_model_description`). Returns an error when a file
+/// was written outside the extraction folder (the invariant), else whether it was accepted.
+pub fn open_archive(data: &[u8], scratch: &Path) -> Result<bool, String> {
+    let n = ARCHIVE_COUNTER.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let work = scratch.join(format!("a{}-{n}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&work);
+    let dir = work.join("x");
+    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let archive = work.join("in.fmu");
+    std::fs::write(&archive, data).map_err(|e| format!("{}: {e}", archive.display()))?;
+    let mut ok = gridfmu_fmi::package::extract_zip_within(&archive, &dir, ARCHIVE_LIMITS).is_ok();
+    if ok {
+        ok = match std::fs::read_to_string(dir.join("modelDescription.xml")) {
+            Ok(xml) => read_description(&xml),
+            Err(_) => false,
         };
-        match run {
-            Ok(tr) => {
-                for c in &tr.calls {
-                    let f = c.split('(').next().unwrap_or("");
-                    let r = c.rsplit("-> ").next().unwrap_or("");
-                    let r = if r.len() <= 2 {
-                        r
-                    } else if r.starts_with("0x0") || r == "NULL" {
-                        "null"
-                    } else {
-                        "ptr"
-                    };
-                    sigs.push(format!("{f}->{r}"));
-                }
-                tr.failure
-                    .map(|f| format!("{f}\ncall sequence:\n  {}", tr.calls.join("\n  ")))
-            }
-            Err(_) => None,
-        }
+    }
+    let _ = gridfmu_host::ssp::read_model_description(&archive);
+    // Nothing but the archive and the extraction folder may be in `work`.
+    let mut extra: Vec<String> = std::fs::read_dir(&work)
+        .map_err(|e| e.to_string())?
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n != "x" && n != "in.fmu")
+        .collect();
+    extra.sort();
+    let _ = std::fs::remove_dir_all(&work);
+    if extra.is_empty() {
+        Ok(ok)
     } else {
-        let which = (sel % 3) as u8;
-        let p = parser_input(&mut u, data, targets, which).ok()?;
-        st.parser_inputs += 1;
-        let r = run_parser(&p);
-        if let Ok(sg) = &r {
-            sigs.push(sg.clone())
-        }
-        r.err().map(|m| {
-            let what = match p {
-                ParserInput::State(_) => "SavedState::from_bytes",
-                ParserInput::Design(_) => "DesignFile::from_json",
-                ParserInput::Case(_) => "parse_case",
-            };
-            format!("{what} panicked: {m}")
-        })
+        Err(format!(
+            "the archive wrote outside its extraction folder: {extra:?}"
+        ))
     }
 }
 
-fn usage() -> ! {
-    eprintln!(
-        "usage: fuzz-calls [--execs N] [--seed S] [--fmu-dir DIR] [--corpus DIR] [--crashes DIR] [--data DIR] [--replay FILE] [--save-corpus DIR] [--asan-selftest]"
-    );
-    std::process::exit(2)
-}
+static ARCHIVE_COUNTER: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
 
-fn main() {
-    let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let mut execs: u64 = 2000;
-    let mut seed: u64 = 1;
-    let mut fmu_dir: Option<PathBuf> = None;
-    let mut corpus = here.join("corpus");
-    let mut crashes = here.join("crashes");
-    let mut data_dir = here.join("../data");
-    let mut replay: Option<PathBuf> = None;
-    let mut save_corpus: Option<PathBuf> = None;
-    let mut selftest = false;
-    let mut args = std::env::args().skip(1);
-    while let Some(a) = args.next() {
-        let mut val = || args.next().unwrap_or_else(|| usage());
-        match a.as_str() {
-            "--execs" => execs = val().parse().unwrap_or_else(|_| usage()),
-            "--seed" => seed = val().parse().unwrap_or_else(|_| usage()),
-            "--fmu-dir" => fmu_dir = Some(val().into()),
-            "--corpus" => corpus = val().into(),
-            "--crashes" => crashes = val().into(),
-            "--data" => data_dir = val().into(),
-            "--replay" => replay = Some(val().into()),
-            "--save-corpus" => save_corpus = Some(val().into()),
-            "--asan-selftest" => selftest = true,
-            _ => usage(),
-        }
-    }
-    let read = |p: PathBuf| {
-        std::fs::read_to_string(&p).unwrap_or_else(|e| {
-            eprintln!("fuzz: {}: {e}", p.display());
-            std::process::exit(2)
-        })
-    };
-    let data = Data {
-        design: read(data_dir.join("designs/test-diagonal-7.json")),
-        case: read(data_dir.join("cases/ne39-pai.toml")),
-    };
-    let targets = match &fmu_dir {
-        Some(d) => load_targets(d).unwrap_or_else(|e| {
-            eprintln!("fuzz: {e}");
-            std::process::exit(2)
-        }),
-        None => {
-            eprintln!("fuzz: no --fmu-dir: fuzzing the parsers only");
-            vec![]
-        }
-    };
-    let targets3 = match &fmu_dir {
-        Some(d) => fmi3::load_targets3(&d.join("fmi3")).unwrap_or_else(|e| {
-            eprintln!("fuzz: {e}");
-            std::process::exit(2)
-        }),
-        None => vec![],
-    };
-    if selftest {
-        // Proof that ASan watches the FMU library: lie to fmi2SerializeFMUstate about the size of
-        // the buffer (a host bug); under ASan this must die with a heap-buffer-overflow report.
-        let t = targets.first().unwrap_or_else(|| {
-            eprintln!("fuzz: --asan-selftest needs --fmu-dir");
-            std::process::exit(2)
-        });
-        let inst =
-            Instance::new(&t.fmu, "selftest", InstantiateOptions::default()).expect("instantiate");
-        let api = t.fmu.fmi2().expect("the harness fuzzes FMI 2.0 FMUs").api;
-        let mut s: Fmi2FmuState = std::ptr::null_mut();
-        let mut size = 0usize;
-        unsafe {
-            (api.get_fmu_state)(inst.raw(), &mut s);
-            (api.serialized_fmu_state_size)(inst.raw(), s, &mut size);
-            let mut buf = vec![0u8; size / 2];
-            let r = (api.serialize_fmu_state)(inst.raw(), s, buf.as_mut_ptr() as *mut c_char, size);
-            println!(
-                "fuzz: selftest NOT caught (status {r}, {} bytes into a {}-byte buffer): no ASan?",
-                size,
-                buf.len()
-            );
-            (api.free_fmu_state)(inst.raw(), &mut s);
-        }
-        std::process::exit(3);
-    }
-    let mut st = Stats {
-        execs: 0,
-        fmi_calls: 0,
-        parser_inputs: 0,
-        failures: 0,
-    };
+// ---------------------------------------------------------------------- the ASan self-test ----
 
-    if let Some(f) = replay {
-        let input = std::fs::read(&f).unwrap_or_else(|e| {
-            eprintln!("fuzz: {}: {e}", f.display());
-            std::process::exit(2)
-        });
-        let r = execute(&input, &targets, &targets3, &data, &mut st, &mut Vec::new());
-        match r {
-            Some(m) => {
-                println!("replay {}: FAILURE\n{m}", f.display());
-                std::process::exit(1)
-            }
-            None => {
-                println!(
-                    "replay {}: ok ({} FMI calls, {} parser inputs)",
-                    f.display(),
-                    st.fmi_calls,
-                    st.parser_inputs
-                );
-                return;
-            }
-        }
-    }
-
-    let mut seeds: Vec<Vec<u8>> = std::fs::read_dir(&corpus)
-        .map(|rd| {
-            let mut v: Vec<PathBuf> = rd
-                .filter_map(|e| e.ok().map(|e| e.path()))
-                .filter(|p| p.is_file())
-                .collect();
-            v.sort();
-            v.into_iter()
-                .filter_map(|p| std::fs::read(p).ok())
-                .collect()
-        })
-        .unwrap_or_default();
-    seeds.retain(|s| !s.is_empty());
-    let _ = std::fs::create_dir_all(&crashes);
-    let inflight = crashes.join("inflight.bin");
-    let mut rng = SplitMix(seed);
-    let start = std::time::Instant::now();
-    // Seed-corpus files first, as they are (regressions), then generated and mutated inputs.
-    let total = execs.max(seeds.len() as u64);
-    let n_seeds = seeds.len();
-    let mut pool = seeds.clone();
-    let mut seen = std::collections::HashSet::new();
-    if let Some(d) = &save_corpus {
-        let _ = std::fs::create_dir_all(d);
-    }
-    for k in 0..total {
-        let input: Vec<u8> = if (k as usize) < seeds.len() {
-            seeds[k as usize].clone()
-        } else if !pool.is_empty() && rng.below(2) == 0 {
-            let mut b = pool[rng.below(pool.len())].clone();
-            for _ in 0..1 + rng.below(8) {
-                let i = rng.below(b.len());
-                b[i] = rng.next() as u8;
-            }
-            let extra = rng.below(64);
-            b.extend(rng.bytes(extra));
-            b
-        } else {
-            let n = 64 + rng.below(2048);
-            rng.bytes(n)
-        };
-        let _ = std::fs::write(&inflight, &input);
-        let mut sigs = Vec::new();
-        let res = execute(&input, &targets, &targets3, &data, &mut st, &mut sigs);
-        // Coverage-less feedback: an input that produced an outcome never seen before (a function
-        // returning a status it had not returned, a new parser error kind) joins the corpus.
-        let mut new = false;
-        for sg in sigs {
-            new |= seen.insert(sg);
-        }
-        if new && res.is_none() && (k as usize) >= n_seeds && pool.len() < 400 {
-            if let Some(d) = &save_corpus {
-                let _ = std::fs::write(d.join(format!("{:016x}", fnv1a(&input))), &input);
-            }
-            pool.push(input.clone());
-        }
-        if let Some(msg) = res {
-            st.failures += 1;
-            let name = format!("crash-{:016x}.bin", fnv1a(&input));
-            let path = crashes.join(&name);
-            let _ = std::fs::write(&path, &input);
-            let _ = std::fs::write(crashes.join(format!("{name}.txt")), &msg);
-            eprintln!("fuzz: FAILURE in execution {k}: {msg}");
-            eprintln!(
-                "fuzz: saved {}; replay with: fuzz-calls --replay {} {}",
-                path.display(),
-                path.display(),
-                fmu_dir
-                    .as_ref()
-                    .map(|d| format!("--fmu-dir {}", d.display()))
-                    .unwrap_or_default()
-            );
-        }
-    }
-    let _ = std::fs::remove_file(&inflight);
-    println!(
-        "fuzz: {} executions, {} FMI calls, {} parser inputs, corpus of {} saved inputs, {} failures ({:.1} s, {} FMI 2.0 + {} FMI 3.0 FMUs, seed {seed}, {} seed files, {} distinct outcomes)",
-        st.execs,
-        st.fmi_calls,
-        st.parser_inputs,
-        pool.len(),
-        st.failures,
-        start.elapsed().as_secs_f64(),
-        targets.len(),
-        targets3.len(),
-        n_seeds,
-        seen.len()
-    );
-    if st.failures > 0 {
-        std::process::exit(1);
+/// Proof that ASan watches the FMU library: lie to fmi2SerializeFMUstate about the size of the
+/// buffer (a host bug); under ASan this dies with a heap-buffer-overflow report inside the FMU.
+pub fn asan_selftest(t: &Target) -> String {
+    let inst = match Instance::new(&t.fmu, "selftest", InstantiateOptions::default()) {
+        Ok(i) => i,
+        Err(e) => return format!("selftest: cannot instantiate: {e}"),
+    };
+    let Some(api) = t.fmu.fmi2().map(|f| f.api) else {
+        return "selftest: not an FMI 2.0 FMU".into();
+    };
+    let mut s: Fmi2FmuState = std::ptr::null_mut();
+    let mut size = 0usize;
+    // SAFETY: deliberately wrong (a buffer half the size passed); ASan must stop the process.
+    unsafe {
+        (api.get_fmu_state)(inst.raw(), &mut s);
+        (api.serialized_fmu_state_size)(inst.raw(), s, &mut size);
+        let mut buf = vec![0u8; size / 2];
+        let r = (api.serialize_fmu_state)(inst.raw(), s, buf.as_mut_ptr() as *mut c_char, size);
+        (api.free_fmu_state)(inst.raw(), &mut s);
+        format!(
+            "selftest NOT caught (status {r}, {size} bytes into a {}-byte buffer): no ASan?",
+            buf.len()
+        )
     }
 }
