@@ -9,7 +9,8 @@
 # Shares: the FMI targets get 3 parts each (where the state space is; an execution instantiates an
 # FMU and steps the plant: tens to hundreds per second), the two fast parsers (FMU states, design
 # JSON: thousands per second) 2 parts, the case TOML, modelDescription and archive targets 1 part.
-# Writes target/campaign/<target>.log, <target>.cov and summary.md (the numbers of docs/reliability.md).
+# Writes target/campaign/<target>.<start time>.log (one per round: a later campaign adds to the
+# totals), <target>.cov (the latest replay) and summary.md (the numbers of docs/reliability.md).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 HOURS="${1:-1}"
@@ -27,10 +28,11 @@ for t in $TARGETS; do
   secs=$((total * $(share "$t") / parts))
   mkdir -p "$here/target/fuzz-corpus/$t" "$here/corpus/$t" "$here/target/artifacts/$t"
   echo "campaign: $t for $secs s ($(date -u +%H:%M:%S))"
+  log="$camp/$t.$(date -u +%Y%m%dT%H%M%S).log"
   "$out/$t" "$here/target/fuzz-corpus/$t" "$here/corpus/$t" -max_total_time="$secs" \
     -rss_limit_mb=4096 -timeout=60 -print_final_stats=1 \
-    -artifact_prefix="$here/target/artifacts/$t/" >"$camp/$t.log" 2>&1 \
-    || echo "campaign: $t stopped with a finding: see $camp/$t.log and target/artifacts/$t/"
+    -artifact_prefix="$here/target/artifacts/$t/" >"$log" 2>&1 \
+    || echo "campaign: $t stopped with a finding: see $log and target/artifacts/$t/"
   # Coverage: replay the whole corpus once; libFuzzer symbolizes the covered and uncovered edges.
   "$out/$t" "$here/target/fuzz-corpus/$t" "$here/corpus/$t" -runs=0 -print_coverage=1 \
     >"$camp/$t.cov" 2>&1 || true

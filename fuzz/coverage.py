@@ -5,13 +5,14 @@ libFuzzer's final stats, and the edge coverage of gridfmu's own code from libFuz
     python3 fuzz/coverage.py target/campaign fmi2_calls fmu_state ...
 
 Coverage counts the edges of functions whose source is under crates/<crate>/src/ (std and the
-dependencies are left out). A function that appears in several loaded copies of the FMU library
-(each unpacked FMU loads its own) counts once, with its best copy; "all targets" takes each
-function's best over the targets, a lower bound of the union (libFuzzer reports edges per
-function, not which ones)."""
+dependencies are left out). A function that appears in several copies (each unpacked FMU loads its
+own copy of the library; several targets link the same code) counts once: an edge is covered when
+some copy covered it, with edges told apart by the source line libFuzzer gives for each uncovered
+one (a multiset intersection, so two edges on one line are still two)."""
 
 import re
 import sys
+from collections import Counter
 from pathlib import Path
 
 FUNC = re.compile(r"^(FULL|UN)?COVERED_FUNC: hits: (\d+) edges: (\d+)/(\d+) (.*) (\S+?):(\d+)$")
@@ -36,25 +37,46 @@ def stats(log: str):
 
 
 def coverage(report: str):
-    """{(crate, file, function): (covered, total)} over gridfmu's own functions."""
-    best = {}
-    for line in report.splitlines():
-        m = FUNC.match(line.strip())
+    """{(crate, file, function): (total edges, Counter of uncovered edges by line, or None when the
+    function was never entered)} over gridfmu's own functions."""
+    funcs = {}
+    cur = None
+    for raw in report.splitlines():
+        line = raw.strip()
+        if line.startswith("UNCOVERED_PC:") and cur is not None:
+            if cur[1] is not None:
+                cur[1][line.split(":", 1)[1].strip()] += 1
+            continue
+        m = FUNC.match(line)
+        cur = None
         if not m:
             continue
         covered, total, func, path = int(m[3]), int(m[4]), m[5], m[6]
         c = CRATE.search(path)
         if not c:
             continue
-        key = (c[1], c[2], func)
-        if key not in best or best[key][0] < covered:
-            best[key] = (covered, total)
-    return best
+        cur = [total, None if covered == 0 else Counter()]
+        funcs.setdefault((c[1], c[2], func), []).append(cur)
+    return funcs
+
+
+def merge(copies):
+    """Covered edges of a function over its copies (loaded libraries, targets): the edges
+    uncovered in every copy that entered it, counted by line (a multiset intersection)."""
+    total = max(t for t, _ in copies)
+    entered = [u for _, u in copies if u is not None]
+    if not entered:
+        return 0, total
+    common = entered[0]
+    for u in entered[1:]:
+        common = common & u
+    return total - sum(common.values()), total
 
 
 def by_crate(funcs):
     out = {}
-    for (crate, _, _), (c, t) in funcs.items():
+    for (crate, _, _), copies in funcs.items():
+        c, t = merge(copies)
         a = out.setdefault(crate, [0, 0, 0, 0])
         a[0] += c
         a[1] += t
@@ -76,17 +98,20 @@ def main():
     print("|---|---:|---:|---:|---:|---|")
     per_target = {}
     for t in targets:
-        log = (camp / f"{t}.log").read_text(errors="replace") if (camp / f"{t}.log").exists() else ""
-        s = stats(log)
-        total_execs += s["execs"] or 0
-        print(f"| {t} | {s['execs'] or '?':,} | {s['rate'] or '?'} | {s['cov'] or '?'} | {s['corpus'] or '?'} | {'yes: see log' if s['finding'] else 'none'} |"
-              .replace("?,", "?"))
+        # One log per round (campaign.sh), in the order they ran.
+        rounds = [stats(f.read_text(errors="replace")) for f in sorted(camp.glob(f"{t}.*.log"))]
+        execs = sum(r["execs"] or 0 for r in rounds)
+        secs = sum((r["execs"] or 0) / r["rate"] for r in rounds if r["rate"])
+        last = rounds[-1] if rounds else stats("")
+        total_execs += execs
+        rate = f"{execs / secs:,.0f}" if secs else "?"
+        finding = "yes: see its log" if any(r["finding"] for r in rounds) else "none"
+        print(f"| {t} | {execs:,} | {rate} | {last['cov'] or '?'} | {last['corpus'] or '?'} | {finding} |")
         cov_file = camp / f"{t}.cov"
         funcs = coverage(cov_file.read_text(errors="replace")) if cov_file.exists() else {}
         per_target[t] = by_crate(funcs)
         for k, v in funcs.items():
-            if k not in union or union[k][0] < v[0]:
-                union[k] = v
+            union.setdefault(k, []).extend(v)
     print(f"\nTotal: {total_execs:,} executions.\n")
     crates = sorted({c for d in per_target.values() for c in d} | set(by_crate(union)))
     print("Edge coverage of gridfmu's code (edges covered / edges in the functions of the binary it loads):\n")
@@ -98,6 +123,18 @@ def main():
             a = d.get(c)
             cells.append(f"{pct(a[0], a[1])} ({a[0]}/{a[1]})" if a else "–")
         print(f"| {t} | " + " | ".join(cells) + " |")
+    files = {}
+    for (crate, path, _), copies in union.items():
+        c, t = merge(copies)
+        a = files.setdefault(f"crates/{crate}/src/{path}", [0, 0])
+        a[0] += c
+        a[1] += t
+    print("\nPer file, all targets (files with at least 200 edges):\n")
+    print("| file | edges covered | of | coverage |")
+    print("|---|---:|---:|---:|")
+    for f, (c, t) in sorted(files.items()):
+        if t >= 200:
+            print(f"| `{f}` | {c} | {t} | {pct(c, t)} |")
 
 
 if __name__ == "__main__":
