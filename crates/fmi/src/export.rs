@@ -916,8 +916,10 @@ mod tests {
     fn factory(_: &Path) -> Result<ModelBundle, String> {
         let mut b = TableBuilder::new();
         b.real_input("u", 0.0).range(Some(-1.0), Some(1.0));
-        b.integer_parameter("n", 3, true);
+        b.integer_parameter("n", 3, true)
+            .range(Some(0.0), Some(10.0));
         b.boolean_parameter("on", false, true);
+        b.boolean_parameter("off", true, true);
         let info = ModelInfo {
             model_name: "P".into(),
             model_identifier: "P".into(),
@@ -1014,6 +1016,30 @@ mod tests {
                 Fmi2Status::Ok
             );
             assert_eq!(n, 7);
+            // Integers are checked against their bounds, [0, 10] here.
+            for bad in [11, -1] {
+                assert_eq!(
+                    set::<IntegerValue>(c, vr.as_ptr(), 1, &bad),
+                    Fmi2Status::Error
+                );
+            }
+            assert_eq!(
+                get::<IntegerValue>(c, vr.as_ptr(), 1, &mut n),
+                Fmi2Status::Ok
+            );
+            assert_eq!(n, 7);
+            // Two Booleans in one call (no bounds: nothing indexes past them).
+            let vrs = [1u32, 0];
+            assert_eq!(
+                set::<BooleanValue>(c, vrs.as_ptr(), 2, [0, -5].as_ptr()),
+                Fmi2Status::Ok
+            );
+            let mut bs = [7, 7];
+            assert_eq!(
+                get::<BooleanValue>(c, [0u32, 1].as_ptr(), 2, bs.as_mut_ptr()),
+                Fmi2Status::Ok
+            );
+            assert_eq!(bs, [1, 0]);
             // This FMU has no String variable; NULL arrays are refused.
             let s = c"x".as_ptr();
             assert_eq!(set::<StringValue>(c, vr.as_ptr(), 1, &s), Fmi2Status::Error);

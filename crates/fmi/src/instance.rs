@@ -716,3 +716,475 @@ impl Instance {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const PHASES: [Phase; 9] = [
+        Phase::Instantiated,
+        Phase::InitializationMode,
+        Phase::StepComplete,
+        Phase::StepInProgress,
+        Phase::StepFailed,
+        Phase::StepCanceled,
+        Phase::Terminated,
+        Phase::Error,
+        Phase::Fatal,
+    ];
+    const OPS: [Op; 14] = [
+        Op::SetDebugLogging,
+        Op::SetupExperiment,
+        Op::EnterInitializationMode,
+        Op::ExitInitializationMode,
+        Op::Terminate,
+        Op::Reset,
+        Op::Get,
+        Op::Set,
+        Op::FmuState,
+        Op::SetInputDerivatives,
+        Op::GetOutputDerivatives,
+        Op::DoStep,
+        Op::CancelStep,
+        Op::GetStatus,
+    ];
+
+    /// The FMI 2.0 state table, transcribed from docs/model.md §F.2 (which follows the FMI 2.0
+    /// standard's §4.2.4 table where it is silent), one string of phase initials per row:
+    /// I Instantiated, N InitializationMode, C StepComplete, P StepInProgress, F StepFailed,
+    /// X StepCanceled, T Terminated, E Error. Fatal allows none of them (only fmi2FreeInstance).
+    fn fmi2_row(op: Op) -> &'static str {
+        match op {
+            // "Reset, FreeInstance, FMU-state functions: every state after Instantiate";
+            // fmi2SetDebugLogging likewise (§4.2.4).
+            Op::SetDebugLogging | Op::Reset | Op::FmuState => "INCPFXTE",
+            Op::SetupExperiment | Op::EnterInitializationMode => "I",
+            Op::ExitInitializationMode => "N",
+            Op::Terminate => "CF",
+            // §F.2 "not Instantiated"; §4.2.4 also allows fmi2Get* in Error (for diagnosis).
+            Op::Get => "NCFXTE",
+            Op::Set | Op::SetInputDerivatives => "INC",
+            Op::GetOutputDerivatives => "CFXTE",
+            Op::DoStep => "C",
+            Op::CancelStep => "P",
+            Op::GetStatus => "CPFT",
+        }
+    }
+
+    fn initial(p: Phase) -> char {
+        match p {
+            Phase::Instantiated => 'I',
+            Phase::InitializationMode => 'N',
+            Phase::StepComplete => 'C',
+            Phase::StepInProgress => 'P',
+            Phase::StepFailed => 'F',
+            Phase::StepCanceled => 'X',
+            Phase::Terminated => 'T',
+            Phase::Error => 'E',
+            Phase::Fatal => '!',
+        }
+    }
+
+    #[test]
+    fn the_fmi2_state_table_is_the_documented_one() {
+        for op in OPS {
+            for p in PHASES {
+                let expected = fmi2_row(op).contains(initial(p));
+                assert_eq!(
+                    allowed(op, p, FmiVersion::Fmi2),
+                    expected,
+                    "{op:?} in {p:?}"
+                );
+            }
+        }
+    }
+
+    /// FMI 3.0 differs in three cells (the doc of `allowed`): fmi3Get* in Instantiated
+    /// (FMI 3.0 §2.3.3, start values), and, with no StepFailed state (§2.2.4, after fmi3Discard
+    /// "the FMU is in the same state as before the call"), set and step there.
+    #[test]
+    fn the_fmi3_state_table_differs_in_three_cells() {
+        let differs = [
+            (Op::Get, Phase::Instantiated),
+            (Op::Set, Phase::StepFailed),
+            (Op::DoStep, Phase::StepFailed),
+        ];
+        for op in OPS {
+            for p in PHASES {
+                let fmi2 = allowed(op, p, FmiVersion::Fmi2);
+                let fmi3 = allowed(op, p, FmiVersion::Fmi3);
+                if differs.contains(&(op, p)) {
+                    assert!(!fmi2 && fmi3, "{op:?} in {p:?}");
+                } else {
+                    assert_eq!(fmi3, fmi2, "{op:?} in {p:?}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn phase_codes_are_distinct_and_round_trip() {
+        for (i, p) in PHASES.into_iter().enumerate() {
+            assert_eq!(p.code() as usize, i, "{p:?}");
+            assert_eq!(Phase::from_code(p.code()), Some(p));
+        }
+        assert_eq!(Phase::from_code(PHASES.len() as u8), None);
+        assert_eq!(Phase::from_code(u8::MAX), None);
+    }
+
+    // ---- Instance behaviour, on a model whose results are known in closed form ----
+
+    use crate::model::ModelError;
+    use crate::types::Fmi2CallbackFunctions;
+    use crate::variables::TableBuilder;
+
+    /// y = x, dx/dt = k·u (Euler over a step is exact for constant u), terminating at
+    /// `stop_at` s; `nan` makes the step's output NaN; a negative u gives a warning.
+    struct Integrator {
+        x: f64,
+        stop_at: f64,
+        nan: bool,
+    }
+    const U: u32 = 0; // Real vrs in declaration order: u, y, k
+    const Y: u32 = 1;
+    const K: u32 = 2;
+    const N: u32 = 0; // Integer vr of the fixed parameter n
+
+    impl Model for Integrator {
+        fn initialize(
+            &mut self,
+            v: &mut Values,
+            _: f64,
+            _: &mut Messages,
+        ) -> Result<(), ModelError> {
+            v.reals[Y as usize] = self.x;
+            Ok(())
+        }
+        fn do_step(
+            &mut self,
+            v: &mut Values,
+            t: f64,
+            h: f64,
+            msgs: &mut Messages,
+        ) -> Result<StepOutcome, ModelError> {
+            if t + h > self.stop_at {
+                self.x += v.reals[K as usize] * v.reals[U as usize] * (self.stop_at - t);
+                v.reals[Y as usize] = self.x;
+                return Ok(StepOutcome::Terminated {
+                    time: self.stop_at,
+                    reason: "test stop".into(),
+                });
+            }
+            if v.reals[U as usize] < 0.0 {
+                msgs.warning("negative input");
+            }
+            self.x += v.reals[K as usize] * v.reals[U as usize] * h;
+            v.reals[Y as usize] = if self.nan { f64::NAN } else { self.x };
+            Ok(StepOutcome::Completed)
+        }
+        fn update_outputs(&mut self, v: &mut Values) {
+            v.reals[Y as usize] = self.x;
+        }
+        fn save_state(&self) -> Vec<f64> {
+            vec![self.x]
+        }
+        fn restore_state(&mut self, d: &[f64], _: &Values) -> Result<(), ModelError> {
+            self.x = d[0];
+            Ok(())
+        }
+        fn reset(&mut self) {
+            self.x = 0.0;
+        }
+    }
+
+    fn instance(version: FmiVersion, stop_at: f64, nan: bool) -> Instance {
+        let mut b = TableBuilder::new();
+        b.real_input("u", 0.0).range(Some(-1.0), Some(1.0));
+        b.real_output("y");
+        b.real_parameter("k", 1.0, true);
+        b.integer_parameter("n", 3, false);
+        let info = ModelInfo {
+            model_name: "I".into(),
+            model_identifier: "I".into(),
+            description: String::new(),
+            default_experiment: None,
+            units: vec![],
+            can_get_set_state: true,
+        };
+        let bundle = ModelBundle {
+            info: Arc::new(info),
+            table: Arc::new(b.build(&[]).unwrap()),
+            model: Box::new(Integrator {
+                x: 0.0,
+                stop_at,
+                nan,
+            }),
+        };
+        let cb = Fmi2CallbackFunctions {
+            logger: None,
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
+            component_environment: std::ptr::null_mut(),
+        };
+        let logger = Logger::new(cb, "t", false);
+        match version {
+            FmiVersion::Fmi2 => Instance::new(bundle, logger),
+            FmiVersion::Fmi3 => Instance::new_fmi3(bundle, logger, false),
+        }
+    }
+
+    fn started(version: FmiVersion, start: f64, stop: Option<f64>) -> Instance {
+        let mut i = instance(version, f64::INFINITY, false);
+        i.setup_experiment(start, stop).unwrap();
+        i.enter_initialization_mode().unwrap();
+        assert_eq!(i.exit_initialization_mode(), Ok(Fmi2Status::Ok));
+        assert_eq!(i.phase(), Phase::StepComplete);
+        i
+    }
+
+    fn set_real(i: &mut Instance, vr: u32, x: f64) -> CallResult {
+        i.prepare_set("fmi2SetReal", VarType::Real, &[vr], Some(&[x]))?;
+        i.apply_set("fmi2SetReal", VarType::Real, &[vr], [x].into_iter(), |v| {
+            &mut v.reals
+        })
+    }
+
+    #[test]
+    fn setup_experiment_checks_its_times() {
+        let mut i = instance(FmiVersion::Fmi2, f64::INFINITY, false);
+        for (start, stop) in [
+            (f64::NAN, None),
+            (f64::INFINITY, None),
+            (0.0, Some(f64::NAN)),
+            (0.0, Some(f64::INFINITY)),
+            (1.0, Some(0.5)),
+        ] {
+            assert_eq!(
+                i.setup_experiment(start, stop),
+                Err(Fmi2Status::Error),
+                "{start} {stop:?}"
+            );
+            assert_eq!((i.phase(), i.time()), (Phase::Instantiated, 0.0));
+        }
+        // A stop time equal to the start time is allowed (an empty experiment).
+        assert_eq!(i.setup_experiment(2.0, Some(2.0)), Ok(()));
+        assert_eq!(i.setup_experiment(1.5, Some(4.0)), Ok(()));
+        assert_eq!((i.time(), i.last_successful_time()), (1.5, 1.5));
+    }
+
+    #[test]
+    fn do_step_refuses_bad_sizes_and_points_and_integrates() {
+        let mut i = started(FmiVersion::Fmi2, 1.0, Some(3.0));
+        set_real(&mut i, U, 0.5).unwrap();
+        for (t, h) in [
+            (1.0, 0.0),
+            (1.0, -0.25),
+            (1.0, f64::NAN),
+            (1.0, f64::INFINITY),
+            (f64::NAN, 0.5),
+            (1.5, 0.5),   // ahead of the FMU's time
+            (0.999, 0.5), // behind it
+            (1.0, 2.5),   // past the stop time 3 s
+        ] {
+            assert_eq!(i.do_step(t, h), Err(Fmi2Status::Error), "t {t} h {h}");
+            assert_eq!((i.time(), i.phase()), (1.0, Phase::StepComplete));
+        }
+        // Within the relative tolerance (1e-9) of the FMU's time: accepted.
+        assert_eq!(i.do_step(1.0 + 1e-12, 1.0), Ok(Fmi2Status::Ok));
+        assert!((i.time() - 2.0).abs() < 1e-11);
+        assert_eq!(i.last_successful_time(), i.time());
+        // y = ∫ k·u dt = 1 · 0.5 · 1 s.
+        i.prepare_get("fmi2GetReal", VarType::Real, &[Y]).unwrap();
+        assert!((i.values.reals[Y as usize] - 0.5).abs() < 1e-12);
+        // A model's warning makes the step's status fmi2Warning.
+        set_real(&mut i, U, -0.5).unwrap();
+        let t = i.time();
+        assert_eq!(i.do_step(t, 0.25), Ok(Fmi2Status::Warning));
+        set_real(&mut i, U, 0.5).unwrap();
+        let t = i.time();
+        assert_eq!(i.do_step(t, 0.25), Ok(Fmi2Status::Ok));
+        // A step ending exactly at the stop time is allowed.
+        let t = i.time();
+        assert_eq!(i.do_step(t, 3.0 - t), Ok(Fmi2Status::Ok));
+        assert!(!i.terminated());
+    }
+
+    /// A master that accumulates 10⁴ steps of 0.1 s reaches 1000 s with a rounding error of
+    /// about 1.6e-10 s (0.1 is not a binary fraction); the stop-time check must accept that
+    /// last step (its tolerance is relative, 1e-9 of the stop time).
+    #[test]
+    fn an_accumulated_master_time_reaches_a_large_stop_time() {
+        let mut i = started(FmiVersion::Fmi2, 0.0, Some(1000.0));
+        let (mut t, h) = (0.0f64, 0.1f64);
+        let mut steps = 0;
+        while t < 1000.0 - h / 2.0 {
+            assert_eq!(
+                i.do_step(t, h),
+                Ok(Fmi2Status::Ok),
+                "step {steps} at t = {t}"
+            );
+            t += h;
+            steps += 1;
+        }
+        assert_eq!(steps, 10_000);
+        assert!(
+            t > 1000.0,
+            "the rounding this test is about happened: t = {t}"
+        );
+    }
+
+    #[test]
+    fn a_set_is_checked_against_bounds_finiteness_and_variability() {
+        let i = instance(FmiVersion::Fmi2, f64::INFINITY, false);
+        // Before initialisation a fixed parameter may be set; outputs never.
+        i.prepare_set("fmi2SetInteger", VarType::Integer, &[N], None)
+            .unwrap();
+        assert!(
+            i.prepare_set("fmi2SetReal", VarType::Real, &[Y], Some(&[0.0]))
+                .is_err()
+        );
+        let mut i = started(FmiVersion::Fmi2, 0.0, None);
+        for x in [1.5, -1.0001, f64::NAN, f64::INFINITY] {
+            assert_eq!(set_real(&mut i, U, x), Err(Fmi2Status::Error), "u = {x}");
+            assert_eq!(i.values.reals[U as usize], 0.0);
+        }
+        assert_eq!(set_real(&mut i, U, 1.0), Ok(()));
+        assert_eq!(set_real(&mut i, U, -1.0), Ok(()));
+        // After initialisation: tunable yes, fixed no, unknown vr no.
+        assert_eq!(set_real(&mut i, K, 2.0), Ok(()));
+        assert!(
+            i.prepare_set("fmi2SetInteger", VarType::Integer, &[N], None)
+                .is_err()
+        );
+        assert!(
+            i.prepare_set("fmi2SetReal", VarType::Real, &[7], Some(&[0.0]))
+                .is_err()
+        );
+        assert!(
+            i.check_vrs("fmi2GetReal", VarType::Real, &[0, 1, 2])
+                .is_ok()
+        );
+        assert!(i.check_vrs("fmi2GetReal", VarType::Real, &[0, 3]).is_err());
+        assert!(
+            i.check_vrs("fmi2GetInteger", VarType::Integer, &[1])
+                .is_err()
+        );
+    }
+
+    #[test]
+    fn termination_discards_and_fmi3_discards_again_without_moving() {
+        for version in [FmiVersion::Fmi2, FmiVersion::Fmi3] {
+            let mut i = instance(version, 0.75, false);
+            i.setup_experiment(0.0, None).unwrap();
+            i.enter_initialization_mode().unwrap();
+            i.exit_initialization_mode().unwrap();
+            set_real(&mut i, U, 1.0).unwrap();
+            assert_eq!(i.do_step(0.0, 0.5), Ok(Fmi2Status::Ok));
+            assert_eq!(i.do_step(0.5, 0.5), Ok(Fmi2Status::Discard));
+            assert_eq!(i.phase(), Phase::StepFailed);
+            assert!(i.terminated());
+            assert_eq!((i.time(), i.last_successful_time()), (0.75, 0.75));
+            match version {
+                FmiVersion::Fmi2 => assert_eq!(i.do_step(0.75, 0.5), Err(Fmi2Status::Error)),
+                FmiVersion::Fmi3 => assert_eq!(i.do_step(0.75, 0.5), Ok(Fmi2Status::Discard)),
+            }
+            assert_eq!(i.time(), 0.75);
+            // y = 1 · 1 · 0.75 s, and Terminate is allowed from StepFailed.
+            assert!((i.values.reals[Y as usize] - 0.75).abs() < 1e-12);
+            assert_eq!(i.terminate(), Ok(()));
+        }
+    }
+
+    #[test]
+    fn a_non_finite_output_is_an_error_and_never_reaches_the_host() {
+        let mut i = instance(FmiVersion::Fmi2, f64::INFINITY, true);
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+        assert_eq!(i.do_step(0.0, 0.1), Err(Fmi2Status::Error));
+        assert_eq!(i.phase(), Phase::Error);
+        assert!(i.values.reals.iter().all(|x| x.is_finite()));
+    }
+
+    #[test]
+    fn a_saved_state_puts_time_values_and_model_back() {
+        let mut i = started(FmiVersion::Fmi2, 0.0, Some(10.0));
+        set_real(&mut i, U, 1.0).unwrap();
+        i.do_step(0.0, 1.0).unwrap();
+        let s = i.save();
+        assert_eq!(Phase::from_code(s.phase), Some(Phase::StepComplete));
+        i.do_step(1.0, 2.0).unwrap();
+        set_real(&mut i, U, -1.0).unwrap();
+        i.restore("fmi2SetFMUstate", &s).unwrap();
+        assert_eq!((i.time(), i.last_successful_time()), (1.0, 1.0));
+        assert_eq!(i.values.reals[U as usize], 1.0);
+        // The model's x came back too: one more second at u = 1 gives y = 2.
+        i.do_step(1.0, 1.0).unwrap();
+        i.prepare_get("fmi2GetReal", VarType::Real, &[Y]).unwrap();
+        assert!((i.values.reals[Y as usize] - 2.0).abs() < 1e-12);
+        // A state of another interface, or with another shape, is refused and changes nothing.
+        let mut other = s.clone();
+        other.guid.push('x');
+        assert!(i.restore("fmi2SetFMUstate", &other).is_err());
+        let mut other = s.clone();
+        other.values.reals.pop();
+        assert!(i.restore("fmi2SetFMUstate", &other).is_err());
+        let mut other = s;
+        other.phase = Phase::Fatal.code();
+        assert!(i.restore("fmi2SetFMUstate", &other).is_err());
+        assert_eq!(i.time(), 2.0);
+    }
+
+    #[test]
+    fn reset_returns_to_a_fresh_instance() {
+        let mut i = started(FmiVersion::Fmi2, 1.0, Some(5.0));
+        set_real(&mut i, U, 1.0).unwrap();
+        i.do_step(1.0, 1.0).unwrap();
+        i.reset().unwrap();
+        assert_eq!(i.phase(), Phase::Instantiated);
+        assert_eq!(
+            (i.time(), i.last_successful_time(), i.terminated()),
+            (0.0, 0.0, false)
+        );
+        assert_eq!(i.values, i.table.initial_values());
+        // No stop time is left over: a long step is accepted after a new start.
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+        assert_eq!(i.do_step(0.0, 100.0), Ok(Fmi2Status::Ok));
+    }
+
+    #[test]
+    fn after_an_error_fmi3_terminates_and_fmi2_keeps_its_state() {
+        let mut i = started(FmiVersion::Fmi2, 0.0, None);
+        i.after_error();
+        assert_eq!(i.phase(), Phase::StepComplete);
+        let mut i = started(FmiVersion::Fmi3, 0.0, None);
+        i.after_error();
+        assert_eq!(i.phase(), Phase::Terminated);
+        i.set_fatal();
+        i.after_error();
+        assert_eq!(i.phase(), Phase::Fatal);
+        assert_eq!(i.check("fmi2Reset", Op::Reset), Err(Fmi2Status::Fatal));
+    }
+
+    #[test]
+    fn fmi3_instances_name_fmi3_functions() {
+        let i = instance(FmiVersion::Fmi3, 1.0, false);
+        // FMI 3.0 standard names (fmi3Functions.h).
+        assert_eq!(i.func_name("fmi2DoStep"), "fmi3DoStep");
+        assert_eq!(i.func_name("fmi2GetFMUstate"), "fmi3GetFMUState");
+        assert_eq!(
+            i.func_name("fmi2DeSerializeFMUstate"),
+            "fmi3DeserializeFMUState"
+        );
+        assert_eq!(
+            i.func_name("fmi2SetupExperiment"),
+            "fmi3EnterInitializationMode"
+        );
+        assert_eq!(i.func_name("other"), "other");
+        let i = instance(FmiVersion::Fmi2, 1.0, false);
+        assert_eq!(i.func_name("fmi2GetFMUstate"), "fmi2GetFMUstate");
+        assert!(!i.early_return_allowed());
+        assert_eq!(i.version(), FmiVersion::Fmi2);
+    }
+}

@@ -150,3 +150,108 @@ impl Logger {
         self.log(Fmi2Status::Error, Category::Error, msg);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::cell::RefCell;
+    use std::ffi::{CStr, c_char, c_void};
+
+    type Log = RefCell<Vec<(i32, String, String)>>;
+
+    /// An FMI 3.0 `logMessage` that appends (status, category, message) to the `Log` the
+    /// instance environment points at.
+    unsafe extern "C" fn record(
+        env: *mut c_void,
+        status: i32,
+        cat: *const c_char,
+        msg: *const c_char,
+    ) {
+        // SAFETY: env is the &Log of the test; cat and msg are the logger's NUL-terminated strings.
+        let log = unsafe { &*(env as *const Log) };
+        let s = |p| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
+        log.borrow_mut().push((status, s(cat), s(msg)));
+    }
+
+    fn logger(log: &Log, on: bool) -> Logger {
+        Logger::new_fmi3(log as *const Log as *mut c_void, Some(record), "inst", on)
+    }
+
+    /// Send one message of each kind; return the categories that got through.
+    fn sent(l: &Logger, log: &Log) -> Vec<String> {
+        log.borrow_mut().clear();
+        l.log(Fmi2Status::Ok, Category::Events, "event");
+        l.log(Fmi2Status::Warning, Category::Warning, "warning");
+        l.error("error 100% sure");
+        l.log(Fmi2Status::Discard, Category::Error, "discard");
+        l.log(Fmi2Status::Fatal, Category::Fatal, "fatal");
+        log.borrow().iter().map(|(_, c, _)| c.clone()).collect()
+    }
+
+    #[test]
+    fn failures_always_reach_the_host_the_rest_only_when_enabled() {
+        let log = Log::default();
+        let mut l = logger(&log, false);
+        assert_eq!(
+            sent(&l, &log),
+            ["logStatusError", "logStatusError", "logStatusFatal"]
+        );
+        let got = log.borrow().clone();
+        // Statuses as sent (fmi3Error 3, fmi3Discard 2, fmi3Fatal 4), messages untouched.
+        assert_eq!(
+            got[0],
+            (3, "logStatusError".into(), "error 100% sure".into())
+        );
+        assert_eq!((got[1].0, got[2].0), (2, 4));
+        l.set_debug_logging(true, &[]).unwrap();
+        assert_eq!(sent(&l, &log).len(), 5);
+        l.set_debug_logging(false, &[]).unwrap();
+        assert_eq!(sent(&l, &log).len(), 3);
+        let l = logger(&log, true);
+        assert_eq!(sent(&l, &log).len(), 5);
+    }
+
+    #[test]
+    fn categories_are_switched_one_by_one_and_unknown_ones_change_nothing() {
+        let log = Log::default();
+        let mut l = logger(&log, true);
+        // logAll stands for every category: logEvents is off once both are.
+        l.set_debug_logging(false, &["logAll".into()]).unwrap();
+        assert_eq!(sent(&l, &log).len(), 5);
+        l.set_debug_logging(false, &["logEvents".into()]).unwrap();
+        assert_eq!(
+            sent(&l, &log),
+            [
+                "logStatusWarning",
+                "logStatusError",
+                "logStatusError",
+                "logStatusFatal"
+            ]
+        );
+        assert_eq!(
+            l.set_debug_logging(true, &["logEvents".into(), "nonsense".into()]),
+            Err("nonsense".into())
+        );
+        assert_eq!(sent(&l, &log).len(), 4, "logEvents stayed off");
+        // logAll lets every category through.
+        l.set_debug_logging(true, &["logAll".into()]).unwrap();
+        assert_eq!(sent(&l, &log).len(), 5);
+        // Switching every category off switches logging off: only failures remain.
+        let all: Vec<String> = LOG_CATEGORIES.iter().map(|(n, _)| n.to_string()).collect();
+        l.set_debug_logging(false, &all).unwrap();
+        assert_eq!(sent(&l, &log).len(), 3);
+    }
+
+    #[test]
+    fn a_nul_in_a_message_or_name_does_not_lose_the_message() {
+        let log = Log::default();
+        let l = Logger::new_fmi3(
+            &log as *const Log as *mut c_void,
+            Some(record),
+            "a\0b",
+            false,
+        );
+        l.error("x\0y");
+        assert_eq!(log.borrow()[0].2, "xy");
+    }
+}

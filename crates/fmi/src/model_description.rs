@@ -761,4 +761,36 @@ mod tests {
             "{e}"
         );
     }
+
+    #[test]
+    fn variables_carry_causality_variability_initial_and_base_units() {
+        let units = vec![UnitDef {
+            name: "rad/s".into(),
+            base: vec![("rad", 1), ("s", -1)],
+            factor: 1.0,
+            display: vec![],
+        }];
+        let mut b = TableBuilder::new();
+        b.real_parameter("K", 2.0, false).unit("rad/s");
+        b.boolean_parameter("on", true, true);
+        b.real_output("w").unit("rad/s");
+        let info = ModelInfo {
+            model_name: "M".into(),
+            model_identifier: "M".into(),
+            description: String::new(),
+            default_experiment: None,
+            units: units.clone(),
+            can_get_set_state: false,
+        };
+        let xml = ModelDescription::from_table(&info, &b.build(&units).unwrap()).to_xml();
+        // FMI 2.0 §2.2.7 attributes, and §2.2.2 <BaseUnit> exponents.
+        for want in [
+            r#"name="K" valueReference="0" causality="parameter" variability="fixed" initial="exact""#,
+            r#"name="on" valueReference="0" causality="parameter" variability="tunable" initial="exact""#,
+            r#"name="w" valueReference="1" causality="output" variability="continuous" initial="calculated""#,
+            r#"<BaseUnit s="-1" rad="1"/>"#,
+        ] {
+            assert!(xml.contains(want), "{want} not in\n{xml}");
+        }
+    }
 }

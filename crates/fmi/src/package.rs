@@ -320,3 +320,150 @@ pub fn extract_zip_within(
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A fresh folder under the system's temporary folder, removed when dropped.
+    struct Scratch(PathBuf);
+    impl Scratch {
+        fn new(name: &str) -> Self {
+            let d = std::env::temp_dir().join(format!("gridfmu-pkg-{}-{name}", std::process::id()));
+            let _ = std::fs::remove_dir_all(&d);
+            std::fs::create_dir_all(&d).unwrap();
+            Self(d)
+        }
+    }
+    impl Drop for Scratch {
+        fn drop(&mut self) {
+            let _ = std::fs::remove_dir_all(&self.0);
+        }
+    }
+
+    fn zip_of(s: &Scratch, entries: &[(&str, &[u8])]) -> PathBuf {
+        let path = s.0.join("a.zip");
+        let files: Vec<_> = entries
+            .iter()
+            .map(|(n, d)| (n.to_string(), d.to_vec()))
+            .collect();
+        write_zip(&path, &files).unwrap();
+        path
+    }
+
+    fn refused(r: Result<(), PackageError>) -> String {
+        match r {
+            Err(PackageError::Refused { entry, .. }) => entry,
+            other => panic!("not refused: {other:?}"),
+        }
+    }
+
+    #[test]
+    fn an_fmu_carries_its_description_binaries_resources_and_documentation() {
+        let s = Scratch::new("fmu");
+        let lib = s.0.join("lib.so");
+        // Any bytes that contain the exported name pass the check (it is a byte search).
+        std::fs::write(&lib, b"\x7fELF...fmi2Instantiate...").unwrap();
+        let mut c = FmuContents {
+            fmi_version: FmiVersion::Fmi2,
+            model_identifier: "M".into(),
+            model_description: "<fmiModelDescription/>".into(),
+            binaries: Binaries::new(),
+            resources: vec![("r.json".into(), b"{}".to_vec())],
+            documentation: vec![("index.html".into(), b"<p/>".to_vec())],
+        };
+        let fmu = s.0.join("m.fmu");
+        assert!(matches!(
+            write_fmu(&fmu, &c),
+            Err(PackageError::NoBinary(_))
+        ));
+        c.binaries = Binaries::new().with(Platform::Linux64, &lib);
+        assert!(!c.binaries.is_empty());
+        write_fmu(&fmu, &c).unwrap();
+        let out = s.0.join("x");
+        extract_zip(&fmu, &out).unwrap();
+        // FMI 2.0 §2.4 archive layout.
+        for (entry, data) in [
+            ("modelDescription.xml", &b"<fmiModelDescription/>"[..]),
+            ("binaries/linux64/M.so", b"\x7fELF...fmi2Instantiate..."),
+            ("resources/r.json", b"{}"),
+            ("documentation/index.html", b"<p/>"),
+        ] {
+            assert_eq!(std::fs::read(out.join(entry)).unwrap(), data, "{entry}");
+        }
+        // The same library for FMI 3.0 lacks fmi3InstantiateCoSimulation.
+        c.fmi_version = FmiVersion::Fmi3;
+        assert!(matches!(
+            write_fmu(&fmu, &c),
+            Err(PackageError::MissingApi { function, .. }) if function == "fmi3InstantiateCoSimulation"
+        ));
+        std::fs::write(&lib, b"fmi3InstantiateCoSimulation").unwrap();
+        write_fmu(&fmu, &c).unwrap();
+        let out = s.0.join("y");
+        extract_zip(&fmu, &out).unwrap();
+        // FMI 3.0 §2.5.1: binaries/<architecture-os>.
+        assert!(out.join("binaries/x86_64-linux/M.so").is_file());
+    }
+
+    #[test]
+    fn entries_that_leave_the_folder_are_refused() {
+        for name in [
+            "../up.txt",
+            "a/../../up.txt",
+            "/abs.txt",
+            "\\abs.txt",
+            "C:x.txt",
+        ] {
+            let s = Scratch::new("leave");
+            let z = zip_of(&s, &[("ok.txt", b"1"), (name, b"2")]);
+            assert_eq!(refused(extract_zip(&z, &s.0.join("x"))), name);
+            assert!(!s.0.join("up.txt").exists());
+        }
+        // A name that merely contains a colon (not after a drive letter) or dots is fine.
+        let s = Scratch::new("fine");
+        let z = zip_of(&s, &[("ab:c/..d.txt", b"1"), ("dir/", b"")]);
+        extract_zip(&z, &s.0.join("x")).unwrap();
+        assert_eq!(std::fs::read(s.0.join("x/ab:c/..d.txt")).unwrap(), b"1");
+        assert!(s.0.join("x/dir").is_dir());
+    }
+
+    #[test]
+    fn duplicates_and_the_limits_are_refused() {
+        let s = Scratch::new("dup");
+        // Two names for one file (the zip writer refuses the same name twice).
+        let z = zip_of(&s, &[("a.txt", b"first"), ("./a.txt", b"second")]);
+        assert_eq!(refused(extract_zip(&z, &s.0.join("x"))), "./a.txt");
+        assert_eq!(std::fs::read(s.0.join("x/a.txt")).unwrap(), b"first");
+
+        let s = Scratch::new("limits");
+        let z = zip_of(&s, &[("a", &[0u8; 600][..]), ("b", &[0u8; 400][..])]);
+        let within = |max_total_bytes, max_entries| ExtractLimits {
+            max_total_bytes,
+            max_entries,
+        };
+        // 1000 bytes in 2 entries: exactly at both limits is allowed.
+        extract_zip_within(&z, &s.0.join("x"), within(1000, 2)).unwrap();
+        assert_eq!(
+            refused(extract_zip_within(&z, &s.0.join("y"), within(999, 2))),
+            "b"
+        );
+        assert!(
+            !s.0.join("y/b").exists(),
+            "the entry past the limit is removed"
+        );
+        assert_eq!(
+            refused(extract_zip_within(&z, &s.0.join("z"), within(1000, 1))),
+            "*"
+        );
+        assert_eq!(
+            refused(extract_zip_within(&z, &s.0.join("w"), within(500, 2))),
+            "a"
+        );
+        // Not a zip at all.
+        std::fs::write(&z, b"not a zip").unwrap();
+        assert!(matches!(
+            extract_zip(&z, &s.0.join("v")),
+            Err(PackageError::Unzip(..))
+        ));
+    }
+}

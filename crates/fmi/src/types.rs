@@ -250,3 +250,31 @@ pub mod fmi3_fn {
     pub type DeserializeFmuState =
         unsafe extern "C" fn(Fmi3Instance, *const Fmi3Byte, usize, *mut Fmi3FmuState) -> Fmi3Status;
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn raw_statuses_are_the_standard_codes() {
+        // fmi2FunctionTypes.h (FMI 2.0.4): fmi2OK 0, fmi2Warning 1, fmi2Discard 2, fmi2Error 3,
+        // fmi2Fatal 4, fmi2Pending 5.
+        let codes = [
+            (0, Fmi2Status::Ok, "fmi2OK"),
+            (1, Fmi2Status::Warning, "fmi2Warning"),
+            (2, Fmi2Status::Discard, "fmi2Discard"),
+            (3, Fmi2Status::Error, "fmi2Error"),
+            (4, Fmi2Status::Fatal, "fmi2Fatal"),
+            (5, Fmi2Status::Pending, "fmi2Pending"),
+        ];
+        for (raw, status, name) in codes {
+            assert_eq!(Fmi2Status::from_raw(raw), status, "{raw}");
+            assert_eq!(status as c_int, raw);
+            assert_eq!(status.name(), name);
+        }
+        // A value outside the enumeration is treated as the worst.
+        for raw in [-1, 6, c_int::MAX] {
+            assert_eq!(Fmi2Status::from_raw(raw), Fmi2Status::Fatal, "{raw}");
+        }
+    }
+}

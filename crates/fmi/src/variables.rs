@@ -887,4 +887,47 @@ mod tests {
         }
         assert_eq!(format_real(2.0), "2.0");
     }
+
+    #[test]
+    fn non_finite_reals_are_written_without_a_fraction() {
+        // A ".0" appended to "inf" or "NaN" would not read back.
+        for x in [f64::INFINITY, f64::NEG_INFINITY] {
+            assert_eq!(format_real(x).parse::<f64>().unwrap(), x);
+        }
+        assert!(format_real(f64::NAN).parse::<f64>().unwrap().is_nan());
+        assert_eq!(format_real(-3.0), "-3.0");
+        assert_eq!(format_real(1e300).parse::<f64>().unwrap(), 1e300);
+    }
+
+    #[test]
+    fn type_names_are_the_xml_elements_of_fmi2() {
+        // FMI 2.0 §2.2.7: <Real>, <Integer>, <Boolean>, <String> (and <Enumeration>, unused).
+        let names = [
+            (VarType::Real, "Real"),
+            (VarType::Integer, "Integer"),
+            (VarType::Boolean, "Boolean"),
+            (VarType::String, "String"),
+        ];
+        for (t, n) in names {
+            assert_eq!(t.xml_name(), n);
+        }
+    }
+
+    #[test]
+    fn a_builder_knows_its_value_reference_and_arrays_their_size() {
+        let mut b = TableBuilder::new();
+        assert_eq!(b.real_input("u", 0.0).vr(), 0);
+        assert_eq!(b.real_output("y").vr(), 1);
+        assert_eq!(b.integer_parameter("n", 1, false).vr(), 0);
+        assert_eq!(b.real_output("z").vr(), 2);
+        let a = |dims: Vec<usize>| ArrayVar {
+            name: "A".into(),
+            dims,
+            first: 0,
+        };
+        assert_eq!((a(vec![2, 3]).len(), a(vec![2, 3]).is_empty()), (6, false));
+        assert!(a(vec![3, 0]).is_empty());
+        // Row-major, 1-based, the last index fastest (FMI 3.0 §2.4.7.5).
+        assert_eq!(a(vec![2, 3]).element_name(4), "A[2,2]");
+    }
 }

@@ -352,6 +352,37 @@ mod tests {
         );
     }
 
+    /// A scalar just before an array keeps its value reference; an output array is one
+    /// `<Output>` and one `<InitialUnknown>` (FMI 3.0 §2.4.8: one per variable).
+    #[test]
+    fn scalars_next_to_arrays_and_output_arrays() {
+        let mut b = TableBuilder::new();
+        b.real_input("s", 0.0);
+        b.real_input("t", 0.0);
+        b.real_input("u[1]", 0.0);
+        b.real_input("u[2]", 0.0);
+        b.array("u", &[2]);
+        b.real_output("Y[1]").depends_on(&["t"]);
+        b.real_output("Y[2]").depends_on(&["t"]);
+        b.array("Y", &[2]);
+        let t = b.build(&[]).unwrap();
+        assert_eq!(value_reference(&t, "s"), Some(1));
+        assert_eq!(value_reference(&t, "t"), Some(2));
+        assert_eq!(value_reference(&t, "u"), Some(3));
+        assert_eq!(value_reference(&t, "Y"), Some(5));
+        let xml = to_xml(&sample().0, &t);
+        assert_eq!(xml.matches("<Output ").count(), 1, "{xml}");
+        assert!(
+            xml.contains("<Output valueReference=\"5\" dependencies=\"2\"/>"),
+            "{xml}"
+        );
+        assert_eq!(xml.matches("<InitialUnknown ").count(), 1, "{xml}");
+        assert!(
+            xml.contains("<InitialUnknown valueReference=\"5\"/>"),
+            "{xml}"
+        );
+    }
+
     #[test]
     fn arrays_that_do_not_fit_their_elements_are_refused() {
         let build = |f: &dyn Fn(&mut TableBuilder)| {
