@@ -897,4 +897,30 @@ mod tests {
         assert_eq!(back.0, m);
         assert!(serde_json::from_str::<W>("[[1.0],[2.0,3.0]]").is_err());
     }
+
+    /// Balancing must scale both ways: a row far heavier than its column (c < r/2) and the
+    /// reverse. [[1, 1e6], [1e-6, 2]] (and its transpose) has λ² − 3λ + 1 = 0, λ = (3 ± √5)/2;
+    /// D⁻¹·M·D with D = diag(1e6, 1) is [[1, 1], [1, 2]], so the scaling is by powers of two
+    /// over twelve orders of magnitude.
+    #[test]
+    fn badly_scaled_matrices_keep_their_eigenvalues() {
+        let want = [(3.0 - 5f64.sqrt()) / 2.0, (3.0 + 5f64.sqrt()) / 2.0];
+        let m = DMatrix::from_row_slice(2, 2, &[1.0, 1e6, 1e-6, 2.0]);
+        for m in [m.clone(), m.transpose()] {
+            let mut l: Vec<f64> = eigenvalues(&m).unwrap().iter().map(|z| z.re).collect();
+            l.sort_by(f64::total_cmp);
+            for (got, want) in l.iter().zip(want) {
+                assert!((got - want).abs() < 1e-12, "{l:?}");
+            }
+        }
+        // A 3×3 with a zero column off the diagonal (skipped by balancing) and scales 1e±8:
+        // block triangular, eigenvalues 5 and those of [[1, 1e8], [1e-8, 2]].
+        let m = DMatrix::from_row_slice(3, 3, &[5.0, 0.0, 0.0, 3.0, 1.0, 1e8, 7.0, 1e-8, 2.0]);
+        let mut l: Vec<f64> = eigenvalues(&m).unwrap().iter().map(|z| z.re).collect();
+        l.sort_by(f64::total_cmp);
+        let want = [want[0], want[1], 5.0];
+        for (got, want) in l.iter().zip(want) {
+            assert!((got - want).abs() < 1e-10, "{l:?}");
+        }
+    }
 }

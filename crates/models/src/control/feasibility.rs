@@ -645,3 +645,62 @@ pub fn chosen<'r>(
 pub fn is_single(spec: &DescriptionSpec) -> bool {
     spec.grouping == Grouping::One
 }
+
+#[cfg(test)]
+mod tests {
+    use super::next_scale;
+
+    fn close(a: f64, b: f64) -> bool {
+        (a - b).abs() <= 1e-12 * b.abs()
+    }
+
+    /// On γ*(s) = c·s^k (a line in log–log) the secant through two points lands on the scale
+    /// where γ* = target: s = (target/c)^(1/k).
+    #[test]
+    fn the_secant_solves_a_power_law_in_one_step() {
+        let (c, k, target) = (2.0f64, 1.5f64, 0.995f64);
+        let g = |s: f64| c * s.powf(k);
+        let want = (target / c).powf(1.0 / k);
+        let pts = [(1.0, g(1.0)), (0.8, g(0.8))];
+        // No feasible scale yet: the secant itself, inside (0, hi).
+        assert!(close(next_scale(&pts, None, 0.8, target), want), "{want}");
+        // Bracketed and far from both ends: the secant too.
+        assert!(close(next_scale(&pts, Some(0.3), 0.8, target), want));
+        // One point: γ* ∝ s.
+        assert!(close(next_scale(&pts[..1], None, 1.0, target), target / c));
+    }
+
+    #[test]
+    fn a_bracketed_step_stays_a_tenth_of_the_bracket_inside_it() {
+        let (lo, hi) = (0.1f64, 1.0f64);
+        let (a, b) = (lo.ln(), hi.ln());
+        let near_lo = (a + 0.1 * (b - a)).exp();
+        let near_hi = (b - 0.1 * (b - a)).exp();
+        // A secant landing just above lo (γ* = 10·s): kept a tenth of the bracket away.
+        let pts = [(0.2, 2.0), (0.15, 1.5)];
+        let s = next_scale(&pts, Some(lo), hi, 1.01);
+        assert!(close(s, near_lo), "{s} vs {near_lo}");
+        // Landing just below hi (γ* = s/0.99): likewise.
+        let pts = [(2.0, 2.0 / 0.99), (1.5, 1.5 / 0.99)];
+        assert!(close(next_scale(&pts, Some(lo), hi, 0.999), near_hi));
+        // No usable secant (flat γ*): the geometric midpoint.
+        let pts = [(0.5, 1.2), (0.4, 1.2)];
+        assert!(close(
+            next_scale(&pts, Some(lo), hi, 0.995),
+            (lo * hi).sqrt()
+        ));
+    }
+
+    #[test]
+    fn without_a_feasible_scale_it_steps_down_at_least_one_percent() {
+        // Flat γ* above the target: γ* ∝ s from the latest point, 0.5·0.995/1.2, is below 0.99·0.5.
+        let pts = [(0.6, 1.2), (0.5, 1.2)];
+        assert!(close(next_scale(&pts, None, 0.5, 0.995), 0.5 * 0.995 / 1.2));
+        // A γ* barely above target would give a step under 1 %: at least 1 %.
+        let pts = [(0.6, 1.0), (0.5, 1.0)];
+        assert!(close(next_scale(&pts, None, 0.5, 0.995), 0.5 * 0.99));
+        // No finite γ* at all: a tenth of hi.
+        let pts = [(0.6, f64::INFINITY)];
+        assert!(close(next_scale(&pts, None, 0.6, 0.995), 0.06));
+    }
+}

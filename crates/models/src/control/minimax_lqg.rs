@@ -1122,3 +1122,188 @@ impl<'a> Search<'a> {
         feasible
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // A one-state plant with two uncertainty inputs, so that (26) and (27) are scalar quadratics
+    // solved here in closed form (docs/model.md §P5.3–P5.5), independently of `care`:
+    //   dx/dt = a·x + b1·u + [b21 b22]·ξ,  y = c2·x + [0 d]·ξ,  ζ = c1·x,  cost r·x² + g·u².
+    const A: f64 = 0.5; // 1/s, open-loop unstable
+    const B1: f64 = 1.0;
+    const B21: f64 = 0.3;
+    const B22: f64 = 0.2;
+    const C1: f64 = 1.0;
+    const C2: f64 = 1.0;
+    const D: f64 = 0.1;
+    const R: f64 = 1.0;
+    const G: f64 = 1.0;
+
+    fn m(r: usize, c: usize, v: &[f64]) -> DMatrix<f64> {
+        DMatrix::from_row_slice(r, c, v)
+    }
+
+    fn model() -> (DesignModel, Weights) {
+        (
+            DesignModel {
+                a: m(1, 1, &[A]),
+                b1: m(1, 1, &[B1]),
+                b2: m(1, 2, &[B21, B22]),
+                c1: m(1, 1, &[C1]),
+                c2: m(1, 1, &[C2]),
+                d2: m(1, 2, &[0.0, D]),
+            },
+            Weights {
+                r: m(1, 1, &[R]),
+                g: m(1, 1, &[G]),
+            },
+        )
+    }
+
+    /// The stabilising root of 2·f·Z + q − s·Z² = 0 (closed loop f − s·Z < 0).
+    fn scalar_care(f: f64, s: f64, q: f64) -> Option<f64> {
+        let disc = f * f + s * q;
+        if disc < 0.0 {
+            return None;
+        }
+        Some(if s == 0.0 {
+            -q / (2.0 * f)
+        } else {
+            (f + disc.sqrt()) / s
+        })
+    }
+
+    /// X, Y, V_τ, K, L, Ac of §P5 in closed form for the scalar model, or None if infeasible.
+    fn closed_form(tau: f64) -> Option<[f64; 6]> {
+        let gamma = D * D; // Γ = D2·D2ᵀ
+        let r_tau = R + tau * C1 * C1;
+        // (27): 2aX + R_τ − X²(b1²/g − |b2|²/τ) = 0.
+        let x = scalar_care(A, B1 * B1 / G - (B21 * B21 + B22 * B22) / tau, r_tau)?;
+        // (26): Ā = a − b2·D2ᵀ·Γ⁻¹·c2 = a − b22·d·c2/d²; B2(I − D2ᵀΓ⁻¹D2)B2ᵀ = b21².
+        let a_bar = A - B22 * D * C2 / gamma;
+        let y = scalar_care(a_bar, C2 * C2 / gamma - r_tau / tau, B21 * B21)?;
+        if !(x > 0.0 && y > 0.0 && x * y < tau) {
+            return None;
+        }
+        let p = y * C2 + B22 * D; // Y·C2ᵀ + B2·D2ᵀ
+        let m_inv = 1.0 / (1.0 - y * x / tau);
+        let v = 0.5 * (y * r_tau + p * p / gamma * x * m_inv); // (25)
+        let k = -B1 * x / G;
+        let l = m_inv * p / gamma;
+        // (28): A + B1K − LC2 + (B2 − L·D2)·B2ᵀ·X/τ.
+        let ac = A + B1 * k - l * C2 + (B21 * B21 + (B22 - l * D) * B22) * x / tau;
+        Some([x, y, v, k, l, ac])
+    }
+
+    fn close(a: f64, b: f64, rel: f64) -> bool {
+        (a - b).abs() <= rel * b.abs().max(1e-12)
+    }
+
+    #[test]
+    fn one_tau_matches_the_closed_form() {
+        let (md, w) = model();
+        for tau in [0.5, 1.0, 10.0, 1e3] {
+            let [x, y, v, k, l, ac] = closed_form(tau).expect("feasible");
+            let s = solve_tau(&md, &w, tau).unwrap();
+            for (name, got, want) in [
+                ("X", s.x[0], x),
+                ("Y", s.y[0], y),
+                ("V", s.v_tau, v),
+                ("K", s.k[0], k),
+                ("L", s.l[0], l),
+                ("Ac", s.ac[0], ac),
+                ("Cc", s.cc[0], k),
+                ("Bc", s.bc[0], l),
+                ("rho", s.rho_xy, x * y),
+                ("min eig X", s.x_min_eig, x),
+                ("min eig Y", s.y_min_eig, y),
+            ] {
+                assert!(
+                    close(got, want, 1e-9),
+                    "τ = {tau}: {name} = {got}, closed form {want}"
+                );
+            }
+            assert!(s.x_residual < 1e-9 && s.y_residual < 1e-9);
+            // The X and Y closed loops, a − s·X and Ā − s_Y·Y, are stable.
+            assert!(s.x_abscissa < 0.0 && s.y_abscissa < 0.0);
+        }
+        // τ below |b2|²·g/b1² = 0.13: no X > 0.
+        assert!(closed_form(0.1).is_none());
+        assert!(matches!(
+            solve_tau(&md, &w, 0.1),
+            Err(Infeasible::XRiccati(_) | Infeasible::XNotPositive { .. })
+        ));
+        for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            assert!(matches!(
+                solve_tau(&md, &w, bad),
+                Err(Infeasible::InvalidTau(_))
+            ));
+        }
+    }
+
+    /// The lower end of the feasible interval, where ρ(XY) reaches τ, by bisection on the
+    /// closed form.
+    fn tau_lo() -> f64 {
+        let (mut lo, mut hi) = (0.13, 1.0);
+        assert!(closed_form(lo).is_none() && closed_form(hi).is_some());
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if closed_form(mid).is_some() {
+                hi = mid
+            } else {
+                lo = mid
+            }
+        }
+        hi
+    }
+
+    #[test]
+    fn the_interval_and_the_optimum_match_the_closed_form() {
+        let (md, w) = model();
+        let opts = MinimaxOptions::default();
+        let (lo, hi) = feasible_interval(&md, &w, &opts).unwrap();
+        assert!(
+            close(lo, tau_lo(), 1e-5),
+            "lower end {lo}, closed form {}",
+            tau_lo()
+        );
+        // Feasible up to the end of the search range.
+        assert!(close(hi, opts.tau_max, 1e-5), "upper end {hi}");
+        // The least V_τ over a log grid of the closed form (2000 points over ~7 decades).
+        let (mut best_tau, mut best_v) = (f64::NAN, f64::INFINITY);
+        let (l0, l1) = (tau_lo().ln(), opts.tau_max.ln());
+        for i in 0..=2000 {
+            let t = (l0 + (l1 - l0) * i as f64 / 2000.0).exp();
+            if let Some(c) = closed_form(t)
+                && c[2] < best_v
+            {
+                (best_tau, best_v) = (t, c[2]);
+            }
+        }
+        let d = optimise(&md, &w, &opts).unwrap();
+        assert!(
+            d.v_tau <= best_v * (1.0 + 1e-9),
+            "V = {} above the grid's {best_v}",
+            d.v_tau
+        );
+        assert!(
+            close(d.v_tau, best_v, 1e-3),
+            "V = {}, grid {best_v}",
+            d.v_tau
+        );
+        assert!(
+            close(d.tau, best_tau, 0.05),
+            "τ = {}, grid {best_tau}",
+            d.tau
+        );
+        let [x, _, v, k, l, ac] = closed_form(d.tau).unwrap();
+        assert!(close(d.v_tau, v, 1e-9) && close(d.x[0], x, 1e-9));
+        assert!(close(d.k[0], k, 1e-9) && close(d.l[0], l, 1e-9) && close(d.ac[0], ac, 1e-9));
+        assert_eq!(d.tau_interval, (lo, hi));
+        // The design at a τ chosen by the caller is the closed form there.
+        let at = at_tau(&md, &w, &opts, 1.0).unwrap();
+        assert!(close(at.v_tau, closed_form(1.0).unwrap()[2], 1e-9));
+        assert!(at_tau(&md, &w, &opts, 0.1).is_err());
+    }
+}
