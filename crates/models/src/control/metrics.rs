@@ -257,4 +257,34 @@ mod tests {
         let ts = m.settling_time.unwrap();
         assert!(ts > 2.5 && ts < 3.3, "{ts}");
     }
+
+    /// A parabola's vertex between samples is found exactly (the three-point fit of a
+    /// quadratic is the quadratic).
+    #[test]
+    fn turning_points_of_parabolas_are_their_vertices() {
+        let t: Vec<f64> = (0..=10).map(|k| k as f64 * 0.1).collect();
+        let y: Vec<f64> = t.iter().map(|&x| 1.0 - (x - 0.537).powi(2)).collect();
+        // Rising from 0.71 to 1 (the start is not a turn: the record starts mid-swing), then
+        // falling to 0.79: one maximum.
+        let turns = turning_points(&t, &y, 0.05);
+        assert_eq!(turns.len(), 1, "{turns:?}");
+        assert!(
+            (turns[0].0 - 0.537).abs() < 1e-12 && (turns[0].1 - 1.0).abs() < 1e-12,
+            "{turns:?}"
+        );
+        // A minimum: y = 0.7 + (t − 0.46)², vertex (0.46, 0.7), offset by 2 s.
+        let y: Vec<f64> = t.iter().map(|&x| 0.7 + (x - 0.46).powi(2)).collect();
+        let t2: Vec<f64> = t.iter().map(|x| x + 2.0).collect();
+        let turns = turning_points(&t2, &y, 0.05);
+        assert_eq!(turns.len(), 1, "{turns:?}");
+        assert!(
+            (turns[0].0 - 2.46).abs() < 1e-12 && (turns[0].1 - 0.7).abs() < 1e-12,
+            "{turns:?}"
+        );
+        // The first and last samples are never turning points.
+        let mut out = Vec::new();
+        push_turn(&mut out, &t, &y, 0);
+        push_turn(&mut out, &t, &y, t.len() - 1);
+        assert!(out.is_empty());
+    }
 }

@@ -1306,4 +1306,62 @@ mod tests {
         assert!(close(at.v_tau, closed_form(1.0).unwrap()[2], 1e-9));
         assert!(at_tau(&md, &w, &opts, 0.1).is_err());
     }
+
+    /// X > 0 and Y > 0 of (27) and (26) with the disturbance terms at t2 = τ·γ² (the H∞ level
+    /// γ of [`Problem::holds_at_level`]), the weights at τ, in closed form.
+    fn halves_at_level(tau: f64, gamma_level: f64) -> (Option<f64>, Option<f64>, f64) {
+        let t2 = tau * gamma_level * gamma_level;
+        let r_tau = R + tau * C1 * C1;
+        let x = scalar_care(A, B1 * B1 / G - (B21 * B21 + B22 * B22) / t2, r_tau);
+        let a_bar = A - B22 * D * C2 / (D * D);
+        let y = scalar_care(a_bar, C2 * C2 / (D * D) - r_tau / t2, B21 * B21);
+        (x.filter(|&x| x > 0.0), y.filter(|&y| y > 0.0), t2)
+    }
+
+    #[test]
+    fn the_conditions_at_a_level_match_the_closed_form() {
+        let (md, w) = model();
+        let p = Problem::new(&md, &w).unwrap();
+        let mut seen = [0usize; 3];
+        for tau in [0.05, 0.2, 0.5, 1.0, 10.0] {
+            for level in [0.3, 0.8, 1.0, 2.0] {
+                let (x, y, t2) = halves_at_level(tau, level);
+                assert_eq!(
+                    p.part_holds_at_level(Part::X, tau, level),
+                    x.is_some(),
+                    "X τ {tau} γ {level}"
+                );
+                assert_eq!(
+                    p.part_holds_at_level(Part::Y, tau, level),
+                    y.is_some(),
+                    "Y τ {tau} γ {level}"
+                );
+                let all = matches!((x, y), (Some(x), Some(y)) if x * y < t2);
+                assert_eq!(
+                    p.holds_at_level(tau, level).is_ok(),
+                    all,
+                    "τ {tau} γ {level}"
+                );
+                seen[0] += x.is_none() as usize;
+                seen[1] += y.is_none() as usize;
+                seen[2] += all as usize;
+            }
+            // γ = 1: the paper's conditions, each on its own.
+            let (x, y, _) = halves_at_level(tau, 1.0);
+            let c = p.conditions(tau);
+            assert_eq!((c.x, c.y), (x.is_some(), y.is_some()), "τ {tau}");
+            match (x, y) {
+                (Some(x), Some(y)) => {
+                    let r = c.rho_over_tau.unwrap();
+                    assert!(close(r, x * y / tau, 1e-9), "τ {tau}: {r}");
+                }
+                _ => assert_eq!(c.rho_over_tau, None),
+            }
+        }
+        // Each way of failing, and success, occurred.
+        assert!(seen.iter().all(|&n| n > 0), "{seen:?}");
+        assert!(
+            !p.part_holds_at_level(Part::X, 0.0, 1.0) && !p.part_holds_at_level(Part::Y, -1.0, 1.0)
+        );
+    }
 }
