@@ -763,4 +763,284 @@ mod tests {
         let low = Esac1aOperatingPoint { efd0: -1.0, ..at };
         assert!(Esac1a::initialise(Esac1aParams::default(), &low).is_err());
     }
+
+    /// FEX of IEEE Std 421.5 (rectifier-regulation annex) at one point of each arc, written
+    /// from the standard's formulas, and continuity at the breakpoints √3/4 and 0.75.
+    #[test]
+    fn fex_follows_the_standard_on_each_arc() {
+        let r3 = 3f64.sqrt();
+        for (i, want) in [
+            (-0.5, 1.0),
+            (0.0, 1.0),
+            (0.2, 1.0 - 0.2 / r3),
+            (0.5, (0.75f64 - 0.25).sqrt()),
+            (0.9, r3 * 0.1),
+            (1.0, 0.0),
+            (1.5, 0.0),
+        ] {
+            assert!(
+                (fex(i) - want).abs() < 1e-15,
+                "FEX({i}) = {}, not {want}",
+                fex(i)
+            );
+        }
+        for b in [r3 / 4.0, 0.75] {
+            let (lo, hi) = (fex(b - 1e-12), fex(b + 1e-12));
+            assert!((lo - hi).abs() < 1e-11, "jump at {b}: {lo} {hi}");
+        }
+        // Strictly decreasing on (0, 1).
+        let v: Vec<f64> = (0..=100).map(|k| fex(k as f64 / 100.0)).collect();
+        assert!(v.windows(2).all(|w| w[1] < w[0]));
+        // EFD = VE·FEX(KC·IFD/VE); the rectifier blocks at VE ≤ 0.
+        assert!((efd_of(0.2, 2.0, 2.5) - 2.0 * fex(0.25)).abs() < 1e-15);
+        assert_eq!(efd_of(0.2, 0.0, 1.0), 0.0);
+        assert_eq!(efd_of(0.2, -1.0, 1.0), 0.0);
+    }
+
+    /// B·(u − A)² through both points, whichever is given first; a zero at the lower voltage
+    /// puts the threshold there; bad points are refused with the field named.
+    #[test]
+    fn saturation_fits_and_refuses() {
+        for (e1, se1, e2, se2) in [
+            (4.18, 0.10, 3.14, 0.03),
+            (3.14, 0.03, 4.18, 0.10),
+            (2.0, 0.2, 5.0, 0.9),
+        ] {
+            let s = saturation_from_points(e1, se1, e2, se2).unwrap();
+            for (e, se) in [(e1, se1), (e2, se2)] {
+                assert!(
+                    (s.b * (e - s.a).powi(2) - se * e).abs() < 1e-12,
+                    "{s:?} at {e}"
+                );
+                assert!((s.se(e) - se).abs() < 1e-12);
+            }
+            assert!(s.a < e1.min(e2));
+            assert_eq!(s.se_times_u(s.a - 0.1), 0.0);
+            assert!((s.se_times_u(s.a + 0.5) - s.b * 0.25).abs() < 1e-15);
+        }
+        // A zero at the lower voltage: A there, B from the other point (P = 0.3·5 at E = 5).
+        let s = saturation_from_points(2.0, 0.0, 5.0, 0.3).unwrap();
+        assert_eq!(s.a, 2.0);
+        assert!((s.b - 1.5 / 9.0).abs() < 1e-15);
+        assert_eq!(
+            saturation_from_points(1.0, 0.0, 1.0, 0.0).unwrap(),
+            Saturation::default()
+        );
+        assert_eq!(Saturation::default().se(1.0), 0.0);
+        assert_eq!(Saturation { a: 1.0, b: 2.0 }.se(0.0), 0.0);
+        let field = |r: Result<Saturation, Esac1aError>| match r {
+            Err(Esac1aError::Parameter { field, .. }) => field,
+            other => panic!("{other:?}"),
+        };
+        assert_eq!(field(saturation_from_points(4.0, -0.1, 3.0, 0.03)), "se1");
+        assert_eq!(field(saturation_from_points(4.0, 0.1, 3.0, -0.03)), "se2");
+        assert_eq!(field(saturation_from_points(4.0, 0.1, 4.0, 0.03)), "e2");
+        // The product must grow with E: 0.02·4 < 0.03·3.
+        assert_eq!(field(saturation_from_points(4.0, 0.02, 3.0, 0.03)), "se1");
+        assert_eq!(field(saturation_from_points(3.0, 0.03, 4.0, 0.02)), "se2");
+        assert_eq!(field(saturation_from_points(0.0, 0.1, 3.0, 0.2)), "e1");
+        assert_eq!(field(saturation_from_points(3.0, 0.2, -1.0, 0.1)), "e2");
+    }
+
+    /// Every block active (TR, TB, TC, TA > 0), off the operating point and inside all limits:
+    /// the derivatives of the block diagram in the module header, evaluated here by hand.
+    #[test]
+    fn derivatives_follow_the_block_diagram() {
+        let p = Esac1aParams {
+            tc: 0.5,
+            tb: 2.0,
+            ..Esac1aParams::default()
+        };
+        p.validate().unwrap();
+        let x = Esac1aState {
+            vm: 1.01,
+            x_ll: 0.004,
+            va: 2.5,
+            ve: 3.0,
+            xf: 2.9,
+        };
+        let u = Esac1aInputs {
+            vt: 1.02,
+            ifd: 2.2,
+            vs: 0.01,
+            vref: 1.015,
+        };
+        let sat = p.saturation().unwrap();
+        let vfe = p.ke * 3.0 + sat.b * (3.0 - sat.a).powi(2) + p.kd * 2.2;
+        let vf = p.kf / p.tf * (vfe - 2.9);
+        let uj = 1.015 - 1.01 + 0.01 - vf;
+        let y = 0.004 + 0.5 / 2.0 * (uj - 0.004);
+        let want = [
+            (1.02 - 1.01) / p.tr,
+            (uj - 0.004) / 2.0,
+            (p.ka * y - 2.5) / p.ta,
+            (2.5 - vfe) / p.te,
+            (vfe - 2.9) / p.tf,
+        ];
+        let got = derivatives(&p, &x, &u).to_array();
+        for k in 0..STATES {
+            assert!(
+                (got[k] - want[k]).abs() < 1e-12 * want[k].abs().max(1.0),
+                "{k}: {got:?} {want:?}"
+            );
+        }
+        let s = signals(&p, &x, &u);
+        assert!(
+            (s.vfe - vfe).abs() < 1e-12 && (s.vf - vf).abs() < 1e-12 && (s.y - y).abs() < 1e-12
+        );
+        assert!((s.in_ - p.kc * 2.2 / 3.0).abs() < 1e-15);
+        assert!((s.efd - 3.0 * fex(p.kc * 2.2 / 3.0)).abs() < 1e-15);
+        // Inside every limit the continuous form is the same.
+        let c = derivatives_continuous(&p, &x, &u);
+        for k in 0..STATES {
+            assert!(
+                (c[k] - want[k]).abs() < 1e-12 * want[k].abs().max(1.0),
+                "{k}: {c:?}"
+            );
+        }
+        // Bypassed blocks: TR = 0 (VM = Vt), TB = 0 (y = u), TA = 0 (VA = clamp(KA·y)).
+        let q = Esac1aParams {
+            tr: 0.0,
+            tb: 0.0,
+            tc: 0.0,
+            ta: 0.0,
+            ..p.clone()
+        };
+        let d = derivatives(&q, &x, &u);
+        assert_eq!((d.vm, d.x_ll, d.va), (0.0, 0.0, 0.0));
+        let s = signals(&q, &x, &u);
+        let uj = 1.015 - 1.02 + 0.01 - vf;
+        assert!((s.vm - 1.02).abs() < 1e-15 && (s.y - uj).abs() < 1e-12);
+        assert!((s.va - (p.ka * uj).clamp(p.vamin, p.vamax)).abs() < 1e-12);
+        assert!((s.vr - s.va.clamp(p.vrmin, p.vrmax)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn the_limits_hold_and_the_continuous_form_approaches_them() {
+        let p = Esac1aParams::default();
+        let u = Esac1aInputs {
+            vt: 0.5,
+            ifd: 2.0,
+            vs: 0.0,
+            vref: 1.0,
+        };
+        // VA at VAMAX with a large error pushing up: held (non-windup).
+        let x = Esac1aState {
+            vm: 0.5,
+            x_ll: 0.0,
+            va: p.vamax,
+            ve: 3.0,
+            xf: 3.0,
+        };
+        assert_eq!(derivatives(&p, &x, &u).va, 0.0);
+        // The continuous form: TA·dVA/dt = clamp(KA·y) − VA = 0 there too.
+        assert_eq!(derivatives_continuous(&p, &x, &u)[2], 0.0);
+        // At VAMIN pushing down: held; VR is VA within the VR limits.
+        let down = Esac1aInputs { vt: 1.5, ..u };
+        let x = Esac1aState {
+            vm: 1.5,
+            va: p.vamin,
+            ..x
+        };
+        assert_eq!(derivatives(&p, &x, &down).va, 0.0);
+        assert_eq!(signals(&p, &x, &down).vr, p.vrmin);
+        // Just inside VAMAX pushing up: free, (KA·y − VA)/TA; continuous: (VAMAX − VA)/TA.
+        let x = Esac1aState {
+            vm: 0.5,
+            va: p.vamax - 0.1,
+            ..x
+        };
+        let y = signals(&p, &x, &u).y;
+        assert!((derivatives(&p, &x, &u).va - (p.ka * y - x.va) / p.ta).abs() < 1e-9);
+        assert!((derivatives_continuous(&p, &x, &u)[2] - 0.1 / p.ta).abs() < 1e-9);
+        // VE at 0 pushed down: held at 0 (both forms); near 0, the floor −K·VE binds.
+        let x = Esac1aState {
+            vm: 1.5,
+            va: p.vamin,
+            ve: 0.0,
+            xf: 0.0,
+            x_ll: 0.0,
+        };
+        assert_eq!(derivatives(&p, &x, &down).ve, 0.0);
+        assert_eq!(derivatives_continuous(&p, &x, &down)[3], 0.0);
+        let x = Esac1aState { ve: 0.01, ..x };
+        let free = derivatives(&p, &x, &down).ve;
+        assert!(free < -VE_FLOOR_RATE * 0.01, "{free}");
+        assert!((derivatives_continuous(&p, &x, &down)[3] + VE_FLOOR_RATE * 0.01).abs() < 1e-12);
+    }
+
+    #[test]
+    fn bad_parameters_and_operating_points_are_named() {
+        let field = |p: Esac1aParams| match p.validate() {
+            Err(Esac1aError::Parameter { field, .. }) => field,
+            other => panic!("{other:?}"),
+        };
+        let d = Esac1aParams::default;
+        assert_eq!(
+            field(Esac1aParams {
+                ka: f64::NAN,
+                ..d()
+            }),
+            "ka"
+        );
+        assert_eq!(field(Esac1aParams { kd: -0.1, ..d() }), "kd");
+        assert_eq!(field(Esac1aParams { tr: -0.1, ..d() }), "tr");
+        assert_eq!(field(Esac1aParams { te: 0.0, ..d() }), "te");
+        assert_eq!(field(Esac1aParams { tf: 0.0, ..d() }), "tf");
+        assert_eq!(
+            field(Esac1aParams {
+                tc: 1.0,
+                tb: 0.0,
+                ..d()
+            }),
+            "tc"
+        );
+        assert_eq!(field(Esac1aParams { vamin: 14.5, ..d() }), "vamin");
+        assert_eq!(field(Esac1aParams { vrmin: 6.03, ..d() }), "vrmin");
+        // SE·E must grow with E: 0.01·4.18 is below 0.03·3.14 (E1 is the higher voltage).
+        assert_eq!(field(Esac1aParams { se1: 0.01, ..d() }), "se1");
+        // Equal limits are refused; nearly equal ones pass.
+        Esac1aParams {
+            vamin: 14.4,
+            vrmin: 6.0,
+            ..d()
+        }
+        .validate()
+        .unwrap();
+        // The operating point: Vref = Vt0 + VA0/KA with VA0 = VFE0.
+        let p = d();
+        let (x, vref) = initialise(&p, 2.1, 2.0, 1.03).unwrap();
+        let sat = p.saturation().unwrap();
+        let vfe = p.ke * x.ve + sat.se_times_u(x.ve) + p.kd * 2.0;
+        assert!((x.va - vfe).abs() < 1e-12 && (x.xf - vfe).abs() < 1e-12);
+        assert!((vref - (1.03 + vfe / p.ka)).abs() < 1e-12 && (x.x_ll - vfe / p.ka).abs() < 1e-15);
+        let op = |efd0, ifd0, vt0, p: &Esac1aParams| match initialise(p, efd0, ifd0, vt0) {
+            Err(Esac1aError::OperatingPoint { field, .. }) => field,
+            other => panic!("{other:?}"),
+        };
+        assert_eq!(op(0.0, 2.0, 1.0, &p), "efd0");
+        assert_eq!(op(2.0, -1.0, 1.0, &p), "ifd0");
+        assert_eq!(op(2.0, 2.0, 0.0, &p), "vt0");
+        assert_eq!(op(2.0, 2.0, 1.0, &Esac1aParams { ka: 0.0, ..d() }), "ka");
+        // VFE0 ≈ 2.9 pu needs VR0 above VRMAX = 2 and VA0 above VAMAX = 2.5.
+        assert_eq!(
+            op(2.1, 2.0, 1.03, &Esac1aParams { vrmax: 2.0, ..d() }),
+            "vr0"
+        );
+        assert_eq!(
+            op(2.1, 2.0, 1.03, &Esac1aParams { vamax: 2.5, ..d() }),
+            "va0"
+        );
+        let init = Esac1a::initialise(
+            p,
+            &Esac1aOperatingPoint {
+                efd0: 2.1,
+                ifd0: 2.0,
+                vt0: 1.03,
+            },
+        )
+        .unwrap();
+        assert_eq!(init.device.state_names().len(), init.device.state_count());
+        assert_eq!(init.x0.len(), STATES);
+    }
 }
