@@ -381,4 +381,144 @@ mod tests {
         };
         assert!(Ieeest::initialise(bad, &()).is_err());
     }
+
+    /// The realisation's frequency response C(sI − A)⁻¹B + D (A, B, C, D read off the linear
+    /// `derivatives_into` with unit vectors) against the IEEE Std 421.5 IEEEST formula
+    /// (1 + A5s + A6s²)/((1 + A1s + A2s²)(1 + A3s + A4s²)) · (1 + sT1)/(1 + sT2) ·
+    /// (1 + sT3)/(1 + sT4) · KS·sT5/(1 + sT6), written out here, and against `transfer_function`.
+    #[test]
+    fn the_realisation_has_the_standards_transfer_function() {
+        use nalgebra::{DMatrix, DVector};
+        let full = IeeestParams {
+            a1: 0.1,
+            a2: 0.01,
+            a3: 0.05,
+            a4: 0.002,
+            a5: 0.03,
+            a6: 0.0004,
+            t1: 0.2,
+            t2: 0.04,
+            t3: 0.3,
+            t4: 0.06,
+            t5: 2.0,
+            t6: 1.5,
+            ..IeeestParams::default()
+        };
+        let second = IeeestParams {
+            a1: 0.1,
+            a2: 0.01,
+            a5: 0.02,
+            t3: 0.0,
+            t4: 0.0,
+            ..full.clone()
+        };
+        let first = IeeestParams {
+            a1: 0.1,
+            a2: 0.0,
+            a5: 0.0,
+            a6: 0.0,
+            ..full.clone()
+        };
+        for p in [IeeestParams::default(), full, second, first] {
+            p.validate().unwrap();
+            let n = state_count(&p);
+            let mut a = DMatrix::<f64>::zeros(n, n);
+            let mut c = vec![0.0; n];
+            for j in 0..n {
+                let mut e = vec![0.0; n];
+                e[j] = 1.0;
+                let (col, y) = derivatives(&p, &e, 0.0);
+                a.set_column(j, &DVector::from_vec(col));
+                c[j] = y;
+            }
+            let (b, d) = derivatives(&p, &vec![0.0; n], 1.0);
+            for w in [0.1, 1.0, 6.0, 40.0] {
+                let s = Complex::new(0.0, w);
+                let m =
+                    DMatrix::<Complex<f64>>::identity(n, n) * s - a.map(|x| Complex::new(x, 0.0));
+                let bx = DVector::from_iterator(n, b.iter().map(|&x| Complex::new(x, 0.0)));
+                let z = m.lu().solve(&bx).expect("s not an eigenvalue");
+                let g = (0..n).map(|k| z[k] * c[k]).sum::<Complex<f64>>() + d;
+                let one = Complex::new(1.0, 0.0);
+                let want = (one + s * p.a5 + s * s * p.a6)
+                    / ((one + s * p.a1 + s * s * p.a2) * (one + s * p.a3 + s * s * p.a4))
+                    * ((one + s * p.t1) / (one + s * p.t2))
+                    * ((one + s * p.t3) / (one + s * p.t4))
+                    * (s * p.ks * p.t5 / (one + s * p.t6));
+                assert!(
+                    (g - want).norm() < 1e-9 * want.norm().max(1.0),
+                    "{p:?} ω {w}: {g} vs {want}"
+                );
+                let tf = transfer_function(&p, s);
+                assert!(
+                    (tf - want).norm() < 1e-12 * want.norm().max(1.0),
+                    "ω {w}: {tf} vs {want}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn the_output_is_clamped_and_improper_filters_are_refused() {
+        let p = IeeestParams::default();
+        let n = state_count(&p);
+        // A step of Δω: the output jumps by the high-frequency gain KS·T5/T6·(T1/T2)·(T3/T4).
+        let hf = p.ks * p.t5 / p.t6 * (p.t1 / p.t2) * (p.t3 / p.t4);
+        let (_, y) = derivatives(&p, &vec![0.0; n], 1e-4);
+        assert!((y - hf * 1e-4).abs() < 1e-12, "{y}");
+        assert_eq!(output(&p, &vec![0.0; n], 1.0), p.ls_max);
+        assert_eq!(output(&p, &vec![0.0; n], -1.0), p.ls_min);
+        let dev = Ieeest::initialise(p.clone(), &()).unwrap().device;
+        assert_eq!(dev.output(&vec![0.0; n], 1.0), p.ls_max);
+        assert!((dev.output(&vec![0.0; n], 1e-4) - hf * 1e-4).abs() < 1e-12);
+        let field = |q: IeeestParams| match q.validate() {
+            Err(IeeestError { field, .. }) => field,
+            other => panic!("{other:?}"),
+        };
+        let d = IeeestParams::default;
+        assert_eq!(field(IeeestParams { a1: -0.1, ..d() }), "a1");
+        assert_eq!(
+            field(IeeestParams {
+                ks: f64::NAN,
+                ..d()
+            }),
+            "ks"
+        );
+        assert_eq!(field(IeeestParams { ls_min: 0.1, ..d() }), "ls_min");
+        assert_eq!(
+            field(IeeestParams {
+                a6: 0.1,
+                a1: 0.1,
+                ..d()
+            }),
+            "a6"
+        );
+        assert_eq!(field(IeeestParams { a5: 0.1, ..d() }), "a5");
+        assert_eq!(field(IeeestParams { t2: 0.0, ..d() }), "t1");
+        assert_eq!(field(IeeestParams { t4: 0.0, ..d() }), "t3");
+        assert_eq!(field(IeeestParams { t6: 0.0, ..d() }), "t5");
+        // Degree 2 is enough for A6, degree 1 for A5.
+        IeeestParams {
+            a6: 0.1,
+            a2: 0.1,
+            ..d()
+        }
+        .validate()
+        .unwrap();
+        IeeestParams {
+            a5: 0.1,
+            a3: 0.1,
+            ..d()
+        }
+        .validate()
+        .unwrap();
+        // T5 = T6 = 0: a zero transfer function with no washout state.
+        let z = IeeestParams {
+            t5: 0.0,
+            t6: 0.0,
+            ..d()
+        };
+        assert_eq!(state_count(&z), 2);
+        assert_eq!(derivatives(&z, &[0.3, 0.1], 1.0).1, 0.0);
+    }
 }
