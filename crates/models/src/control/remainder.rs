@@ -756,4 +756,90 @@ mod tests {
         assert!(m.upper[(1, 0)] >= 1.0 && m.upper[(1, 0)] < 1.011, "{m:?}");
         assert!(m.lower[(1, 0)] > 0.99);
     }
+
+    fn pendulum_region<'a>(x0: &'a [f64], half: &'a [f64], a: &'a DMatrix<f64>) -> Region<'a> {
+        Region {
+            model: &Pendulum,
+            x0,
+            half,
+            nonlinear: &[0],
+            a,
+            b2_pinv: &[0.0, 1.0],
+        }
+    }
+
+    /// Around x0 = π/2 over ±2.5 the gain (1 − cos z)²/z² of row 1 peaks inside, at the root z*
+    /// of z·sin z = 1 − cos z (≈ 2.33), which no grid point hits: the certified upper bound must
+    /// still reach it (the sampled value is below it), with the peak at ±z*.
+    #[test]
+    fn a_gain_peak_inside_the_box_is_bounded_above() {
+        let c = std::f64::consts::FRAC_PI_2;
+        let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -crate::numeric::math::cos(c), 0.0]);
+        let (x0, half) = ([c, 0.0], [2.5, 0.5]);
+        let region = pendulum_region(&x0, &half, &a);
+        let (mut lo, mut hi) = (2.0f64, 2.5f64);
+        for _ in 0..100 {
+            let m = 0.5 * (lo + hi);
+            if m * m.sin() - (1.0 - m.cos()) > 0.0 {
+                lo = m
+            } else {
+                hi = m
+            }
+        }
+        let z = 0.5 * (lo + hi);
+        let exact = ((1.0 - z.cos()) / z).powi(2);
+        let opts = CertifyOptions {
+            rel_tol: 1e-4,
+            abs_tol: 0.0,
+            ..CertifyOptions::default()
+        };
+        let (sampled, at) = sample_gain(&region, &[1], &[1.0], &opts);
+        assert!(
+            sampled <= exact * (1.0 + 1e-12) && sampled > exact * (1.0 - 1e-6),
+            "{sampled} {exact}"
+        );
+        assert!((at[0].abs() - z).abs() < 1e-2, "{at:?} vs ±{z}");
+        let g = certify_gain(&region, &[1], &[1.0], &opts);
+        assert!(g.converged, "{g:?}");
+        assert!(
+            g.upper >= exact && (g.upper - exact) / exact < 2e-4,
+            "{g:?} vs {exact}"
+        );
+        assert!(g.lower <= exact * (1.0 + 1e-12), "{g:?}");
+    }
+
+    /// Off-centre, the remainder is not symmetric: the sampled and certified gains against a
+    /// dense scan of r(z)²/z², r = −sin(x0 + z) + sin x0 + cos(x0)·z, over |z| ≤ 2.
+    #[test]
+    fn an_off_centre_gain_matches_a_dense_scan() {
+        let x0 = 0.5f64;
+        let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -x0.cos(), 0.0]);
+        let (centre, half) = ([x0, 0.0], [2.0, 0.5]);
+        let region = pendulum_region(&centre, &half, &a);
+        let r = |z: f64| -(x0 + z).sin() + x0.sin() + x0.cos() * z;
+        let (mut best, mut arg) = (0.0f64, 0.0f64);
+        for k in 0..=400_000 {
+            let z = -2.0 + 4.0 * k as f64 / 400_000.0;
+            if z != 0.0 && (r(z) / z).powi(2) > best {
+                (best, arg) = ((r(z) / z).powi(2), z);
+            }
+        }
+        let opts = CertifyOptions {
+            rel_tol: 1e-4,
+            abs_tol: 0.0,
+            ..CertifyOptions::default()
+        };
+        let (sampled, at) = sample_gain(&region, &[1], &[1.0], &opts);
+        assert!(
+            (sampled - best).abs() < 1e-6 * best,
+            "{sampled} vs {best} at {arg}"
+        );
+        assert!((at[0] - arg).abs() < 1e-3, "{at:?} vs {arg}");
+        let g = certify_gain(&region, &[1], &[1.0], &opts);
+        assert!(
+            g.converged && g.upper >= best && (g.upper - best) / best < 2e-4,
+            "{g:?} vs {best}"
+        );
+        assert!((g.worst_at[0] - arg).abs() < 1e-3, "{g:?}");
+    }
 }
