@@ -238,4 +238,93 @@ mod tests {
         let fd = crate::power::devices::finite_difference_jacobian(&init.device, &x, &1e-3);
         assert!((&j - &fd).amax() < 1e-6, "{j} {fd}");
     }
+
+    /// The realisation's frequency response C(sI − A)⁻¹B + D (read off `evaluate` with small
+    /// unit inputs, inside the output limits) against the conventional PSS
+    /// Kstab · sTw/(1 + sTw) · (1 + sT1)/(1 + sT2) · (1 + sT3)/(1 + sT4), distinct constants.
+    #[test]
+    fn the_realisation_has_the_lead_lag_transfer_function() {
+        use nalgebra::{Complex, DVector};
+        let p = LeadLagPss {
+            Kstab: 12.0,
+            Tw: 3.0,
+            T1: 0.4,
+            T2: 0.07,
+            T3: 0.25,
+            T4: 0.03,
+            VsMin: -0.1,
+            VsMax: 0.2,
+        };
+        p.validate().unwrap();
+        let e = 1e-6;
+        let mut a = DMatrix::<f64>::zeros(3, 3);
+        let mut c = [0.0; 3];
+        for j in 0..3 {
+            let mut x = [0.0; 3];
+            x[j] = e;
+            let (vs, dx) = evaluate(&p, &x, 0.0);
+            a.set_column(j, &DVector::from_row_slice(&dx).scale(1.0 / e));
+            c[j] = vs / e;
+        }
+        let (vs, b) = evaluate(&p, &[0.0; 3], e);
+        let (b, d) = (b.map(|v| v / e), vs / e);
+        let cx = |v: f64| Complex::new(v, 0.0);
+        for w in [0.05, 0.5, 3.0, 30.0] {
+            let s = Complex::new(0.0, w);
+            let m = DMatrix::<Complex<f64>>::identity(3, 3) * s - a.map(cx);
+            let z = m
+                .lu()
+                .solve(&DVector::from_iterator(3, b.iter().map(|&v| cx(v))))
+                .unwrap();
+            let g = (0..3).map(|k| z[k] * c[k]).sum::<Complex<f64>>() + d;
+            let one = cx(1.0);
+            let want = s * (p.Kstab * p.Tw) / (one + s * p.Tw) * (one + s * p.T1)
+                / (one + s * p.T2)
+                * (one + s * p.T3)
+                / (one + s * p.T4);
+            assert!(
+                (g - want).norm() < 1e-6 * want.norm(),
+                "ω {w}: {g} vs {want}"
+            );
+        }
+        // The analytic Jacobian is the A read off here.
+        let j = p.jacobian(&[0.0; 3], &0.0).unwrap();
+        assert!((&j - &a).amax() < 1e-9, "{j} {a}");
+        assert_eq!(evaluate(&p, &[0.0; 3], -1.0).0, p.VsMin);
+    }
+
+    #[test]
+    fn bad_constants_are_named() {
+        let name = |q: LeadLagPss| match q.validate() {
+            Err(PssError::Invalid { name, .. }) => name,
+            Ok(()) => panic!("accepted"),
+        };
+        assert_eq!(
+            name(LeadLagPss {
+                Kstab: f64::NAN,
+                ..pss()
+            }),
+            "Kstab"
+        );
+        assert_eq!(name(LeadLagPss { Tw: 0.0, ..pss() }), "Tw");
+        assert_eq!(name(LeadLagPss { T4: -1.0, ..pss() }), "T4");
+        assert_eq!(name(LeadLagPss { T3: -0.1, ..pss() }), "T3");
+        assert_eq!(
+            name(LeadLagPss {
+                VsMin: 0.1,
+                ..pss()
+            }),
+            "VsMin"
+        );
+        // T1 = T3 = 0 (pure lags) is allowed.
+        LeadLagPss {
+            T1: 0.0,
+            T3: 0.0,
+            ..pss()
+        }
+        .validate()
+        .unwrap();
+        let Ok(init) = LeadLagPss::initialise(pss(), &());
+        assert_eq!(init.device.state_names().len(), init.device.state_count());
+    }
 }
