@@ -150,4 +150,36 @@ mod tests {
             Some(GovernorError::OutsideLimits { pm0: 8.0 })
         );
     }
+
+    /// On a valve limit with the derivative pointing outwards x1 is held: the first row of the
+    /// Jacobian is 0 there (the derivative is 0 for x1 on both sides of the limit's inside),
+    /// and −1/T1 where the derivative points back inside.
+    #[test]
+    fn the_jacobian_holds_x1_on_a_limit_pushed_outwards() {
+        let g = gov();
+        let init = Tgov1Governor::initialise(g.clone(), &5.0).unwrap();
+        let d = &init.device;
+        for (x, omega, held) in [
+            // Pref = 5: (Pref − Δω/R − x1)/T1 with R = 0.05.
+            ([g.v_max, 7.0], 0.85, true), // upper limit, 15 % under-speed pushes up
+            ([g.v_min, 0.5], 1.3, true),  // lower limit, 30 % over-speed pushes down
+            ([g.v_max, 7.0], 1.01, false), // upper limit, pushed back down
+            ([g.v_min, 0.5], 0.99, false), // lower limit, pushed back up
+            ([5.2, 4.9], 0.98, false),    // inside
+        ] {
+            let j = d.jacobian(&x, &omega).unwrap();
+            let want = if held { 0.0 } else { -1.0 / g.t1 };
+            assert_eq!(j[(0, 0)], want, "x {x:?} ω {omega}");
+            assert_eq!((j[(1, 0)], j[(1, 1)]), (1.0 / g.t3, -1.0 / g.t3));
+            let (_, dx) = evaluate(&g, &x, d.p_ref, omega);
+            assert_eq!(dx[0] == 0.0, held, "x {x:?} ω {omega}: {dx:?}");
+        }
+        // Pm = x2 + (T2/T3)·(x1 − x2) − Dt·Δω, with a damping Dt.
+        let gd = Tgov1 { dt: 0.5, ..g };
+        let (pm, _) = evaluate(&gd, &[5.3, 5.0], 5.0, 1.02);
+        assert!(
+            (pm - (5.0 + (1.0 / 3.0) * 0.3 - 0.5 * 0.02)).abs() < 1e-12,
+            "{pm}"
+        );
+    }
 }
