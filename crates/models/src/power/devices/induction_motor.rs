@@ -561,6 +561,13 @@ mod tests {
         init.device.derivatives(&init.x0, &v, &mut dx);
         assert!(dx.iter().all(|d| d.abs() < 1e-9), "{dx:?}");
         assert!((init.device.power0.re - 0.6).abs() < 1e-9);
+        // One distinct, non-empty name per state.
+        let names = init.device.state_names();
+        assert_eq!(names.len(), init.device.state_count());
+        assert_eq!(init.x0.len(), names.len());
+        assert!(
+            names.iter().all(|n| !n.is_empty()) && names[0] != names[1] && names[1] != names[2]
+        );
         assert!(matches!(
             InductionMotor::initialise(params(-1.0, 0.0), &at),
             Err(MotorError::TorqueShape { .. })

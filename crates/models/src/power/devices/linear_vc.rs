@@ -113,4 +113,32 @@ mod tests {
         assert_eq!(init.device.output(&[1.0, 0.0]), 0.1);
         assert_eq!(init.device.state_names(), ["vc.x1", "vc.x2"]);
     }
+
+    /// Off the operating point: dxc/dt = Ac·xc + Bc·(Vtr − Vtr0), Vc = clamp(Cc·xc), by hand.
+    #[test]
+    fn derivatives_and_output_off_the_operating_point() {
+        let c = LinearVoltageController {
+            ac: vec![vec![-2.0, 1.0], vec![0.5, -3.0]],
+            bc: vec![4.0, -1.5],
+            cc: vec![2.0, -1.0],
+            vc_min: -0.1,
+            vc_max: 0.1,
+        };
+        let Ok(init) = LinearVc::initialise(c, &1.02);
+        let (x, vtr) = ([0.01, -0.03], 1.05);
+        let mut dx = [0.0; 2];
+        init.device.derivatives(&x, &vtr, &mut dx);
+        let want = [
+            -2.0 * 0.01 + 1.0 * -0.03 + 4.0 * 0.03,
+            0.5 * 0.01 - 3.0 * -0.03 - 1.5 * 0.03,
+        ];
+        assert!(
+            (dx[0] - want[0]).abs() < 1e-15 && (dx[1] - want[1]).abs() < 1e-15,
+            "{dx:?}"
+        );
+        // Cc·xc = 2·0.01 + 0.03 = 0.05, inside the limits; beyond them, clamped.
+        assert!((init.device.output(&x) - 0.05).abs() < 1e-15);
+        assert_eq!(init.device.output(&[-1.0, 0.0]), -0.1);
+        assert_eq!(init.device.state_count(), 2);
+    }
 }
