@@ -385,6 +385,10 @@ mod tests {
                 s: Complex64::new(6.5, 1.2),
             };
             let Ok(init) = OneAxis::initialise(p, &at);
+            // One distinct name per state, in the order of x0 = [δ, ω, E'q].
+            let names = init.device.state_names();
+            assert_eq!((names.len(), init.x0.len()), (init.device.state_count(), 3));
+            assert!(names[0] != names[1] && names[1] != names[2] && names[0] != names[2]);
             let s = init.device.steady;
             let u = MachineInputs {
                 id: s.id,
