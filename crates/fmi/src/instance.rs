@@ -898,6 +898,10 @@ mod tests {
     }
 
     fn instance(version: FmiVersion, stop_at: f64, nan: bool) -> Instance {
+        instance_with(version, stop_at, nan, false)
+    }
+
+    fn instance_with(version: FmiVersion, stop_at: f64, nan: bool, early: bool) -> Instance {
         let mut b = TableBuilder::new();
         b.real_input("u", 0.0).range(Some(-1.0), Some(1.0));
         b.real_output("y");
@@ -930,7 +934,7 @@ mod tests {
         let logger = Logger::new(cb, "t", false);
         match version {
             FmiVersion::Fmi2 => Instance::new(bundle, logger),
-            FmiVersion::Fmi3 => Instance::new_fmi3(bundle, logger, false),
+            FmiVersion::Fmi3 => Instance::new_fmi3(bundle, logger, early),
         }
     }
 
@@ -1032,6 +1036,17 @@ mod tests {
             t > 1000.0,
             "the rounding this test is about happened: t = {t}"
         );
+    }
+
+    /// The continuity tolerance is relative (1e-9 of the FMU's time): at 1000 s a master whose
+    /// time differs by 5e-7 s (a product k·h against a sum of h, say) continues; 2e-6 s does not.
+    #[test]
+    fn the_continuity_tolerance_is_relative_to_the_time() {
+        for (offset, ok) in [(5e-7, true), (-5e-7, true), (2e-6, false)] {
+            let mut i = started(FmiVersion::Fmi2, 1000.0, None);
+            let got = i.do_step(1000.0 + offset, 0.5);
+            assert_eq!(got.is_ok(), ok, "offset {offset}: {got:?}");
+        }
     }
 
     #[test]
@@ -1185,6 +1200,10 @@ mod tests {
         let i = instance(FmiVersion::Fmi2, 1.0, false);
         assert_eq!(i.func_name("fmi2GetFMUstate"), "fmi2GetFMUstate");
         assert!(!i.early_return_allowed());
+        // What the FMI 3.0 host said in fmi3InstantiateCoSimulation(earlyReturnAllowed).
+        let e = instance_with(FmiVersion::Fmi3, 1.0, false, true);
+        assert!(e.early_return_allowed());
+        assert_eq!(e.version(), FmiVersion::Fmi3);
         assert_eq!(i.version(), FmiVersion::Fmi2);
     }
 }

@@ -773,6 +773,9 @@ mod tests {
         let mut b = TableBuilder::new();
         b.real_parameter("K", 2.0, false).unit("rad/s");
         b.boolean_parameter("on", true, true);
+        b.integer_parameter("n", 3, true)
+            .range(Some(1.0), Some(9.0))
+            .describe("order");
         b.real_output("w").unit("rad/s");
         let info = ModelInfo {
             model_name: "M".into(),
@@ -789,6 +792,8 @@ mod tests {
             r#"name="on" valueReference="0" causality="parameter" variability="tunable" initial="exact""#,
             r#"name="w" valueReference="1" causality="output" variability="continuous" initial="calculated""#,
             r#"<BaseUnit s="-1" rad="1"/>"#,
+            r#"name="n" valueReference="0" description="order" causality="parameter""#,
+            r#"<Integer min="1" max="9" start="3"/>"#,
         ] {
             assert!(xml.contains(want), "{want} not in\n{xml}");
         }

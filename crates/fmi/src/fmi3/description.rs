@@ -362,9 +362,11 @@ mod tests {
         b.real_input("u[1]", 0.0);
         b.real_input("u[2]", 0.0);
         b.array("u", &[2]);
-        b.real_output("Y[1]").depends_on(&["t"]);
-        b.real_output("Y[2]").depends_on(&["t"]);
-        b.array("Y", &[2]);
+        // Three elements: with two, the second alone would give the same single entry.
+        for name in ["Y[1]", "Y[2]", "Y[3]"] {
+            b.real_output(name).depends_on(&["t"]);
+        }
+        b.array("Y", &[3]);
         let t = b.build(&[]).unwrap();
         assert_eq!(value_reference(&t, "s"), Some(1));
         assert_eq!(value_reference(&t, "t"), Some(2));
