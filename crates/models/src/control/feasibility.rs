@@ -649,6 +649,7 @@ pub fn is_single(spec: &DescriptionSpec) -> bool {
 #[cfg(test)]
 mod tests {
     use super::next_scale;
+    use crate::numeric::math;
 
     fn close(a: f64, b: f64) -> bool {
         (a - b).abs() <= 1e-12 * b.abs()
@@ -659,8 +660,8 @@ mod tests {
     #[test]
     fn the_secant_solves_a_power_law_in_one_step() {
         let (c, k, target) = (2.0f64, 1.5f64, 0.995f64);
-        let g = |s: f64| c * s.powf(k);
-        let want = (target / c).powf(1.0 / k);
+        let g = |s: f64| c * math::powf(s, k);
+        let want = math::powf(target / c, 1.0 / k);
         let pts = [(1.0, g(1.0)), (0.8, g(0.8))];
         // No feasible scale yet: the secant itself, inside (0, hi).
         assert!(close(next_scale(&pts, None, 0.8, target), want), "{want}");
@@ -673,9 +674,9 @@ mod tests {
     #[test]
     fn a_bracketed_step_stays_a_tenth_of_the_bracket_inside_it() {
         let (lo, hi) = (0.1f64, 1.0f64);
-        let (a, b) = (lo.ln(), hi.ln());
-        let near_lo = (a + 0.1 * (b - a)).exp();
-        let near_hi = (b - 0.1 * (b - a)).exp();
+        let (a, b) = (math::ln(lo), math::ln(hi));
+        let near_lo = math::exp(a + 0.1 * (b - a));
+        let near_hi = math::exp(b - 0.1 * (b - a));
         // A secant landing just above lo (γ* = 10·s): kept a tenth of the bracket away.
         let pts = [(0.2, 2.0), (0.15, 1.5)];
         let s = next_scale(&pts, Some(lo), hi, 1.01);

@@ -1272,9 +1272,9 @@ mod tests {
         assert!(close(hi, opts.tau_max, 1e-5), "upper end {hi}");
         // The least V_τ over a log grid of the closed form (2000 points over ~7 decades).
         let (mut best_tau, mut best_v) = (f64::NAN, f64::INFINITY);
-        let (l0, l1) = (tau_lo().ln(), opts.tau_max.ln());
+        let (l0, l1) = (math::ln(tau_lo()), math::ln(opts.tau_max));
         for i in 0..=2000 {
-            let t = (l0 + (l1 - l0) * i as f64 / 2000.0).exp();
+            let t = math::exp(l0 + (l1 - l0) * i as f64 / 2000.0);
             if let Some(c) = closed_form(t)
                 && c[2] < best_v
             {

@@ -664,6 +664,7 @@ pub fn certify_gain(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::numeric::math;
     use crate::numeric::{Dual, Real};
 
     /// dx0/dt = x1, dx1/dt = −sin(x0) (a pendulum) around x0 = (0, 0): r = (0, −sin x0 + x0).
@@ -780,14 +781,14 @@ mod tests {
         let (mut lo, mut hi) = (2.0f64, 2.5f64);
         for _ in 0..100 {
             let m = 0.5 * (lo + hi);
-            if m * m.sin() - (1.0 - m.cos()) > 0.0 {
+            if m * math::sin(m) - (1.0 - math::cos(m)) > 0.0 {
                 lo = m
             } else {
                 hi = m
             }
         }
         let z = 0.5 * (lo + hi);
-        let exact = ((1.0 - z.cos()) / z).powi(2);
+        let exact = ((1.0 - math::cos(z)) / z).powi(2);
         let opts = CertifyOptions {
             rel_tol: 1e-4,
             abs_tol: 0.0,
@@ -813,10 +814,10 @@ mod tests {
     #[test]
     fn an_off_centre_gain_matches_a_dense_scan() {
         let x0 = 0.5f64;
-        let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -x0.cos(), 0.0]);
+        let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -math::cos(x0), 0.0]);
         let (centre, half) = ([x0, 0.0], [2.0, 0.5]);
         let region = pendulum_region(&centre, &half, &a);
-        let r = |z: f64| -(x0 + z).sin() + x0.sin() + x0.cos() * z;
+        let r = |z: f64| -math::sin(x0 + z) + math::sin(x0) + math::cos(x0) * z;
         let (mut best, mut arg) = (0.0f64, 0.0f64);
         for k in 0..=400_000 {
             let z = -2.0 + 4.0 * k as f64 / 400_000.0;

@@ -800,6 +800,7 @@ mod tests {
     /// B·(u − A)² through both points, whichever is given first; a zero at the lower voltage
     /// puts the threshold there; bad points are refused with the field named.
     #[test]
+    #[allow(clippy::approx_constant)] // E = 3.14 pu is the standard's sample value, not π.
     fn saturation_fits_and_refuses() {
         for (e1, se1, e2, se2) in [
             (4.18, 0.10, 3.14, 0.03),

@@ -343,6 +343,7 @@ impl Device for Ieeest {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::numeric::math;
 
     #[test]
     fn defaults_have_three_states_and_rest_at_zero() {
@@ -446,12 +447,12 @@ mod tests {
                     * ((one + s * p.t3) / (one + s * p.t4))
                     * (s * p.ks * p.t5 / (one + s * p.t6));
                 assert!(
-                    (g - want).norm() < 1e-9 * want.norm().max(1.0),
+                    math::abs(g - want) < 1e-9 * math::abs(want).max(1.0),
                     "{p:?} ω {w}: {g} vs {want}"
                 );
                 let tf = transfer_function(&p, s);
                 assert!(
-                    (tf - want).norm() < 1e-12 * want.norm().max(1.0),
+                    math::abs(tf - want) < 1e-12 * math::abs(want).max(1.0),
                     "ω {w}: {tf} vs {want}"
                 );
             }

@@ -188,6 +188,7 @@ impl Device for LeadLagPss {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::numeric::math;
 
     fn pss() -> LeadLagPss {
         LeadLagPss {
@@ -283,7 +284,7 @@ mod tests {
                 * (one + s * p.T3)
                 / (one + s * p.T4);
             assert!(
-                (g - want).norm() < 1e-6 * want.norm(),
+                math::abs(g - want) < 1e-6 * math::abs(want),
                 "ω {w}: {g} vs {want}"
             );
         }
