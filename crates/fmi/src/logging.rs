@@ -78,7 +78,10 @@ impl Logger {
         }
     }
 
-    /// `fmi2SetDebugLogging`: `categories` empty means all. Returns the unknown names, if any
+    /// `fmi2SetDebugLogging` / `fmi3SetDebugLogging`: `categories` empty means all; with
+    /// `on` and categories, only those are printed (FMI 2.0 §2.1.5, FMI 3.0 §2.3.1: "only debug
+    /// messages according to the categories argument shall be printed"); `on = false` with
+    /// categories switches those off and leaves the others. Returns the unknown names, if any
     /// (nothing is changed then).
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
         if categories.is_empty() {
@@ -92,6 +95,9 @@ impl Logger {
                 Some(i) => idx.push(i),
                 None => return Err(c.clone()),
             }
+        }
+        if on {
+            self.enabled = [false; 5];
         }
         for i in idx {
             self.enabled[i] = on;
@@ -240,6 +246,31 @@ mod tests {
         let all: Vec<String> = LOG_CATEGORIES.iter().map(|(n, _)| n.to_string()).collect();
         l.set_debug_logging(false, &all).unwrap();
         assert_eq!(sent(&l, &log).len(), 3);
+    }
+
+    #[test]
+    fn logging_on_with_categories_prints_only_those() {
+        // FMI 2.0 §2.1.5: "If loggingOn=fmi2True and nCategories > 0, then only debug messages
+        // according to the categories argument shall be printed" — whatever was on before.
+        for start_on in [false, true] {
+            let log = Log::default();
+            let mut l = logger(&log, start_on);
+            l.set_debug_logging(true, &["logStatusWarning".into()])
+                .unwrap();
+            assert_eq!(
+                sent(&l, &log),
+                [
+                    "logStatusWarning",
+                    "logStatusError",
+                    "logStatusError",
+                    "logStatusFatal"
+                ],
+                "instantiated with loggingOn = {start_on}"
+            );
+            l.set_debug_logging(true, &["logEvents".into()]).unwrap();
+            assert_eq!(sent(&l, &log)[0], "logEvents");
+            assert!(!sent(&l, &log).contains(&"logStatusWarning".to_string()));
+        }
     }
 
     #[test]

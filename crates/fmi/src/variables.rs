@@ -134,8 +134,15 @@ impl Start {
 
 /// Shortest decimal form that reads back to the same f64 (Rust's `Display` guarantees it).
 pub fn format_real(v: f64) -> String {
+    // XML Schema's xs:double (FMI's type for reals) spells the non-finite values INF, -INF, NaN.
+    if v.is_nan() {
+        return "NaN".into();
+    }
+    if v.is_infinite() {
+        return if v > 0.0 { "INF" } else { "-INF" }.into();
+    }
     let s = format!("{v}");
-    if s.contains('.') || s.contains('e') || s.contains("inf") || s.contains("NaN") {
+    if s.contains('.') || s.contains('e') {
         s
     } else {
         format!("{s}.0")
@@ -894,6 +901,11 @@ mod tests {
         for x in [f64::INFINITY, f64::NEG_INFINITY] {
             assert_eq!(format_real(x).parse::<f64>().unwrap(), x);
         }
+        // As XML Schema's xs:double spells them.
+        assert_eq!(
+            [f64::INFINITY, f64::NEG_INFINITY, f64::NAN].map(format_real),
+            ["INF", "-INF", "NaN"]
+        );
         assert!(format_real(f64::NAN).parse::<f64>().unwrap().is_nan());
         assert_eq!(format_real(-3.0), "-3.0");
         assert_eq!(format_real(1e300).parse::<f64>().unwrap(), 1e300);
