@@ -48,8 +48,10 @@ t1=$(date +%s)
 
 lib="$out/libgridfmu_models.so"
 [ -f "$lib" ] || lib="$out/deps/libgridfmu_models.so"
+# (nm's output is read whole: `nm | grep -q` under pipefail fails when grep stops reading early.)
+imports=$(nm -D "$lib")
 for sym in __asan_report __sanitizer_cov_8bit_counters_init; do
-  if ! nm -D "$lib" | grep -q " U $sym"; then
+  if ! grep -q " U $sym" <<<"$imports"; then
     echo "fuzz: ERROR: $lib is not instrumented ($sym is not imported)" >&2
     exit 1
   fi
