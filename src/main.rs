@@ -41,6 +41,10 @@ enum Command {
     /// Critical clearing times of a 3-phase fault at the middle of every line, by bisection.
     #[command(allow_negative_numbers = true)]
     Cct(cli::cct::CctArgs),
+    /// The paper's faults over a grid of operating points (load, motor share, each line out) for
+    /// the enhanced controller, Design A and conventional excitation: wins, ties and losses.
+    #[command(allow_negative_numbers = true)]
+    Robustness(cli::robustness::RobustnessArgs),
     /// Regenerate the checked-in modelDescription/ files of the default export.
     #[command(allow_negative_numbers = true)]
     ModelDescriptions(cli::export::ModelDescriptionsArgs),
@@ -58,6 +62,7 @@ fn main() {
         Command::Design(a) => done(cli::design::run(a)),
         Command::Modes(a) => done(cli::modes::run(a)),
         Command::Cct(a) => done(cli::cct::run(a)),
+        Command::Robustness(a) => done(cli::robustness::run(a)),
         Command::ModelDescriptions(a) => done(cli::export::run_model_descriptions(a)),
     };
     match r {

@@ -19,7 +19,7 @@ use gridfmu::studies::pairs::pairing_with;
 #[test]
 fn the_designed_pair_rides_through_and_matches_the_library() {
     let case = load_case("ne39-paper").unwrap();
-    let file = common::default_design_file();
+    let file = common::design_a_file();
     let dir = common::temp_dir("designed-pair");
     let ctrl = common::export_controller(&file, &dir);
     let (stop, step) = (10.0, 0.005);
@@ -104,7 +104,7 @@ fn the_pairs_pulse_response_carries_the_closed_loop_modes() {
     use gridfmu::fmi::master::InputSeries;
     let case = load_case("ne39-paper").unwrap();
     let d = &common::default_designs().0;
-    let file = common::default_design_file();
+    let file = common::design_a_file();
     let ctrl = common::export_controller(&file, &common::temp_dir("pulse-pair-ctrl"));
     let pcfg =
         PlantFmuConfig::new(case.clone(), Configuration::Designed, Scenario::flat()).unwrap();

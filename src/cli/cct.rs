@@ -81,6 +81,7 @@ pub fn run(a: &CctArgs) -> anyhow::Result<()> {
         bracket,
         tolerance: a.tolerance,
         design: a.design.clone(),
+        design_for: Vec::new(),
         jobs: a.jobs,
         lines: a.lines.clone(),
         buses: a.buses.clone(),
@@ -180,7 +181,7 @@ fn axis_label(site: &Site) -> String {
     }
 }
 
-fn plot(path: &Path, out: &CctOutcome, bracket: (f64, f64)) -> anyhow::Result<()> {
+pub(crate) fn plot(path: &Path, out: &CctOutcome, bracket: (f64, f64)) -> anyhow::Result<()> {
     let (tables, tasks, results) = (&out.tables, &out.tasks, &out.results);
     use plotters::prelude::*;
     use plotters::style::FontStyle;

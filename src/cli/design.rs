@@ -23,6 +23,11 @@ pub struct DesignArgs {
     /// The design file to write.
     #[arg(long)]
     pub out: PathBuf,
+    /// Also design the enhanced controller (beyond the paper: integral action, anti-windup,
+    /// supervision; docs/design.md) on the voltage design and write it into the file's `enhanced`
+    /// section (order A only).
+    #[arg(long)]
+    pub enhanced: bool,
 }
 
 pub use gridfmu::studies::designs::{compute, load_settings, plant_config};
@@ -33,14 +38,80 @@ pub fn run(a: &DesignArgs) -> anyhow::Result<()> {
     let case = load_case(&a.case).with_context(|| format!("loading case `{}`", a.case))?;
     let settings = load_settings(a.settings.as_deref())?;
     let started = Instant::now();
-    let d = compute(&case, &settings, a.order)?;
+    if a.enhanced && a.order != DesignOrder::A {
+        anyhow::bail!("--enhanced designs on Design A's voltage design: use it with --order A");
+    }
+    let (d, e) = if a.enhanced {
+        let (d, e) = gridfmu::studies::designs::compute_enhanced(&case, &settings)?;
+        (d, Some(e))
+    } else {
+        (compute(&case, &settings, a.order)?, None)
+    };
     let wall = started.elapsed().as_secs_f64();
-    let file = d.to_file(&case.name, &settings);
+    let file = match &e {
+        Some(e) => gridfmu::studies::designs::enhanced_file(&case.name, &d, e, &settings),
+        None => d.to_file(&case.name, &settings),
+    };
     std::fs::write(&a.out, format!("{}\n", file.to_json()))
         .with_context(|| format!("writing {}", a.out.display()))?;
     print!("{}", summary(&d, &settings));
+    if let Some(e) = &e {
+        print!("{}", enhanced_summary(e, &settings));
+    }
     println!("design computed in {wall:.3} s -> {}", a.out.display());
     Ok(())
+}
+
+/// A text summary of the enhanced controller.
+pub fn enhanced_summary(e: &design::EnhancedOutcome, settings: &DesignSettings) -> String {
+    use std::fmt::Write as _;
+    let mut s = String::new();
+    let es = &settings.enhanced;
+    let p = &e.design.params;
+    let m = &e.design.minimax;
+    let _ = writeln!(
+        s,
+        "enhanced controller: topology {:?} (kp = {}), integral weight {}, order {}, Vc limits [{:.4}, {:.4}] pu (from the exciter), authority {}",
+        es.topology,
+        -p.dc,
+        es.integral_weight,
+        p.order(),
+        p.vc_min,
+        p.vc_max,
+        p.authority.map_or("none".into(), |a| format!("±{a} pu"))
+    );
+    let _ = writeln!(
+        s,
+        "  τ* = {:.5e} in [{:.4e}, {:.4e}], V_τ* = {:.5e}; controller abscissa {:+.4} 1/s; design model in closed loop {:+.4} 1/s",
+        m.tau, m.tau_interval.0, m.tau_interval.1, m.v_tau, e.design.controller_abscissa, m.closed_loop_abscissa
+    );
+    let sv = &p.supervision;
+    let _ = writeln!(
+        s,
+        "  supervision: {} (dip {} pu, recovery {} pu, hold {} s, ramp {} s, overvoltage {} pu, reset {})",
+        if sv.enabled { "on" } else { "off" },
+        sv.dip_pu,
+        sv.recover_pu,
+        sv.hold_s,
+        sv.ramp_s,
+        sv.overvoltage_pu,
+        sv.reset
+    );
+    let q = &e.pss;
+    let _ = writeln!(
+        s,
+        "  PSS on G{} tuned with it: Kstab = {:.4}, Tw = {} s, T1 = T3 = {:.4} s, T2 = T4 = {:.4} s",
+        settings.pss_generator, q.Kstab, q.Tw, q.T1, q.T2
+    );
+    let (right, osc) = dominant(&e.closed_loop);
+    if let (Some(r), Some(o)) = (right, osc) {
+        let _ = writeln!(
+            s,
+            "  full plant, enhanced: rightmost {:+.4} ± j{:.4}, rightmost oscillatory {:+.4} ± j{:.4} (ζ {:.4})",
+            r.re, r.im.abs(), o.re, o.im.abs(), o.damping
+        );
+    }
+    s
 }
 
 /// A text summary of a design, beside the paper's numbers.

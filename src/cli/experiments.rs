@@ -7,8 +7,8 @@ use std::path::Path;
 
 use gridfmu::fmi::master::{Ordering, RunEnd};
 use gridfmu::studies::experiments::{
-    Comparison, ExperimentRuns, Measure, PAPER_DESIGN_B_DIP, PaperExperiment, StepRun, Verdict,
-    VersusExperiment,
+    Comparison, ExperimentRuns, LIMIT_FROM_S, Measure, Outcome, PAPER_DESIGN_B_DIP,
+    PaperExperiment, RECOVERY_BAND_PU, StepRun, Verdict, VersusExperiment, resolution,
 };
 use gridfmu::studies::pairs::RunResult;
 
@@ -224,11 +224,17 @@ pub fn verdict_cells(x: &ExperimentRuns) -> (&'static str, String) {
             damping,
             settling,
             min_voltage,
+            difference_after,
         } => {
             let numbers: Vec<String> = criteria
                 .iter()
                 .map(|c| {
-                    let mark = if c.holds { "✓" } else { "✗" };
+                    // A tie is written as a tie (within the criterion's resolution).
+                    let mark = match (c.holds, c.tie) {
+                        (_, true) => "= tie:",
+                        (true, false) => "✓",
+                        (false, false) => "✗",
+                    };
                     match c.measure {
                         Measure::PaperDip => format!(
                             "{mark} {} min voltage {:.3} pu (paper: about {PAPER_DESIGN_B_DIP})",
@@ -244,6 +250,9 @@ pub fn verdict_cells(x: &ExperimentRuns) -> (&'static str, String) {
                         Measure::MinVoltage => format!(
                             "{mark} min voltage {:.3} vs {:.3} pu",
                             min_voltage[0], min_voltage[1]
+                        ),
+                        Measure::Difference => format!(
+                            "{mark} max |ΔV| after the clearing {difference_after:.4} pu"
                         ),
                     }
                 })
@@ -279,13 +288,21 @@ fn verdict_text(v: &Verdict, r: &[RunResult]) -> String {
             damping,
             settling,
             min_voltage,
+            difference_after,
         } => {
             let list: Vec<String> = criteria
                 .iter()
-                .map(|c| format!("{}: {}", c.what, if c.holds { "yes" } else { "no" }))
+                .map(|c| {
+                    let r = match (c.holds, c.tie) {
+                        (_, true) => "a tie (within the resolution)",
+                        (true, false) => "yes",
+                        (false, false) => "no",
+                    };
+                    format!("{}: {r}", c.what)
+                })
                 .collect();
             format!(
-                "**{}** ({}): damping ratio {} {:.4} vs {} {:.4}; voltage settling {:.2} s vs {:.2} s; minimum voltage {:.4} vs {:.4} pu.",
+                "**{}** ({}): damping ratio {} {:.4} vs {} {:.4}; voltage settling {:.2} s vs {:.2} s; minimum voltage {:.4} vs {:.4} pu; largest voltage difference after the clearing {difference_after:.4} pu. Resolutions: ζ {}, time {} s, voltage {} pu.",
                 if v.holds() { "Holds" } else { "Does not hold" },
                 list.join("; "),
                 a.config,
@@ -295,7 +312,10 @@ fn verdict_text(v: &Verdict, r: &[RunResult]) -> String {
                 settling[0],
                 settling[1],
                 min_voltage[0],
-                min_voltage[1]
+                min_voltage[1],
+                resolution::DAMPING,
+                resolution::TIME_S,
+                resolution::VOLTAGE_PU
             )
         }
     }
@@ -369,64 +389,72 @@ pub fn step_figure(
     Ok(name)
 }
 
-/// The section "Does the designed pair beat conventional excitation?".
-pub fn versus_section(experiments: &[VersusExperiment]) -> anyhow::Result<String> {
+/// The section "Does a designed controller beat conventional excitation?", with the G4.Efd and
+/// Vc figures of every experiment (limits drawn) written into `out`.
+pub fn versus_section(
+    experiments: &[VersusExperiment],
+    efd_limits: [f64; 2],
+    ctrls: &gridfmu::studies::pairs::Controllers,
+    out: &Path,
+) -> anyhow::Result<String> {
     let mut s = String::new();
     writeln!(
         s,
-        "### Does the designed pair beat conventional excitation?\n\n\
+        "### Does a designed controller beat conventional excitation?\n\n\
          Each experiment at the paper's fault duration, through the FMUs (5 ms, Gauss–Seidel): \
-         `designed` (minimax LQG voltage controller on G4 + tuned PSS on G2) against `baseline` \
-         (IEEE 421.5 ESAC1A on G4 + IEEEST on G2) and `avr` (G4 and G2 on the proportional static \
-         AVR, Ka = 50, no PSS on G2; the other machines as in every configuration). Better is: a \
-         higher minimum G4.Vt, a shorter G4.Vt settling (±2 %), a smaller final error \
-         |G4.Vt(end) − G4.Vt(0)|, larger damping ratios of G4.P and G2.delta (logarithmic \
-         decrement from 1.5 s; — where no oscillation is left to measure, which counts as the \
-         better damping). The difference columns are designed − other.\n"
+         `enhanced` (the supervised minimax LQG controller with integral action on G4's regulator \
+         + the PSS tuned with it on G2; beyond the paper), `designed` and `design-b` (the paper's \
+         Designs A and B), against `baseline` (IEEE 421.5 ESAC1A on G4 + IEEEST on G2) and `avr` \
+         (G4 and G2 on the proportional static AVR, Ka = 50, no PSS on G2); `none` (G4 at fixed \
+         field) for reference. The other machines are the same in every configuration. Better is: \
+         a higher minimum G4.Vt **after** the disturbance (during a fault the fault sets it), a \
+         faster recovery into ±{RECOVERY_BAND_PU} pu of the pre-disturbance voltage, a shorter \
+         settling (±2 % of the final value), a smaller final offset |G4.Vt(end) − G4.Vt(0)|, \
+         larger damping ratios of G4.P and G2.delta (logarithmic decrement from 1.5 s; — where no \
+         oscillation is left to measure, which counts as the better damping). A difference within \
+         the resolution (voltage {} pu, time {} s, ζ {}) is a **tie**. Time on limits: G4's field \
+         voltage at the static exciter's limits ({:.0} / {:.0} pu) and the controller FMU's Vc at \
+         its own, from {LIMIT_FROM_S} s after the end of the disturbance on (after the first \
+         swing).\n",
+        resolution::VOLTAGE_PU,
+        resolution::TIME_S,
+        resolution::DAMPING,
+        efd_limits[0],
+        efd_limits[1]
     )?;
     writeln!(
         s,
-        "| experiment | configuration | run | G4.Vt min (pu) | G4.Vt settling (s) | final error (pu) | ζ of G4.P | ζ of G2.delta |"
+        "| experiment | configuration | run | G4.Vt min after (pu) | recovery (s) | settling (s) | offset (pu) | ζ of G4.P | ζ of G2.delta | Efd on limit (s) | Vc on limit (s) |"
     )?;
-    writeln!(s, "|---|---|---|---|---|---|---|---|")?;
+    writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|")?;
     let mut verdicts = Vec::new();
     for x in experiments {
         for v in &x.rows {
             // A run that did not finish has no settling time and no final error.
             let done = matches!(v.end, RunEnd::Completed);
+            let if_done = |t: String| if done { t } else { "—".into() };
             writeln!(
                 s,
-                "| `{}` | {} | {} | {:.4} | {} | {} | {} | {} |",
+                "| `{}` | {} | {} | {:.4} | {} | {} | {} | {} | {} | {} | {} |",
                 x.scenario,
                 v.config,
                 ending(&v.end),
-                v.vt_min,
-                if done {
-                    fmt_opt(v.vt_settling, 2)
-                } else {
-                    "—".into()
-                },
-                if done {
-                    format!("{:.4}", v.vt_error)
-                } else {
-                    "—".into()
-                },
+                v.vt_min_after,
+                if_done(fmt_opt(v.vt_recovery, 2)),
+                if_done(fmt_opt(v.vt_settling, 2)),
+                if_done(format!("{:+.4}", v.vt_offset)),
                 fmt_opt(v.zeta_p4, 3),
-                fmt_opt(v.zeta_d2, 3)
+                fmt_opt(v.zeta_d2, 3),
+                fmt_opt(v.efd_on_limit, 2),
+                fmt_opt(v.vc_on_limit, 2)
             )?;
         }
-        let d = &x.rows[0];
-        for (o, c) in x.rows[1..].iter().zip(&x.comparisons) {
+        for (d, o, c) in &x.comparisons {
             verdicts.push(match c {
-                Some(c) => comparison_text(x.scenario, o.config, c),
+                Some(c) => comparison_text(x.scenario, *d, *o, c),
                 None => format!(
-                    "`{}`, designed vs {}: cannot be compared ({} {}, {} {})",
-                    x.scenario,
-                    o.config,
-                    d.config,
-                    ending(&d.end),
-                    o.config,
-                    ending(&o.end)
+                    "`{}`, {d} vs {o}: cannot be compared (a run lost synchronism)",
+                    x.scenario
                 ),
             });
         }
@@ -436,29 +464,170 @@ pub fn versus_section(experiments: &[VersusExperiment]) -> anyhow::Result<String
         writeln!(s, "- {v}")?;
     }
     writeln!(s)?;
+    let figures = limit_figures(experiments, efd_limits, ctrls, out)?;
+    writeln!(
+        s,
+        "G4's field voltage and the controllers' Vc with their limits, per experiment: {}.\n",
+        figures
+            .iter()
+            .map(|f| format!("[`{f}`](experiments/{f})"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    )?;
     Ok(s)
 }
 
-/// Designed against one conventional configuration, criterion by criterion, with the margins.
+/// Per experiment two figures: G4.Efd of every configuration with the static exciter's limits,
+/// and the Vc of every RobustExcitation.fmu with its limits. Returns the files' names.
+fn limit_figures(
+    experiments: &[VersusExperiment],
+    efd_limits: [f64; 2],
+    ctrls: &gridfmu::studies::pairs::Controllers,
+    out: &Path,
+) -> anyhow::Result<Vec<String>> {
+    use super::figures::{Curve, line_figure};
+    let mut names = Vec::new();
+    for x in experiments {
+        let t: Vec<Vec<f64>> = x
+            .rows
+            .iter()
+            .map(|r| r.run.rec.column("time").unwrap_or_default())
+            .collect();
+        let t_last = t.iter().filter_map(|t| t.last()).copied().fold(0.0, f64::max);
+        let span = vec![0.0, t_last];
+        let ended = |r: &gridfmu::studies::experiments::Versus| match &r.end {
+            RunEnd::Completed => None,
+            RunEnd::Terminated { time, .. } => Some(format!(
+                "lost synchronism at t\u{a0}=\u{a0}{time:.2}\u{a0}s"
+            )),
+        };
+        // Efd.
+        let efd: Vec<Vec<f64>> = x.rows.iter().map(|r| r.run.signal("G4.Efd")).collect();
+        let labels: Vec<String> = x.rows.iter().map(|r| r.config.to_string()).collect();
+        let lim_lo = vec![efd_limits[0]; 2];
+        let lim_hi = vec![efd_limits[1]; 2];
+        let mut curves: Vec<Curve> = (0..x.rows.len())
+            .map(|i| Curve {
+                label: &labels[i],
+                x: &t[i],
+                y: &efd[i],
+                ended: ended(&x.rows[i]),
+            })
+            .collect();
+        let lim_label = format!("limits {:.0} / {:.0} pu", efd_limits[0], efd_limits[1]);
+        curves.push(Curve {
+            label: &lim_label,
+            x: &span,
+            y: &lim_hi,
+            ended: None,
+        });
+        curves.push(Curve {
+            label: "",
+            x: &span,
+            y: &lim_lo,
+            ended: None,
+        });
+        let name = format!("limits_{}_G4.Efd.png", x.scenario);
+        line_figure(
+            &out.join(&name),
+            &format!("G4.Efd, {} (static exciter limits drawn)", x.scenario),
+            "time (s)",
+            "G4.Efd (pu)",
+            &curves,
+            &["baseline: ESAC1A's own limits act inside its FMU".to_string()],
+        )?;
+        names.push(name);
+        // Vc of the controller FMUs.
+        let with_vc: Vec<usize> = (0..x.rows.len())
+            .filter(|&i| x.rows[i].run.rec.column("ctrl.G4.Vc").is_some())
+            .collect();
+        let vc: Vec<Vec<f64>> = with_vc
+            .iter()
+            .map(|&i| x.rows[i].run.rec.column("ctrl.G4.Vc").unwrap_or_default())
+            .collect();
+        let lims: Vec<(String, Vec<f64>, Vec<f64>)> = with_vc
+            .iter()
+            .filter_map(|&i| {
+                let c = x.rows[i].config;
+                ctrls.vc_limits_of(c).map(|[lo, hi]| {
+                    (
+                        format!("{c} limits {lo:.3} / {hi:.3}"),
+                        vec![lo; 2],
+                        vec![hi; 2],
+                    )
+                })
+            })
+            .collect();
+        let mut curves: Vec<Curve> = with_vc
+            .iter()
+            .zip(&vc)
+            .map(|(&i, y)| Curve {
+                label: &labels[i],
+                x: &t[i],
+                y,
+                ended: ended(&x.rows[i]),
+            })
+            .collect();
+        // One limit pair per distinct limits (Designs A and B share theirs).
+        let mut seen: Vec<[f64; 2]> = Vec::new();
+        for (label, lo, hi) in &lims {
+            let key = [lo[0], hi[0]];
+            if seen.contains(&key) {
+                continue;
+            }
+            seen.push(key);
+            curves.push(Curve {
+                label,
+                x: &span,
+                y: hi,
+                ended: None,
+            });
+            curves.push(Curve {
+                label: "",
+                x: &span,
+                y: lo,
+                ended: None,
+            });
+        }
+        let name = format!("limits_{}_G4.Vc.png", x.scenario);
+        line_figure(
+            &out.join(&name),
+            &format!("Vc of RobustExcitation.fmu, {} (limits drawn)", x.scenario),
+            "time (s)",
+            "ctrl.G4.Vc (pu)",
+            &curves,
+            &[],
+        )?;
+        names.push(name);
+    }
+    Ok(names)
+}
+
+/// One configuration against another, criterion by criterion, with the margins.
 fn comparison_text(
     scenario: &str,
+    first: gridfmu::power::plant::Configuration,
     other: gridfmu::power::plant::Configuration,
     c: &Comparison,
 ) -> String {
     let margin = |what: &str, by: f64| match what {
-        "minimum voltage" | "final voltage error" => format!("{by:+.4} pu"),
-        "voltage settling" => format!("{by:+.2} s"),
+        "minimum voltage after the disturbance" | "final voltage offset" => format!("{by:+.4} pu"),
+        "voltage recovery" | "voltage settling" => format!("{by:+.2} s"),
         _ => format!("{by:+.3}"),
     };
     let crit = c.criteria();
+    let (w, t, l) = c.counts();
     format!(
-        "`{scenario}`, designed vs {other}: **better on {} of {}** ({})",
-        c.wins(),
+        "`{scenario}`, {first} vs {other}: **better on {w}, tie on {t}, worse on {l} of {}** ({})",
         crit.len(),
         crit.iter()
             .map(|(what, m)| format!(
                 "{what} {} ({})",
-                if m.better { "better" } else { "worse" },
+                match m.outcome {
+                    Outcome::Better => "better",
+                    Outcome::Tie => "tie",
+                    Outcome::Worse => "worse",
+                },
                 margin(what, m.by)
             ))
             .collect::<Vec<_>>()

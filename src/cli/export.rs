@@ -24,7 +24,12 @@ pub struct ExportArgs {
     /// beside the FMUs as design.json.
     #[arg(long, value_name = "FILE")]
     pub design: Option<PathBuf>,
-    /// Design order when the design is computed: A or B.
+    /// Which controller RobustExcitation.fmu runs when the design is computed: `enhanced` (the
+    /// supervised minimax LQG controller with integral action on Design A's voltage design,
+    /// docs/design.md) or `paper` (the paper's controller of --order).
+    #[arg(long, value_enum, default_value = "enhanced")]
+    pub controller: ControllerArg,
+    /// Design order of the paper's controller (`--controller paper`): A or B.
     #[arg(long, default_value = "A")]
     pub order: gridfmu::control::design::DesignOrder,
     /// Design settings (TOML) when the design is computed.
@@ -63,6 +68,15 @@ pub struct ExportArgs {
     pub cross_check: bool,
 }
 
+/// The controller `gridfmu export` computes for RobustExcitation.fmu.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ControllerArg {
+    /// The enhanced controller (Design A's file with its `enhanced` section).
+    Enhanced,
+    /// The paper's controller of `--order`.
+    Paper,
+}
+
 /// An FMI version `gridfmu export` writes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum FmiArg {
@@ -89,8 +103,22 @@ pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
         ),
         None => {
             let settings = designs::load_settings(args.settings.as_deref())?;
-            let d = designs::compute(&case, &settings, args.order)?;
-            (d.to_file(&case.name, &settings), true)
+            match args.controller {
+                ControllerArg::Paper => {
+                    let d = designs::compute(&case, &settings, args.order)?;
+                    (d.to_file(&case.name, &settings), true)
+                }
+                ControllerArg::Enhanced => {
+                    if args.order != gridfmu::control::design::DesignOrder::A {
+                        anyhow::bail!(
+                            "--order B: the enhanced controller is designed on Design A's voltage \
+                             design; use --controller paper --order B for the paper's Design B"
+                        );
+                    }
+                    let (a, e) = designs::compute_enhanced(&case, &settings)?;
+                    (designs::enhanced_file(&case.name, &a, &e, &settings), true)
+                }
+            }
         }
     };
     let warning = pairs::controller_warning(&design).with_context(|| match &args.design {
@@ -106,7 +134,15 @@ pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
         let p = args.out.join("design.json");
         std::fs::write(&p, format!("{}\n", design.to_json()))
             .with_context(|| format!("writing {}", p.display()))?;
-        println!("wrote {} (computed: order {:?})", p.display(), args.order);
+        match args.controller {
+            ControllerArg::Paper => {
+                println!("wrote {} (computed: order {:?})", p.display(), args.order)
+            }
+            ControllerArg::Enhanced => println!(
+                "wrote {} (computed: Design A with the enhanced controller, which RobustExcitation.fmu runs)",
+                p.display()
+            ),
+        }
     }
     if let Some(w) = warning {
         eprintln!("warning: {w}");
@@ -131,6 +167,8 @@ pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
             let ctrls = Controllers {
                 design_a: ctrl.clone(),
                 design_b: ctrl.clone(),
+                enhanced: ctrl.clone(),
+                vc_limits: [design.vc_limits; 3],
                 baseline: baseline.clone(),
             };
             let partner = if config == Configuration::Baseline {

@@ -9,6 +9,7 @@ pub mod figures;
 pub mod modes;
 pub mod powerflow;
 pub mod reproduce;
+pub mod robustness;
 pub mod simulate;
 
 use std::path::PathBuf;

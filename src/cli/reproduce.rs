@@ -35,7 +35,7 @@ pub struct ReproduceArgs {
     pub library: Option<PathBuf>,
 }
 
-const STEPS: usize = 8;
+const STEPS: usize = 10;
 
 fn progress(k: usize, what: &str) {
     println!("[{k}/{STEPS}] {what}");
@@ -108,10 +108,18 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
 
     progress(
         5,
-        "the design pipeline: Design A and Design B on ne39-paper",
+        "the design pipeline: Design A, Design B and the enhanced controller on ne39-paper",
     );
     let ds = steps::designs()?;
     writeln!(report, "## 5. The design pipeline (docs/design.md)\n")?;
+    writeln!(
+        report,
+        "**Designs A and B share one voltage controller by construction**: the local design model \
+         of G4 (docs/model.md §D6) holds neither G2 nor its PSS, so the minimax LQG voltage \
+         controller is the same in both orders; only the PSS differs (tuned with the voltage \
+         controller in the loop for A, with G4 at fixed field for B). Every difference between \
+         the two in the experiments comes from the PSS.\n"
+    )?;
     for (order, d, file) in &ds.designs {
         let name = format!("design-{order:?}.json");
         std::fs::write(a.out.join(&name), format!("{}\n", file.to_json()))?;
@@ -119,9 +127,23 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
         write!(report, "{}", super::design::summary(d, &ds.settings))?;
         writeln!(report, "```\n")?;
     }
+    let enhanced_path = a.out.join("design-enhanced.json");
+    std::fs::write(&enhanced_path, format!("{}\n", ds.enhanced.1.to_json()))?;
+    writeln!(
+        report,
+        "The enhanced controller (beyond the paper; docs/design.md, \"The enhanced controller\"), \
+         on the same voltage design (`design-enhanced.json`: Design A's file with its `enhanced` \
+         section, which `RobustExcitation.fmu` runs):\n\n```text"
+    )?;
+    write!(
+        report,
+        "{}",
+        super::design::enhanced_summary(&ds.enhanced.0, &ds.settings)
+    )?;
+    writeln!(report, "```\n")?;
     design_claims(&mut claims, &ds);
-    let case = ds.case;
-    let (file_a, file_b) = (&ds.designs[0].2, &ds.designs[1].2);
+    let case = ds.case.clone();
+    let (file_a, file_b, file_e) = (&ds.designs[0].2, &ds.designs[1].2, &ds.enhanced.1);
 
     progress(
         6,
@@ -132,6 +154,7 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
     let ctrls = Controllers::export(
         file_a,
         file_b,
+        file_e,
         "ne39-paper",
         &lib,
         &exp_dir.join("fmus").join("RobustExcitation"),
@@ -143,15 +166,28 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
         out: &exp_dir,
         step: 0.005,
     };
-    experiments_section(&mut report, &mut claims, &cx, &a.out)?;
+    let versus = experiments_section(&mut report, &mut claims, &cx, &a.out)?;
+    excursions_section(&mut report, &ds, &versus)?;
 
     progress(
         7,
+        "the title's claims: critical clearing times of every line and of buses 16 and 20, every configuration",
+    );
+    title_section(&mut report, &mut claims, &case, &enhanced_path, &versus, &a.out)?;
+
+    progress(
+        8,
+        "robustness: the paper's faults over load, motor share and each line out",
+    );
+    robustness_section(&mut report, &mut claims, &case, &enhanced_path, &a.out)?;
+
+    progress(
+        9,
         "communication-step study (20, 10, 5, 2, 1 ms; Gauss–Seidel and Jacobi)",
     );
     writeln!(
         report,
-        "## 7. The communication step is part of the loop\n\nThe designed run of each experiment at \
+        "## 9. The communication step is part of the loop\n\nThe designed run of each experiment at \
          every step and ordering, against the same run at 1 ms Gauss–Seidel (10 s).\n"
     )?;
     let mut studies = Vec::new();
@@ -168,7 +204,7 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
         "All four in one figure: `experiments/{figure}` (max |ΔV| over the step, log scale).\n"
     )?;
 
-    progress(8, "writing report.md");
+    progress(10, "writing report.md");
     writeln!(report, "Total time: {:.2} s.", t0.elapsed().as_secs_f64())?;
     let path = a.out.join("report.md");
     std::fs::write(&path, format!("{}{report}", report_head(&claims)?))?;
@@ -185,6 +221,8 @@ const PAPER_GENERATION_MW: f64 = 6193.41;
 
 const HOLDS: &str = "holds";
 const DOES_NOT_HOLD: &str = "does not hold";
+/// The verdict of a reference row (a conventional configuration's own numbers, no claim).
+const REFERENCE: &str = "reference";
 
 /// A claim of the paper as the report's verdict table states it.
 struct Claim {
@@ -229,12 +267,16 @@ fn report_head(claims: &[Claim]) -> anyhow::Result<String> {
     }
     writeln!(
         h,
-        "\nThe sections: 1–2 the controller FMU against closed forms (with the closed-form **test \
-         design**, not the paper's controller), 3 the power flows, 4 the plant FMU against the \
-         plant library, 5 the design pipeline (Designs A and B computed from the plant, beside \
-         the paper's numbers), 6 the paper's four experiments through the exported FMUs, the \
-         comparison with conventional excitation and the same runs in fmpy and SSP tools, 7 the \
-         communication-step study. Critical clearing times: `gridfmu cct`.\n"
+        "\nA **reference** row gives a conventional configuration's own numbers, against which the \
+         designed ones are judged. The sections: 1–2 the controller FMU against closed forms (with \
+         the closed-form **test design**, not the paper's controller), 3 the power flows, 4 the \
+         plant FMU against the plant library, 5 the design pipeline (Designs A and B computed from \
+         the plant, beside the paper's numbers, and the enhanced controller beyond the paper), 6 \
+         the paper's four experiments through the exported FMUs, the comparison with conventional \
+         excitation (time on limits, Efd and Vc figures) and the same runs in fmpy and SSP tools, \
+         7 the title's two claims (critical clearing times of every line and of buses 16 and 20, \
+         voltage regulation) for every configuration, 8 robustness over the operating region, 9 \
+         the communication-step study.\n"
     )?;
     Ok(h)
 }
@@ -446,7 +488,7 @@ fn experiments_section(
     claims: &mut Vec<Claim>,
     cx: &RunContext,
     root: &std::path::Path,
-) -> anyhow::Result<()> {
+) -> anyhow::Result<Vec<exps::VersusExperiment>> {
     let out = cx.out;
     writeln!(
         report,
@@ -474,7 +516,9 @@ fn experiments_section(
             lost.push(e);
         }
     }
-    report.push_str(&versus_section(&exps::versus_conventional(cx)?)?);
+    let efd_limits = g4_efd_limits(cx.case)?;
+    let versus = exps::versus_conventional(cx, efd_limits)?;
+    report.push_str(&versus_section(&versus, efd_limits, cx.ctrls, out)?);
     // Where the paper's 150 ms loses synchronism, the claim judged at the longest fault duration
     // (10 ms grid) both configurations survive: supplementary, labelled as such.
     if !lost.is_empty() {
@@ -576,7 +620,279 @@ fn experiments_section(
         )?;
     }
     writeln!(report)?;
-    modes_section(report, claims, &steps::linearised_modes(cx.case)?)
+    modes_section(report, claims, &steps::linearised_modes(cx.case)?)?;
+    Ok(versus)
+}
+
+/// G4's static-exciter limits in the case (pu).
+fn g4_efd_limits(case: &gridfmu::power::case::Case) -> anyhow::Result<[f64; 2]> {
+    let m = case
+        .machines
+        .iter()
+        .find(|m| m.generator == 4)
+        .context("the case has no G4")?;
+    Ok([m.exciter.efd_min, m.exciter.efd_max])
+}
+
+/// Each experiment's excursions of G4 beside the region the design certified.
+fn excursions_section(
+    report: &mut String,
+    ds: &steps::Designs,
+    versus: &[exps::VersusExperiment],
+) -> anyhow::Result<()> {
+    let vc = &ds.designs[0].1.vc;
+    let half = vc.polytope.half_widths(vc.local.n(), vc.scale);
+    let names = vc.local.state_names();
+    let at = |n: &str| names.iter().position(|x| x == n).map(|i| half[i]);
+    let (d_delta, d_vtr) = (at("delta").unwrap_or(f64::NAN), at("Vtr").unwrap_or(f64::NAN));
+    writeln!(
+        report,
+        "### The experiments beside the certified region\n\n\
+         The minimax LQG design certifies its bound on the nonlinearity over Ω at the design scale \
+         {:.4} of the paper's polytope: |Δδ| ≤ {:.2}° and |ΔVtr| ≤ {:.4} pu around the operating \
+         point (docs/design.md; the other states likewise). Outside it the guarantee says nothing. \
+         Each experiment's largest excursions of G4 in the runs above (Δδ of G4 from the centre of \
+         inertia, ΔVt of its terminal voltage, from their initial values):\n",
+        vc.scale,
+        d_delta.to_degrees(),
+        d_vtr
+    )?;
+    writeln!(
+        report,
+        "| experiment | configuration | max |Δδ4| (°) | × certified | max |ΔVt4| (pu) | × certified |\n|---|---|---|---|---|---|"
+    )?;
+    for x in versus {
+        for r in x.rows.iter().filter(|r| r.config.is_designed()) {
+            let dmax = |y: &[f64]| {
+                let y0 = y.first().copied().unwrap_or(0.0);
+                y.iter().fold(0.0f64, |m, v| m.max((v - y0).abs()))
+            };
+            let dd = dmax(&r.run.signal("G4.delta")).to_degrees();
+            let dv = dmax(&r.run.signal("G4.Vt"));
+            writeln!(
+                report,
+                "| `{}` | {} | {dd:.1} | {:.1} | {dv:.3} | {:.1} |",
+                x.scenario,
+                r.config,
+                dd / d_delta.to_degrees(),
+                dv / d_vtr
+            )?;
+        }
+    }
+    writeln!(report)?;
+    Ok(())
+}
+
+/// The title's claims: the CCT table of every configuration and the voltage-regulation figures,
+/// with their verdicts.
+fn title_section(
+    report: &mut String,
+    claims: &mut Vec<Claim>,
+    case: &gridfmu::power::case::Case,
+    design: &std::path::Path,
+    versus: &[exps::VersusExperiment],
+    root: &std::path::Path,
+) -> anyhow::Result<()> {
+    use gridfmu::studies::cct;
+    use gridfmu::studies::title;
+    writeln!(
+        report,
+        "## 7. The title's claims: transient stability limit and voltage regulation\n\n\
+         **Transient stability limit.** The critical clearing time (CCT) of a 3-phase fault at the \
+         middle of every line of `ne39-paper` (tripped where the network stays connected, the \
+         fault removed on the bridge 16–19) and at buses 16 and 20, by bisection on a 5-ms grid \
+         inside the plant (`gridfmu cct`, docs/cct.md; the controllers of `design-enhanced.json`). \
+         A configuration's CCT is higher than another's where it rides through a clearing time the \
+         other does not; the same bracket is a tie.\n"
+    )?;
+    let started = Instant::now();
+    let out = cct::run(
+        &title::cct_request(design, &root.join("design-B.json")),
+        &|| {},
+    )?;
+    let dir = root.join("cct");
+    std::fs::create_dir_all(&dir)?;
+    cct::write_csv(&dir.join("cct.csv"), &out)?;
+    super::cct::plot(&dir.join("cct.png"), &out, (0.0, 1.0))?;
+    writeln!(
+        report,
+        "| configuration | faults | min CCT (s) | median CCT (s) | Σ CCT (s) |\n|---|---|---|---|---|"
+    )?;
+    for t in out.tables.iter().filter(|t| t.case.name == case.name) {
+        let mut v: Vec<f64> = out
+            .tasks
+            .iter()
+            .zip(&out.results)
+            .filter(|((k, _), _)| out.tables[*k].config == t.config && out.tables[*k].case.name == t.case.name)
+            .map(|(_, r)| r.cct)
+            .collect();
+        v.sort_by(f64::total_cmp);
+        let sum: f64 = v.iter().sum();
+        writeln!(
+            report,
+            "| {} | {} | {:.4} | {:.4} | {sum:.3} |",
+            t.config,
+            v.len(),
+            v.first().copied().unwrap_or(f64::NAN),
+            v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
+        )?;
+        if !title::DESIGNED.contains(&t.config) {
+            claims.push(Claim {
+                section: "7",
+                claim: format!("`{}`'s transient stability limit (the reference)", t.config),
+                verdict: REFERENCE,
+                deciding: format!(
+                    "Σ CCT {sum:.3} s over {} faults, min {:.4} s",
+                    v.len(),
+                    v.first().copied().unwrap_or(f64::NAN)
+                ),
+            });
+        }
+    }
+    writeln!(
+        report,
+        "\n{} simulations, {:.1} s wall. Every site and configuration: `cct/cct.csv`, `cct/cct.png`.\n",
+        out.stats.runs,
+        started.elapsed().as_secs_f64()
+    )?;
+    for c in title::stability_claims(&out, &case.name) {
+        writeln!(
+            report,
+            "- {}: **{}** — {}",
+            c.claim,
+            if c.holds { HOLDS } else { DOES_NOT_HOLD },
+            c.deciding
+        )?;
+        claims.push(Claim {
+            section: "7",
+            claim: c.claim,
+            verdict: if c.holds { HOLDS } else { DOES_NOT_HOLD },
+            deciding: c.deciding,
+        });
+    }
+    writeln!(
+        report,
+        "\n**Voltage regulation.** From the runs of section 6 (through the FMUs): G4's offset after \
+         the bus-20 load step (|Vt(20 s) − Vt(0)|; zero offset counts within {} pu) and its \
+         recovery into ±{} pu of the pre-fault voltage after each 150-ms fault (table above).\n",
+        title::OFFSET_GOAL_PU,
+        exps::RECOVERY_BAND_PU
+    )?;
+    for c in title::CONFIGS {
+        let offset = versus
+            .iter()
+            .find(|x| x.scenario == "bus20-load-step")
+            .and_then(|x| x.row(c))
+            .map(|r| r.vt_offset);
+        let recoveries: Vec<String> = versus
+            .iter()
+            .filter(|x| x.scenario != "bus20-load-step")
+            .filter_map(|x| {
+                x.row(c).map(|r| {
+                    format!(
+                        "`{}` {}",
+                        x.scenario,
+                        if r.completed() {
+                            super::experiments::fmt_opt(r.vt_recovery, 2) + " s"
+                        } else {
+                            "lost".into()
+                        }
+                    )
+                })
+            })
+            .collect();
+        if !title::DESIGNED.contains(&c) {
+            claims.push(Claim {
+                section: "7",
+                claim: format!("`{c}`'s voltage regulation (the reference)"),
+                verdict: REFERENCE,
+                deciding: format!(
+                    "load-step offset {}; recovery {}",
+                    offset.map_or("—".into(), |o| format!("{o:+.4} pu")),
+                    recoveries.join(", ")
+                ),
+            });
+        }
+    }
+    for c in title::regulation_claims(versus) {
+        writeln!(
+            report,
+            "- {}: **{}** — {}",
+            c.claim,
+            if c.holds { HOLDS } else { DOES_NOT_HOLD },
+            c.deciding
+        )?;
+        claims.push(Claim {
+            section: "7",
+            claim: c.claim,
+            verdict: if c.holds { HOLDS } else { DOES_NOT_HOLD },
+            deciding: c.deciding,
+        });
+    }
+    writeln!(report)?;
+    Ok(())
+}
+
+/// The robustness study's summary (section 8), its CSV and the claim that `enhanced` rides
+/// through wherever `baseline` does.
+fn robustness_section(
+    report: &mut String,
+    claims: &mut Vec<Claim>,
+    case: &gridfmu::power::case::Case,
+    design: &std::path::Path,
+    root: &std::path::Path,
+) -> anyhow::Result<()> {
+    use gridfmu::studies::robustness;
+    let started = Instant::now();
+    let (points, bridges) = robustness::operating_points(case);
+    let mut configs = Vec::new();
+    for c in robustness::CONFIGS {
+        configs.push(super::design::plant_config(case, c, Some(design))?);
+    }
+    let rows = robustness::run(case, &configs, &points, &|| {})?;
+    let dir = root.join("robustness");
+    std::fs::create_dir_all(&dir)?;
+    robustness::write_csv(&dir.join("robustness.csv"), &rows)?;
+    let text = super::robustness::summary_text(&rows, points.len(), &bridges)?;
+    std::fs::write(dir.join("robustness.md"), &text)?;
+    writeln!(
+        report,
+        "## 8. Robustness over the operating region (`gridfmu robustness`)\n\n{text}\n\
+         Every run: `robustness/robustness.csv` ({:.1} s wall).\n",
+        started.elapsed().as_secs_f64()
+    )?;
+    for other in [
+        gridfmu::power::plant::Configuration::Baseline,
+        gridfmu::power::plant::Configuration::Avr,
+    ] {
+        let (tallies, lost) = robustness::summary(&rows, gridfmu::power::plant::Configuration::Enhanced, other);
+        let t = tallies[0];
+        claims.push(Claim {
+            section: "8",
+            claim: format!(
+                "`enhanced` rides through wherever `{other}` does, at every operating point of the study"
+            ),
+            verdict: if lost.is_empty() { HOLDS } else { DOES_NOT_HOLD },
+            deciding: format!(
+                "ride-through wins / ties / losses {} / {} / {}{}",
+                t.wins,
+                t.ties,
+                t.losses,
+                if lost.is_empty() {
+                    String::new()
+                } else {
+                    format!(
+                        "; lost where {other} rides through: {}",
+                        lost.iter()
+                            .map(|(p, x)| format!("{p} `{x}`"))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    )
+                }
+            ),
+        });
+    }
+    Ok(())
 }
 
 /// The uncontrolled configurations linearised: the paper's claims about them (Table 1: `none` has

@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
-use gridfmu::control::design::{self, Design, DesignOrder, DesignSettings};
+use gridfmu::control::design::{self, Design, DesignOrder, DesignSettings, EnhancedOutcome};
 use gridfmu::control::design_file::DesignFile;
 use gridfmu::fmus::{self, FmuConfig, TEST_DESIGN};
 use gridfmu::power::case::{DEFAULT_CASE, load_case};
@@ -72,14 +72,25 @@ pub fn first_order_design(a: f64, b: f64, c: f64) -> DesignFile {
 /// `gridfmu design` computes them; computed once for the whole test binary (about 25 s each).
 ///
 /// With `GRIDFMU_DESIGN_DIR` set (test.sh sets it), their design files are also written there as
-/// `design-A.json` and `design-B.json`, in `gridfmu design`'s format, so that the Python
-/// validation of the same run reads them instead of computing both again.
+/// `design-A.json` and `design-B.json`, in `gridfmu design`'s format, and the default export's
+/// (Design A with the enhanced controller) as `design-enhanced.json`, so that the Python
+/// validation of the same run reads them instead of computing them again.
 pub fn default_designs() -> &'static (Design, Design) {
-    static D: OnceLock<(Design, Design)> = OnceLock::new();
+    &all_designs().0
+}
+
+/// The enhanced controller on the voltage design of [`default_designs`].
+pub fn enhanced_design() -> &'static EnhancedOutcome {
+    &all_designs().1
+}
+
+fn all_designs() -> &'static ((Design, Design), EnhancedOutcome) {
+    static D: OnceLock<((Design, Design), EnhancedOutcome)> = OnceLock::new();
     D.get_or_init(|| {
         let case = load_case(DEFAULT_CASE).expect("default case");
         let s = DesignSettings::default();
         let vc = design::voltage_design(&case, &s).expect("voltage design");
+        let e = design::finish_enhanced(&case, &vc, &s).expect("enhanced");
         let a = design::finish(&case, vc.clone(), DesignOrder::A, &s).expect("design A");
         let b = design::finish(&case, vc, DesignOrder::B, &s).expect("design B");
         if let Some(dir) = std::env::var_os("GRIDFMU_DESIGN_DIR") {
@@ -90,27 +101,50 @@ pub fn default_designs() -> &'static (Design, Design) {
                 std::fs::write(dir.join(format!("design-{name}.json")), format!("{json}\n"))
                     .expect("design file in GRIDFMU_DESIGN_DIR");
             }
+            let mut f = a.to_file(&case.name, &s);
+            e.add_to(&mut f, &s);
+            std::fs::write(dir.join("design-enhanced.json"), format!("{}\n", f.to_json()))
+                .expect("design file in GRIDFMU_DESIGN_DIR");
         }
-        (a, b)
+        ((a, b), e)
     })
 }
 
-/// Design A of [`default_designs`] as a design file: what `fmus::default_design` returns.
-pub fn default_design_file() -> DesignFile {
+/// The paper's Design A of [`default_designs`] as a design file (no `enhanced` section).
+pub fn design_a_file() -> DesignFile {
     let case = load_case(DEFAULT_CASE).expect("default case");
     default_designs()
         .0
         .to_file(&case.name, &DesignSettings::default())
 }
 
-/// [`default_design_file`] written to a file (once per test binary), for the command-line tests
-/// of commands that take `--design` where the design is not what they test.
+/// Design A with the enhanced controller's section: what `fmus::default_design` returns (the
+/// default export's controller FMU runs the enhanced controller).
+pub fn default_design_file() -> DesignFile {
+    let mut f = design_a_file();
+    enhanced_design().add_to(&mut f, &DesignSettings::default());
+    f
+}
+
+/// [`design_a_file`] written to a file (once per test binary), for the command-line tests of
+/// commands that take `--design` where the design is not what they test.
 pub fn default_design_path() -> &'static Path {
     static P: OnceLock<PathBuf> = OnceLock::new();
     P.get_or_init(|| {
         let path = temp_dir("default-design").join("design-A.json");
-        std::fs::write(&path, format!("{}\n", default_design_file().to_json()))
+        std::fs::write(&path, format!("{}\n", design_a_file().to_json()))
             .expect("default design file");
+        path
+    })
+}
+
+/// [`default_design_file`] (with the enhanced section) written to a file once per test binary.
+pub fn enhanced_design_path() -> &'static Path {
+    static P: OnceLock<PathBuf> = OnceLock::new();
+    P.get_or_init(|| {
+        let path = temp_dir("enhanced-design").join("design-enhanced.json");
+        std::fs::write(&path, format!("{}\n", default_design_file().to_json()))
+            .expect("enhanced design file");
         path
     })
 }

@@ -702,6 +702,8 @@ pub struct CctRequest {
     pub tolerance: f64,
     /// Design file for the designed configurations (computed if `None`).
     pub design: Option<std::path::PathBuf>,
+    /// Design files for single configurations, before `design` (e.g. Design B's for `design-b`).
+    pub design_for: Vec<(Configuration, std::path::PathBuf)>,
     /// Worker threads (`None`: all cores).
     pub jobs: Option<usize>,
     /// `all`, `none`, or lines `FROM-TO`, comma-separated.
@@ -725,6 +727,7 @@ impl Default for CctRequest {
             bracket: (0.0, 1.0),
             tolerance: 0.005,
             design: None,
+            design_for: Vec::new(),
             jobs: None,
             lines: "all".into(),
             buses: String::new(),
@@ -789,7 +792,13 @@ pub fn run(req: &CctRequest, progress: &(dyn Fn() + Sync)) -> Result<CctOutcome,
     }
     let tables: Vec<CctTable> = gridfmu_models::parallel::map(&wanted, |(case, config)| {
         let sites = select_sites(case, &req.lines, &req.buses)?;
-        let plant = crate::designs::plant_config(case, *config, req.design.as_deref())?;
+        let file = req
+            .design_for
+            .iter()
+            .find(|(c, _)| c == config)
+            .map(|(_, p)| p.as_path())
+            .or(req.design.as_deref());
+        let plant = crate::designs::plant_config(case, *config, file)?;
         let base = prefault_plant(case, &plant)?;
         Ok(CctTable {
             case: case.clone(),

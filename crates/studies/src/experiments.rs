@@ -233,27 +233,33 @@ pub enum Measure {
     Damping,
     /// The voltage settling times of both.
     Settling,
-    /// The minimum voltages of both.
+    /// The minimum voltages of both (after the disturbance).
     MinVoltage,
+    /// The largest difference between the two runs' voltages after the fault's clearing.
+    Difference,
     /// The second configuration's minimum voltage against the paper's value.
     PaperDip,
 }
 
-/// One criterion of a claim: what it says, whether it holds, and the figure it compares.
+/// One criterion of a claim: what it says, whether it holds, whether the difference is within
+/// the criterion's resolution (a tie), and the figure it compares.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Criterion {
     /// What it says.
     pub what: &'static str,
     /// Whether it holds.
     pub holds: bool,
+    /// The two figures differ by less than the criterion's resolution ([`resolution`]).
+    pub tie: bool,
     /// The figure it compares.
     pub measure: Measure,
 }
 
-const fn criterion(what: &'static str, holds: bool, measure: Measure) -> Criterion {
+const fn criterion(what: &'static str, holds: bool, tie: bool, measure: Measure) -> Criterion {
     Criterion {
         what,
         holds,
+        tie,
         measure,
     }
 }
@@ -267,7 +273,8 @@ pub enum Verdict {
     NoFigures,
     /// Judged criterion by criterion (all must hold), with the numbers behind them: the power
     /// damping ratios ζ (NaN where none was found), the voltage settling times (∞ where the
-    /// voltage never settles) and the minimum voltages of the two configurations.
+    /// voltage never settles), the minimum voltages of the two configurations, and the largest
+    /// difference between their voltages after the clearing.
     Judged {
         /// The criteria.
         criteria: Vec<Criterion>,
@@ -277,6 +284,8 @@ pub enum Verdict {
         settling: [f64; 2],
         /// Minimum voltage of both (pu).
         min_voltage: [f64; 2],
+        /// max |V_first − V_second| after the clearing (pu).
+        difference_after: f64,
     },
 }
 
@@ -287,8 +296,23 @@ impl Verdict {
     }
 }
 
-/// The paper's claim of `e` as criteria on the two runs `r` and their figures `f`.
+/// The largest |a − b| of two runs' signal `sig` from `from` on, at their common samples (pu).
+fn difference_after(r: &[RunResult], sig: &str, from: f64) -> f64 {
+    let t = r[0].rec.column("time").unwrap_or_default();
+    let (a, b) = (r[0].signal(sig), r[1].signal(sig));
+    t.iter()
+        .zip(a.iter().zip(&b))
+        .filter(|(t, _)| **t >= from)
+        .fold(0.0f64, |m, (_, (x, y))| m.max((x - y).abs()))
+}
+
+/// The paper's claim of `e` as criteria on the two runs `r` and their figures `f`. Each
+/// comparison is made at [`resolution`]: a better damping or a faster settling within it is a tie,
+/// which does not make a claim of "better" hold. The paper's "hardly affects" of Figs. 7–8 is
+/// judged on the runs' voltages after the clearing (their minimum during the fault is set by the
+/// fault, not by the controllers).
 pub fn verdict(e: &PaperExperiment, r: &[RunResult], f: &[Option<RunFigures>]) -> Verdict {
+    use resolution::{DAMPING, TIME_S, VOLTAGE_PU};
     if !r[0].completed() || !r[1].completed() {
         return Verdict::CannotJudge;
     }
@@ -299,33 +323,57 @@ pub fn verdict(e: &PaperExperiment, r: &[RunResult], f: &[Option<RunFigures>]) -
     let zb = fb.power.damping.unwrap_or(f64::NAN);
     let sa = fa.voltage.settling_time.unwrap_or(f64::INFINITY);
     let sb = fb.voltage.settling_time.unwrap_or(f64::INFINITY);
-    let damping = criterion("better damping", za > zb, Measure::Damping);
+    let zm = Margin::larger(za, zb, DAMPING);
+    let sm = Margin::smaller(sa, sb, TIME_S);
+    let vm = Margin::larger(fa.voltage.min, fb.voltage.min, VOLTAGE_PU);
+    let scenario = Scenario::named(e.scenario);
+    let clear = scenario.as_ref().map_or(T0, disturbance_end);
+    let diff = difference_after(r, e.voltage, clear);
+    let damping = criterion(
+        "better damping",
+        zm.outcome == Outcome::Better,
+        zm.outcome == Outcome::Tie,
+        Measure::Damping,
+    );
     let criteria: Vec<Criterion> = match e.scenario {
         "line16-19-3ph" => vec![
             damping,
-            criterion("voltage settles no later", sa <= sb, Measure::Settling),
+            criterion(
+                "voltage settles no later",
+                sm.outcome != Outcome::Worse,
+                sm.outcome == Outcome::Tie,
+                Measure::Settling,
+            ),
         ],
         "line5-6-2lg" => vec![criterion(
-            "minimum voltage within 0.02 pu (the PSS hardly affects the voltage controller)",
-            (fa.voltage.min - fb.voltage.min).abs() < 0.02,
-            Measure::MinVoltage,
+            "voltages within 0.02 pu of each other after the clearing (the PSS hardly affects the voltage controller)",
+            diff < 0.02,
+            false,
+            Measure::Difference,
         )],
         "bus20-load-step" => vec![
             damping,
             criterion(
                 "minimum voltage no lower",
-                fa.voltage.min >= fb.voltage.min,
+                vm.outcome != Outcome::Worse,
+                vm.outcome == Outcome::Tie,
                 Measure::MinVoltage,
             ),
             criterion(
                 "Design B's voltage dips to about 0.75 pu (within 0.05 pu)",
                 (fb.voltage.min - PAPER_DESIGN_B_DIP).abs() <= 0.05,
+                false,
                 Measure::PaperDip,
             ),
         ],
         _ => vec![
             damping,
-            criterion("faster voltage settling", sa < sb, Measure::Settling),
+            criterion(
+                "faster voltage settling",
+                sm.outcome == Outcome::Better,
+                sm.outcome == Outcome::Tie,
+                Measure::Settling,
+            ),
         ],
     };
     Verdict::Judged {
@@ -333,6 +381,7 @@ pub fn verdict(e: &PaperExperiment, r: &[RunResult], f: &[Option<RunFigures>]) -
         damping: [za, zb],
         settling: [sa, sb],
         min_voltage: [fa.voltage.min, fb.voltage.min],
+        difference_after: diff,
     }
 }
 
@@ -464,24 +513,59 @@ pub fn step_study(
     Ok(runs)
 }
 
-/// One run's figures for the comparison with conventional excitation.
+/// The resolutions of the comparisons: a difference within one is a tie, written as a tie.
+/// `tests/fmu_enhanced_pair.rs` checks that the same controller run through the FMUs (5 ms,
+/// Gauss–Seidel) and inside the plant gives figures within them.
+pub mod resolution {
+    /// Voltages (pu): three times the largest |ΔG4.Vt| between the FMU pair and the plant running
+    /// the same controllers inside on the paper's faults (3e-4 pu, docs/design.md).
+    pub const VOLTAGE_PU: f64 = 0.001;
+    /// Times (s): settling and recovery times cross a band at one sample; ten 5-ms steps.
+    pub const TIME_S: f64 = 0.05;
+    /// Damping ratios: the logarithmic decrement of a nonlinear response moves by up to this
+    /// between two equally valid discretisations of the same run.
+    pub const DAMPING: f64 = 0.01;
+    /// Critical clearing times (s): the bisection grid; equal brackets are a tie, and a clearing
+    /// time one configuration rides through and the other does not is a difference.
+    pub const CCT_S: f64 = 0.005;
+}
+
+/// One run's figures for the comparison with conventional excitation and the title's claims.
 #[derive(Debug, Clone)]
 pub struct Versus {
     /// Configuration.
     pub config: Configuration,
     /// How the run ended.
     pub end: RunEnd,
-    /// Minimum G4.Vt (pu).
-    pub vt_min: f64,
-    /// G4.Vt settling time ±2 % (s).
+    /// Minimum G4.Vt from the end of the disturbance on (the fault's clearing, or the load step):
+    /// what the excitation can influence; the minimum during a fault is set by the fault (pu).
+    pub vt_min_after: f64,
+    /// G4.Vt settling time ±2 % of its final value (s).
     pub vt_settling: Option<f64>,
-    /// |G4.Vt(end) − G4.Vt(0)| (pu).
-    pub vt_error: f64,
+    /// G4.Vt(end) − G4.Vt(0): the offset the regulation leaves (pu).
+    pub vt_offset: f64,
+    /// Time from the end of the disturbance after which |G4.Vt − G4.Vt(0)| ≤
+    /// [`RECOVERY_BAND_PU`] for the rest of the run (s); `None` if it never gets back.
+    pub vt_recovery: Option<f64>,
     /// ζ of G4.P.
     pub zeta_p4: Option<f64>,
     /// ζ of G2.delta.
     pub zeta_d2: Option<f64>,
+    /// Time G4's field voltage sits on the static exciter's limits from [`LIMIT_FROM_S`] after
+    /// the end of the disturbance on (s); `None` for `baseline` (its ESAC1A's limits are inside
+    /// the FMU).
+    pub efd_on_limit: Option<f64>,
+    /// Time the controller FMU's Vc sits on its limits, from the same instant (s); `None` without one.
+    pub vc_on_limit: Option<f64>,
+    /// The run.
+    pub run: RunResult,
 }
+
+/// Half-width of the band of [`Versus::vt_recovery`] around the pre-disturbance voltage (pu).
+pub const RECOVERY_BAND_PU: f64 = 0.01;
+/// Time on limits is counted from this long after the end of the disturbance (s): after the first
+/// swing, where a limit cycle would show.
+pub const LIMIT_FROM_S: f64 = 0.6;
 
 impl Versus {
     /// Whether the run reached its stop time.
@@ -490,24 +574,63 @@ impl Versus {
     }
 }
 
-/// Whether the designed run is better on one criterion, and the margin designed − other.
+/// Better, a tie (within the criterion's resolution) or worse.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Outcome {
+    /// Better by more than the resolution.
+    Better,
+    /// Within the resolution.
+    Tie,
+    /// Worse by more than the resolution.
+    Worse,
+}
+
+/// One criterion's outcome and the margin first − other.
 #[derive(Debug, Clone, Copy)]
 pub struct Margin {
-    /// Better.
-    pub better: bool,
-    /// designed − other.
+    /// The outcome.
+    pub outcome: Outcome,
+    /// first − other.
     pub by: f64,
 }
 
-/// The designed pair against one conventional configuration, criterion by criterion.
+impl Margin {
+    /// `a` against `b` where larger is better, at resolution `res`.
+    pub fn larger(a: f64, b: f64, res: f64) -> Self {
+        Self::of(a - b, res, true)
+    }
+
+    /// `a` against `b` where smaller is better, at resolution `res`.
+    pub fn smaller(a: f64, b: f64, res: f64) -> Self {
+        Self::of(a - b, res, false)
+    }
+
+    fn of(by: f64, res: f64, larger_is_better: bool) -> Self {
+        let outcome = if by.is_nan() {
+            // Both unmeasurable (∞ − ∞): neither is better.
+            Outcome::Tie
+        } else if by.abs() <= res {
+            Outcome::Tie
+        } else if (by > 0.0) == larger_is_better {
+            Outcome::Better
+        } else {
+            Outcome::Worse
+        };
+        Self { outcome, by }
+    }
+}
+
+/// A configuration against another, criterion by criterion.
 #[derive(Debug, Clone, Copy)]
 pub struct Comparison {
-    /// Higher minimum G4.Vt (pu).
+    /// Higher minimum G4.Vt after the disturbance (pu).
     pub minimum_voltage: Margin,
+    /// Shorter recovery into ±[`RECOVERY_BAND_PU`] (s; ∞ where it never gets back).
+    pub voltage_recovery: Margin,
     /// Shorter G4.Vt settling (s; ∞ where it never settles).
     pub voltage_settling: Margin,
-    /// Smaller final voltage error (pu).
-    pub final_voltage_error: Margin,
+    /// Smaller final offset |Vt(end) − Vt(0)| (pu).
+    pub voltage_offset: Margin,
     /// Larger ζ of G4.P (1 where no oscillation is left to measure).
     pub damping_p4: Margin,
     /// Larger ζ of G2.delta (likewise).
@@ -516,98 +639,187 @@ pub struct Comparison {
 
 impl Comparison {
     /// The criteria with their names, in the report's order.
-    pub fn criteria(&self) -> [(&'static str, Margin); 5] {
+    pub fn criteria(&self) -> [(&'static str, Margin); 6] {
         [
-            ("minimum voltage", self.minimum_voltage),
+            ("minimum voltage after the disturbance", self.minimum_voltage),
+            ("voltage recovery", self.voltage_recovery),
             ("voltage settling", self.voltage_settling),
-            ("final voltage error", self.final_voltage_error),
+            ("final voltage offset", self.voltage_offset),
             ("damping of G4.P", self.damping_p4),
             ("damping of G2.delta", self.damping_d2),
         ]
     }
 
-    /// On how many criteria the designed pair is better.
+    /// How many criteria are better, tied and worse.
+    pub fn counts(&self) -> (usize, usize, usize) {
+        let c = self.criteria();
+        let n = |o: Outcome| c.iter().filter(|x| x.1.outcome == o).count();
+        (n(Outcome::Better), n(Outcome::Tie), n(Outcome::Worse))
+    }
+
+    /// On how many criteria the first configuration is better.
     pub fn wins(&self) -> usize {
-        self.criteria().iter().filter(|c| c.1.better).count()
+        self.counts().0
     }
 }
 
-/// Designed `d` against conventional `o`; `None` if either lost synchronism.
+/// `d` against `o`, at [`resolution`]; `None` if either lost synchronism.
 pub fn compare(d: &Versus, o: &Versus) -> Option<Comparison> {
+    use resolution::{DAMPING, TIME_S, VOLTAGE_PU};
     if !d.completed() || !o.completed() {
         return None;
     }
     // ζ: no oscillation left to measure counts as the better damping.
     let zeta = |z: Option<f64>| z.unwrap_or(1.0);
-    let settle = |t: Option<f64>| t.unwrap_or(f64::INFINITY);
-    let larger = |a: f64, b: f64| Margin {
-        better: a > b,
-        by: a - b,
-    };
-    let smaller = |a: f64, b: f64| Margin {
-        better: a < b,
-        by: a - b,
-    };
+    let time = |t: Option<f64>| t.unwrap_or(f64::INFINITY);
     Some(Comparison {
-        minimum_voltage: larger(d.vt_min, o.vt_min),
-        voltage_settling: smaller(settle(d.vt_settling), settle(o.vt_settling)),
-        final_voltage_error: smaller(d.vt_error, o.vt_error),
-        damping_p4: larger(zeta(d.zeta_p4), zeta(o.zeta_p4)),
-        damping_d2: larger(zeta(d.zeta_d2), zeta(o.zeta_d2)),
+        minimum_voltage: Margin::larger(d.vt_min_after, o.vt_min_after, VOLTAGE_PU),
+        voltage_recovery: Margin::smaller(time(d.vt_recovery), time(o.vt_recovery), TIME_S),
+        voltage_settling: Margin::smaller(time(d.vt_settling), time(o.vt_settling), TIME_S),
+        voltage_offset: Margin::smaller(d.vt_offset.abs(), o.vt_offset.abs(), VOLTAGE_PU),
+        damping_p4: Margin::larger(zeta(d.zeta_p4), zeta(o.zeta_p4), DAMPING),
+        damping_d2: Margin::larger(zeta(d.zeta_d2), zeta(o.zeta_d2), DAMPING),
     })
 }
 
-/// The configurations of [`versus_conventional`]: the designed pair first.
-pub const VERSUS: [Configuration; 3] = [
+/// The configurations of [`versus_conventional`]: the designed ones first (the enhanced
+/// controller, the paper's Designs A and B), then the conventional ones and the open loop.
+pub const VERSUS: [Configuration; 6] = [
+    Configuration::Enhanced,
     Configuration::Designed,
+    Configuration::DesignB,
     Configuration::Baseline,
     Configuration::Avr,
+    Configuration::None,
 ];
+
+/// The conventional configurations the designed ones are compared with.
+pub const CONVENTIONAL: [Configuration; 2] = [Configuration::Baseline, Configuration::Avr];
 
 /// One experiment in the comparison with conventional excitation.
 #[derive(Debug, Clone)]
 pub struct VersusExperiment {
     /// The experiment's scenario.
     pub scenario: &'static str,
+    /// The end of its disturbance (the fault's clearing, or the load step) (s).
+    pub disturbance_end: f64,
     /// One row per configuration of [`VERSUS`].
     pub rows: Vec<Versus>,
-    /// The designed row against each other row (`None`: a run lost synchronism).
-    pub comparisons: Vec<Option<Comparison>>,
+    /// (designed, conventional, comparison) for each designed configuration against each of
+    /// [`CONVENTIONAL`] (`None`: a run lost synchronism).
+    pub comparisons: Vec<(Configuration, Configuration, Option<Comparison>)>,
 }
 
-/// The question users ask first: on each of the paper's experiments, does the designed pair
-/// (`designed`: the minimax LQG voltage controller on G4 and the tuned PSS on G2) beat the
-/// conventional excitation — `baseline` (ESAC1A on G4 + IEEEST on G2) and `avr` (G4 and G2 on the
-/// proportional static AVR, no PSS on G2) — and by how much? Runs through the FMUs at the step of
-/// `cx`; the criteria and their direction: G4's minimum voltage (higher), its settling time ±2 %
-/// (shorter), its final voltage error |Vt(end) − Vt(0)| (smaller), and the damping ratios of
-/// G4.P and G2.delta (larger; logarithmic decrement from 1.5 s).
-pub fn versus_conventional(cx: &RunContext) -> Result<Vec<VersusExperiment>, StudyError> {
+impl VersusExperiment {
+    /// The row of `config`.
+    pub fn row(&self, config: Configuration) -> Option<&Versus> {
+        self.rows.iter().find(|r| r.config == config)
+    }
+}
+
+/// The end of a scenario's disturbance: the first fault's clearing, or its first event (s).
+pub fn disturbance_end(scenario: &Scenario) -> f64 {
+    scenario
+        .disturbances
+        .iter()
+        .find_map(|d| match d {
+            Disturbance::BusFault { clear_at, .. } | Disturbance::LineFault { clear_at, .. } => {
+                Some(*clear_at)
+            }
+            _ => None,
+        })
+        .unwrap_or(T0)
+}
+
+/// Time `y` spends within 1e-6 of `lo` or `hi` from `from` on (s), at the record's steps.
+fn time_on_limits(t: &[f64], y: &[f64], lo: f64, hi: f64, from: f64) -> f64 {
+    let tol = 1e-6 * hi.abs().max(lo.abs()).max(1.0);
+    (1..t.len().min(y.len()))
+        .filter(|&k| t[k] >= from && (y[k] >= hi - tol || y[k] <= lo + tol))
+        .map(|k| t[k] - t[k - 1])
+        .sum()
+}
+
+/// The figures of one run of the comparison.
+fn versus_row(
+    r: RunResult,
+    t_end: f64,
+    efd_limits: Option<[f64; 2]>,
+    vc_limits: Option<[f64; 2]>,
+) -> Versus {
+    let t = r.rec.column("time").unwrap_or_default();
+    let vt = r.signal("G4.Vt");
+    let mv = response_metrics(&t, &vt, T0, BAND, 0.0, T_FIT);
+    let mp = response_metrics(&t, &r.signal("G4.P"), T0, BAND, 5.0, T_FIT);
+    let md = response_metrics(&t, &r.signal("G2.delta"), T0, BAND, 0.01, T_FIT);
+    let k_end = t.partition_point(|&x| x < t_end - 1e-9);
+    let vt0 = vt.first().copied().unwrap_or(f64::NAN);
+    let vt_min_after = vt[k_end.min(vt.len())..]
+        .iter()
+        .copied()
+        .fold(f64::INFINITY, f64::min);
+    let outside = (0..vt.len())
+        .rev()
+        .find(|&k| (vt[k] - vt0).abs() > RECOVERY_BAND_PU);
+    let vt_recovery = match outside {
+        None => Some(0.0),
+        Some(k) if k + 1 < vt.len() => Some((t[k + 1] - t_end).max(0.0)),
+        Some(_) => None,
+    };
+    let from = t_end + LIMIT_FROM_S;
+    let efd_on_limit =
+        efd_limits.map(|[lo, hi]| time_on_limits(&t, &r.signal("G4.Efd"), lo, hi, from));
+    let vc_on_limit = vc_limits.and_then(|[lo, hi]| {
+        r.rec
+            .column("ctrl.G4.Vc")
+            .map(|vc| time_on_limits(&t, &vc, lo, hi, from))
+    });
+    Versus {
+        config: r.config,
+        end: r.end.clone(),
+        vt_min_after,
+        vt_settling: mv.settling_time,
+        vt_offset: vt.last().copied().unwrap_or(f64::NAN) - vt0,
+        vt_recovery,
+        zeta_p4: mp.damping,
+        zeta_d2: md.damping,
+        efd_on_limit,
+        vc_on_limit,
+        run: r,
+    }
+}
+
+/// The question users ask first: on each of the paper's experiments, does a designed controller
+/// (`enhanced`, and the paper's Designs A and B) beat the conventional excitation — `baseline`
+/// (ESAC1A on G4 + IEEEST on G2) and `avr` (G4 and G2 on the proportional static AVR, no PSS on
+/// G2) — and by how much? Every configuration of [`VERSUS`] runs through the FMUs at the step of
+/// `cx`; the criteria ([`compare`]) at [`resolution`]. `efd_limits` are G4's static-exciter limits
+/// (pu).
+pub fn versus_conventional(
+    cx: &RunContext,
+    efd_limits: [f64; 2],
+) -> Result<Vec<VersusExperiment>, StudyError> {
     let mut out = Vec::new();
     for e in &EXPERIMENTS {
         let scenario = Scenario::named(e.scenario)?;
+        let t_end = disturbance_end(&scenario);
         let mut rows = Vec::new();
         for &c in &VERSUS {
             let (dir, r) =
                 cx.export_and_run(c, &scenario, &format!("{}-{c}-versus", e.scenario))?;
             let _ = std::fs::remove_dir_all(&dir);
-            let t = r.rec.column("time").unwrap_or_default();
-            let mv = response_metrics(&t, &r.signal("G4.Vt"), T0, BAND, 0.0, T_FIT);
-            let mp = response_metrics(&t, &r.signal("G4.P"), T0, BAND, 5.0, T_FIT);
-            let md = response_metrics(&t, &r.signal("G2.delta"), T0, BAND, 0.01, T_FIT);
-            rows.push(Versus {
-                config: c,
-                end: r.end,
-                vt_min: mv.min,
-                vt_settling: mv.settling_time,
-                vt_error: (mv.last - mv.initial).abs(),
-                zeta_p4: mp.damping,
-                zeta_d2: md.damping,
-            });
+            let efd = (c != Configuration::Baseline).then_some(efd_limits);
+            rows.push(versus_row(r, t_end, efd, cx.ctrls.vc_limits_of(c)));
         }
-        let comparisons = rows[1..].iter().map(|o| compare(&rows[0], o)).collect();
+        let mut comparisons = Vec::new();
+        for d in rows.iter().filter(|r| r.config.is_designed()) {
+            for o in rows.iter().filter(|r| CONVENTIONAL.contains(&r.config)) {
+                comparisons.push((d.config, o.config, compare(d, o)));
+            }
+        }
         out.push(VersusExperiment {
             scenario: e.scenario,
+            disturbance_end: t_end,
             rows,
             comparisons,
         });

@@ -22,11 +22,12 @@ use gridfmu_models::power::plant::{Configuration, StudyGenerators};
 use crate::error::{StudyError, load_case};
 
 /// The plant signals every run records (G4 and G2 are the study's generators `g`).
-pub fn signals(g: StudyGenerators) -> [String; 7] {
+pub fn signals(g: StudyGenerators) -> [String; 8] {
     let (g2, g4) = (g.pss, g.vc);
     [
         format!("G{g4}.Vt"),
         format!("G{g4}.P"),
+        format!("G{g4}.Efd"),
         format!("G{g2}.Vt"),
         format!("G{g2}.Q"),
         format!("G{g2}.delta"),
@@ -41,25 +42,56 @@ pub struct Controllers {
     pub design_a: PathBuf,
     /// RobustExcitation.fmu of Design B.
     pub design_b: PathBuf,
+    /// RobustExcitation.fmu of the enhanced controller (a design file with its section).
+    pub enhanced: PathBuf,
     /// Ieee421Baseline.fmu (ESAC1A on G4, IEEEST on G2) at the case's operating point.
     pub baseline: PathBuf,
+    /// The Vc limits of Design A, Design B and the enhanced controller (pu).
+    pub vc_limits: [[f64; 2]; 3],
 }
 
 impl Controllers {
-    /// Export both designs' controller FMUs into `dir/A`, `dir/B` and the baseline FMU of case
-    /// `case` into `dir/baseline`.
+    /// The Vc limits of the controller FMU of `config` (pu), if it has one.
+    pub fn vc_limits_of(&self, config: Configuration) -> Option<[f64; 2]> {
+        match config {
+            Configuration::Vc | Configuration::Designed => Some(self.vc_limits[0]),
+            Configuration::DesignB => Some(self.vc_limits[1]),
+            Configuration::Enhanced => Some(self.vc_limits[2]),
+            _ => None,
+        }
+    }
+}
+
+impl Controllers {
+    /// Export the designs' controller FMUs into `dir/A`, `dir/B`, `dir/enhanced` (`e` must have
+    /// an `enhanced` section) and the baseline FMU of case `case` into `dir/baseline`.
     pub fn export(
         a: &DesignFile,
         b: &DesignFile,
+        e: &DesignFile,
         case: &str,
         lib: &Path,
         dir: &Path,
     ) -> Result<Self, StudyError> {
+        if e.enhanced.is_none() {
+            return Err(StudyError::Invalid {
+                what: "the enhanced controller's design".into(),
+                reason: "it has no `enhanced` section".into(),
+            });
+        }
         let lib = &Binaries::host(lib);
         Ok(Self {
             design_a: export_controller(a, lib, FmiVersion::Fmi2, &dir.join("A"))?,
             design_b: export_controller(b, lib, FmiVersion::Fmi2, &dir.join("B"))?,
+            enhanced: export_controller(e, lib, FmiVersion::Fmi2, &dir.join("enhanced"))?,
             baseline: export_baseline(case, lib, FmiVersion::Fmi2, &dir.join("baseline"))?,
+            vc_limits: [
+                a.vc_limits,
+                b.vc_limits,
+                e.enhanced
+                    .as_ref()
+                    .map_or(e.vc_limits, |s| [s.controller.vc_min, s.controller.vc_max]),
+            ],
         })
     }
 }
@@ -190,6 +222,7 @@ pub fn pairing(config: Configuration, ctrls: &Controllers) -> Pairing {
     let partner = match config {
         Configuration::DesignB => &ctrls.design_b,
         Configuration::Baseline => &ctrls.baseline,
+        Configuration::Enhanced => &ctrls.enhanced,
         _ => &ctrls.design_a,
     };
     pairing_with(config, partner, StudyGenerators::default())
@@ -217,7 +250,9 @@ pub fn pairing_with(config: Configuration, partner: &Path, g: StudyGenerators) -
         recorded: vec![format!("ctrl.G{g4}.Vc"), format!("ctrl.G{g2}.Vs")],
     };
     match config {
-        Configuration::Designed | Configuration::DesignB => designed(partner, false),
+        Configuration::Designed | Configuration::DesignB | Configuration::Enhanced => {
+            designed(partner, false)
+        }
         Configuration::Vc => designed(partner, true),
         Configuration::Baseline => Pairing {
             partner: Some(("base", partner.to_path_buf())),
@@ -364,6 +399,18 @@ fn in_memory(source: gridfmu_models::control::design_file::DesignError) -> Study
 /// unstable on its own, which an LQG controller may be). `None` if it is.
 pub fn controller_warning(design: &DesignFile) -> Result<Option<String>, StudyError> {
     let ctrl = design.controller().map_err(in_memory)?;
+    if let Some(e) = &design.enhanced {
+        let sa = e.controller.linear().spectral_abscissa();
+        let sat = e.controller.saturated_abscissa();
+        return Ok((sa >= 0.0).then(|| {
+            format!(
+                "the enhanced controller's Ac is not Hurwitz (largest real part {sa:.4} 1/s: unstable \
+                 on its own, which an LQG controller may be); on a limit its states follow \
+                 Ac − Bw·Cc with the integral held, largest real part {sat:.4} 1/s{}; exporting anyway",
+                if sat < 0.0 { ": no windup" } else { ": **it can wind up**" }
+            )
+        }));
+    }
     let sa = ctrl.vc.spectral_abscissa();
     Ok((sa >= 0.0).then(|| {
         format!(
@@ -423,6 +470,49 @@ pub fn export_baseline(
 
 /// README carried inside RobustExcitation.fmu.
 pub fn controller_readme(design: &DesignFile) -> String {
+    let note = design
+        .note
+        .as_deref()
+        .map(|n| format!("Note: {n}"))
+        .unwrap_or_default();
+    let (g, p) = (&design.vc_generator, &design.pss_generator);
+    let ver = env!("CARGO_PKG_VERSION");
+    if let Some(e) = &design.enhanced {
+        let c = &e.controller;
+        let s = &c.supervision;
+        return format!(
+            "RobustExcitation.fmu (gridfmu {ver}): the enhanced controller\n\n\
+             Beyond the paper (Hossain, Mahmud, Roy, Pota 2013), from the same design pipeline: a\n\
+             minimax LQG controller with integral action designed in, on {g}'s own proportional regulator,\n\
+             with anti-windup and fault supervision, and a conventional PSS for {p}:\n\n\
+               Vc = clamp(Dc dVtr + clamp(Cc x, +-VcAuthority), VcMin, VcMax)   (Dc = {dc}: the regulator)\n\
+               dx/dt = Ac x + Bc dVtr + Bw (Vc - Vc_cmd)                         (anti-windup: the observer sees\n\
+                                                                                  the output actually applied)\n\
+             State {int} is the integral of dVtr (zero offset after a load step), held while Vc is on a limit.\n\
+             VcMin, VcMax = [{lo:.4}, {hi:.4}] pu are the exciter's floor and ceiling at the operating point.\n\
+             Supervision ({sup}): dVtr < -{dip} pu forces VcMax and freezes the states until dVtr > -{rec} pu,\n\
+             then VcMax is held {hold} s, the states reset ({reset}) and the output ramps back over {ramp} s.\n\n\
+             PSS: Vs = Kstab sTw/(1+sTw) (1+sT1)/(1+sT2) (1+sT3)/(1+sT4) dOmega, tuned with this controller.\n\n\
+             Inputs:  {g}.dVtr = Vtr - Vtr0 (pu, Vtr0 = {vtr0}), {p}.dOmega = omega - 1 (pu)\n\
+             Outputs: {g}.Vc (pu; depends on {g}.dVtr at the same instant), {p}.Vs (pu)\n\
+             Every signal is a deviation: 0 at the operating point. The states, the supervision's mode and\n\
+             its timer are in the FMU state. Order n = {n}. Case: {case}.\n{note}\n\n\
+             The binary is generic: it reads resources/gridfmu.json (the design) at fmi2Instantiate.\n",
+            dc = c.dc,
+            int = c.integrator.map_or("none".into(), |i| (i + 1).to_string()),
+            lo = c.vc_min,
+            hi = c.vc_max,
+            sup = if s.enabled { "on" } else { "off by default; parameter `supervision`" },
+            dip = s.dip_pu,
+            rec = s.recover_pu,
+            hold = s.hold_s,
+            reset = if s.reset { "yes" } else { "no" },
+            ramp = s.ramp_s,
+            vtr0 = design.vtr0,
+            n = c.order(),
+            case = design.case,
+        );
+    }
     format!(
         "RobustExcitation.fmu (gridfmu {ver})\n\n\
          Robust excitation control after Hossain, Mahmud, Roy, Pota (2013): a dynamic output-feedback\n\
@@ -434,17 +524,9 @@ pub fn controller_readme(design: &DesignFile) -> String {
          Each communication step is integrated exactly for inputs held over the step (zero-order hold).\n\
          Order n = {n}. Case: {case}.\n{note}\n\n\
          The binary is generic: it reads resources/gridfmu.json (the design) at fmi2Instantiate.\n",
-        ver = env!("CARGO_PKG_VERSION"),
-        g = design.vc_generator,
-        p = design.pss_generator,
         vtr0 = design.vtr0,
         n = design.order,
         case = design.case,
-        note = design
-            .note
-            .as_deref()
-            .map(|n| format!("Note: {n}"))
-            .unwrap_or_default(),
     )
 }
 

@@ -21,7 +21,7 @@ use gridfmu_fmi::instance::FmiVersion;
 use gridfmu_fmi::package::Binaries;
 use gridfmu_host::import::InstantiateOptions;
 use gridfmu_host::master::{Experiment, InputSeries, Master, Ordering, Recording, RunEnd};
-use gridfmu_models::control::design::{self, Design, DesignOrder, DesignSettings};
+use gridfmu_models::control::design::{self, Design, DesignOrder, DesignSettings, EnhancedOutcome};
 use gridfmu_models::control::design_file::DesignFile;
 use gridfmu_models::control::pss::step_response;
 use gridfmu_models::fmus::TEST_DESIGN;
@@ -263,7 +263,7 @@ pub fn plant_fmu_run(lib: &Path, dir: &Path) -> Result<PlantFmuRun, StudyError> 
     })
 }
 
-/// Step 5: Design A and Design B on `ne39-paper`.
+/// Step 5: Design A, Design B and the enhanced controller on `ne39-paper`.
 #[derive(Debug, Clone)]
 pub struct Designs {
     /// The case designed on.
@@ -272,10 +272,13 @@ pub struct Designs {
     pub settings: DesignSettings,
     /// Design A and Design B, each with its design file.
     pub designs: Vec<(DesignOrder, Design, DesignFile)>,
+    /// The enhanced controller on the same voltage design, and its design file (Design A's with
+    /// the `enhanced` section).
+    pub enhanced: (EnhancedOutcome, DesignFile),
 }
 
 /// Step 5: the design pipeline with default settings on `ne39-paper`, the voltage design shared
-/// by both orders.
+/// by both orders and by the enhanced controller.
 pub fn designs() -> Result<Designs, StudyError> {
     let case = load_case("ne39-paper")?;
     let settings = DesignSettings::default();
@@ -288,6 +291,7 @@ pub fn designs() -> Result<Designs, StudyError> {
         }
     };
     let vc = design::voltage_design(&case, &settings).map_err(err("A and B"))?;
+    let e = design::finish_enhanced(&case, &vc, &settings).map_err(err("enhanced"))?;
     let mut designs = Vec::new();
     for order in [DesignOrder::A, DesignOrder::B] {
         let d = design::finish(&case, vc.clone(), order, &settings)
@@ -295,10 +299,13 @@ pub fn designs() -> Result<Designs, StudyError> {
         let file = d.to_file(&case.name, &settings);
         designs.push((order, d, file));
     }
+    let mut file_e = designs[0].2.clone();
+    e.add_to(&mut file_e, &settings);
     Ok(Designs {
         case,
         settings,
         designs,
+        enhanced: (e, file_e),
     })
 }
 

@@ -23,7 +23,8 @@ use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 use serde_json::json;
 
-use super::design_file::{ControllerMatrices, DesignFile, VectorOrRows};
+use super::design_file::{ControllerMatrices, DesignFile, EnhancedSection, VectorOrRows};
+use super::enhanced::{self, EnhancedDesign, EnhancedSettings};
 use super::feasibility::{
     self, BoundCache, DescriptionResult, Setting, UncertaintySettings, largest_scale,
 };
@@ -40,6 +41,7 @@ use crate::power::modal::{self, ModalError, Mode};
 use crate::power::plant::local::{LocalModel, idx};
 use crate::power::plant::{
     Configuration, Plant, PlantConfig, PlantError, StudyGenerators, Supplementary,
+    config::Enhanced,
 };
 
 /// Half-widths of the polytope Ω around the operating point (docs/model.md §P4, the paper's own Ω).
@@ -269,6 +271,8 @@ pub struct DesignSettings {
     pub pss: PssChoice,
     /// PSS tuning options.
     pub pss_tuning: PssTuningOptions,
+    /// The enhanced controller (beyond the paper; docs/design.md, "The enhanced controller").
+    pub enhanced: EnhancedSettings,
 }
 
 impl DesignSettings {
@@ -309,6 +313,7 @@ impl Default for DesignSettings {
             vc_limits: [-0.1, 0.1],
             pss: PssChoice::Tuned,
             pss_tuning: PssTuningOptions::default(),
+            enhanced: EnhancedSettings::default(),
         }
     }
 }
@@ -828,6 +833,7 @@ pub fn supplementary(
         voltage_controller: vc.controller(settings.vc_limits),
         pss_generator: settings.pss_generator,
         pss: pss.clone(),
+        enhanced: None,
     }
 }
 
@@ -841,7 +847,7 @@ pub fn plant_modes(
     cfg.supplementary = Some(sup.clone());
     let mut plant = Plant::new(case, &cfg)?;
     let j = plant.linearise(1e-6)?;
-    Ok(modal::modes(&j, plant.state_names(), 5)?)
+    Ok(modal::modes(&j, &plant.linear_state_names(), 5)?)
 }
 
 /// The design of one order, given the voltage controller.
@@ -890,6 +896,96 @@ pub fn design(
 ) -> Result<Design, PipelineError> {
     let vc = voltage_design(case, settings)?;
     finish(case, vc, order, settings)
+}
+
+/// The enhanced controller of a voltage design, with the PSS tuned with it in the loop.
+#[derive(Debug, Clone)]
+pub struct EnhancedOutcome {
+    /// The synthesis.
+    pub design: EnhancedDesign,
+    /// The PSS (tuned on the plant of configuration `enhanced`, or the paper's).
+    pub pss: LeadLagPss,
+    /// The tuning, if tuned.
+    pub tuning: Option<PssTuning>,
+    /// Closed-loop modes of the full plant in configuration `enhanced` (the controller's
+    /// continuous-time linear part closed around the plant).
+    pub closed_loop: Vec<Mode>,
+}
+
+impl EnhancedOutcome {
+    /// Write it into a design file: the `enhanced` section (what the controller FMU runs) and its
+    /// record `enhanced_design` (the augmented model, weights, τ search, modes, PSS tuning).
+    pub fn add_to(&self, file: &mut DesignFile, settings: &DesignSettings) {
+        let d = &self.design;
+        let m = &d.minimax;
+        file.enhanced = Some(EnhancedSection {
+            controller: d.params.clone(),
+            pss: self.pss.clone(),
+        });
+        let (right, osc) = dominant(&self.closed_loop);
+        let modes: Vec<&Mode> = nonzero(&self.closed_loop).into_iter().take(12).collect();
+        file.extra.insert(
+            "enhanced_design".into(),
+            json!({
+                "settings": settings.enhanced,
+                "design_model": {
+                    "A": rows_of(&d.model.a), "B1": rows_of(&d.model.b1), "B2": rows_of(&d.model.b2),
+                    "C1": rows_of(&d.model.c1), "C2": rows_of(&d.model.c2), "D2": rows_of(&d.model.d2),
+                    "note": "Design A's scaled model with the regulator u = -kp·y + v closed and the integral z = ∫y dt added (states [x, z], outputs [y, z], two more ξ columns for z)",
+                },
+                "weights": {"R": rows_of(&d.weights.r), "G": rows_of(&d.weights.g)},
+                "tau": m.tau, "v_tau": m.v_tau, "tau_interval": m.tau_interval, "rho_xy": m.rho_xy,
+                "design_model_closed_loop_abscissa": m.closed_loop_abscissa,
+                "controller_abscissa": d.controller_abscissa,
+                "closed_loop_modes": {"configuration": "enhanced", "modes": modes,
+                                      "dominant": {"rightmost": right, "rightmost_oscillatory": osc}},
+                "pss_tuning": self.tuning,
+            }),
+        );
+    }
+
+    /// The controllers for the plant.
+    pub fn controllers(&self) -> Enhanced {
+        Enhanced {
+            controller: self.design.params.clone(),
+            pss: self.pss.clone(),
+        }
+    }
+}
+
+/// The enhanced controller on the voltage design `vc` ([`enhanced::synthesise`]), then the PSS
+/// tuned with it in the loop (as Design A's), then the closed loop's modes.
+pub fn finish_enhanced(
+    case: &Case,
+    vc: &VoltageDesign,
+    settings: &DesignSettings,
+) -> Result<EnhancedOutcome, PipelineError> {
+    let design = enhanced::synthesise(vc, &settings.enhanced, &settings.tau)?;
+    let with = |pss: &LeadLagPss| {
+        let mut sup = supplementary(vc, pss, settings);
+        sup.enhanced = Some(Enhanced {
+            controller: design.params.clone(),
+            pss: pss.clone(),
+        });
+        sup
+    };
+    let (pss, tuning) = match settings.pss {
+        PssChoice::Paper => (LeadLagPss::default(), None),
+        PssChoice::Tuned => {
+            let mut base = settings.plant_config(Configuration::Enhanced);
+            base.supplementary = Some(with(&LeadLagPss::default()));
+            let t =
+                pss_tuning::tune_pss(case, &base, settings.pss_generator, &settings.pss_tuning)?;
+            (t.pss.clone(), Some(t))
+        }
+    };
+    let closed_loop = plant_modes(case, Configuration::Enhanced, &with(&pss))?;
+    Ok(EnhancedOutcome {
+        design,
+        pss,
+        tuning,
+        closed_loop,
+    })
 }
 
 /// Modes without the structural zeros, rightmost first.
@@ -1077,6 +1173,7 @@ impl Design {
             },
             vc_limits: settings.vc_limits,
             pss: self.pss.clone(),
+            enhanced: None,
             note: Some(format!(
                 "Computed by gridfmu design (order {:?}) from case {case_name}: minimax LQG voltage controller on G{} (uncertainty description '{}', {} IQC(s), polytope scale {:.4}, tau* = {:.5e}), PSS on G{} ({}).",
                 self.order,
@@ -1116,6 +1213,10 @@ pub fn supplementary_from_file(file: &DesignFile) -> Result<Supplementary, Strin
         },
         pss_generator: num(&file.pss_generator)?,
         pss: file.pss.clone(),
+        enhanced: file.enhanced.as_ref().map(|e| Enhanced {
+            controller: e.controller.clone(),
+            pss: e.pss.clone(),
+        }),
     })
 }
 

@@ -9,6 +9,7 @@ use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
 use super::lti::StateSpace;
+use crate::power::devices::supervised_vc::SupervisedVcParams;
 use super::pss::{self, LeadLagPss};
 
 /// A matrix as a list of rows.
@@ -75,9 +76,26 @@ pub struct DesignFile {
     /// Free-text provenance (e.g. "test design with a closed-form response").
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub note: Option<String>,
+    /// The enhanced controller (docs/design.md, "The enhanced controller"): when present, the
+    /// controller FMU runs it instead of `controller` (which stays the paper's Design A, for the
+    /// record and for configuration `designed`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub enhanced: Option<EnhancedSection>,
     /// Everything else the pipeline wrote.
     #[serde(flatten)]
     pub extra: serde_json::Map<String, serde_json::Value>,
+}
+
+/// The enhanced controller of a design file: the supervised voltage controller and the PSS tuned
+/// with it (keys as the top-level `pss`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EnhancedSection {
+    /// The supervised voltage controller ([`SupervisedVcParams`]).
+    pub controller: SupervisedVcParams,
+    /// The PSS tuned with it in the loop.
+    #[serde(with = "pss::design_names")]
+    pub pss: LeadLagPss,
 }
 
 /// What is wrong with a design file.
@@ -194,6 +212,14 @@ impl DesignFile {
         self.pss
             .validate()
             .map_err(|e| DesignError::Value(e.to_string()))?;
+        if let Some(e) = &self.enhanced {
+            e.controller
+                .validate()
+                .map_err(|e| DesignError::Value(format!("enhanced.controller: {e}")))?;
+            e.pss
+                .validate()
+                .map_err(|e| DesignError::Value(format!("enhanced.pss: {e}")))?;
+        }
         Ok(Controller {
             vc,
             vc_limits: self.vc_limits,

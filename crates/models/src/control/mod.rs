@@ -4,11 +4,13 @@ pub mod care;
 #[cfg(feature = "design")]
 pub mod design;
 pub mod design_file;
+#[cfg(feature = "design")]
+pub mod enhanced;
 pub mod feasibility;
 #[cfg(feature = "design")]
 pub mod identification;
 pub mod iqc;
-pub mod lti;
+pub use crate::numeric::lti;
 pub mod metrics;
 pub mod minimax_lqg;
 pub mod pss;

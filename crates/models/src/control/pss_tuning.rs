@@ -164,14 +164,16 @@ pub fn tune_pss(
         ..base.clone()
     };
     let mut plant = Plant::new(&c, &cfg)?;
-    let names = plant.state_names().to_vec();
+    let names = plant.linear_state_names();
     let gi = plant
         .generator_numbers()
         .iter()
         .position(|&g| g == generator)
         .ok_or(TuningError::NoGenerator(generator))?;
     let j = plant.linearise(1e-6)?;
-    let b = plant.input_column(InputKind::Vs, gi, 1e-6)?;
+    let mut b = plant.input_column(InputKind::Vs, gi, 1e-6)?;
+    // A sampled controller's states (after the plant's) do not read Vs.
+    b.resize(j.nrows(), 0.0);
     let w_name = format!("G{generator}.omega");
     let w_idx = names
         .iter()

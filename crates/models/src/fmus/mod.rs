@@ -72,16 +72,21 @@ impl FmuConfig {
 /// against it.
 pub const TEST_DESIGN: &str = include_str!("../../../../data/designs/test-diagonal-7.json");
 
-/// The design of the default export: `gridfmu design` with default settings, order A, on the
-/// default case (deterministic).
+/// The design of the default export: `gridfmu design --enhanced` with default settings on the
+/// default case (deterministic): Design A with the enhanced controller's section, which the
+/// controller FMU runs (it beats Design A on every criterion measured: docs/design.md).
 #[cfg(feature = "design")]
 pub fn default_design() -> Result<DesignFile, String> {
     use crate::control::design::{self, DesignOrder, DesignSettings};
     let case = crate::power::case::load_case(crate::power::case::DEFAULT_CASE)
         .map_err(|e| format!("default case: {e}"))?;
     let settings = DesignSettings::default();
-    let d = design::design(&case, &settings, DesignOrder::A).map_err(|e| e.to_string())?;
-    Ok(d.to_file(&case.name, &settings))
+    let vc = design::voltage_design(&case, &settings).map_err(|e| e.to_string())?;
+    let e = design::finish_enhanced(&case, &vc, &settings).map_err(|e| e.to_string())?;
+    let d = design::finish(&case, vc, DesignOrder::A, &settings).map_err(|e| e.to_string())?;
+    let mut f = d.to_file(&case.name, &settings);
+    e.add_to(&mut f, &settings);
+    Ok(f)
 }
 
 /// The configurations of the default export (one per FMU): the controller of [`default_design`]

@@ -11,6 +11,7 @@
 
 pub mod dual;
 pub mod interval;
+pub mod lti;
 pub mod math;
 pub mod search;
 

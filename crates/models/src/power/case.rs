@@ -327,6 +327,11 @@ pub struct Machine {
     /// Vc. Not written when absent.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub voltage_controller: Option<LinearVoltageController>,
+    /// The supervised voltage controller of configuration `enhanced`, run inside the plant as a
+    /// sampled device at the integrator's step (mode `external_vc` only;
+    /// [`crate::power::devices::supervised_vc`]). Not written when absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub supervised_vc: Option<crate::power::devices::supervised_vc::SupervisedVcParams>,
 }
 
 /// A linear output-feedback voltage controller `dx/dt = Ac·x + Bc·(Vtr − Vtr0)`,
@@ -524,9 +529,35 @@ pub struct LoadComposition {
     pub exciting_current_model: ExponentialLoad,
     /// Induction-motor share of P0 (the motor draws its own Q; a shunt makes up the difference).
     pub motor: f64,
+    /// Other motor shares at some buses (the robustness study's motor-share points): the
+    /// difference to `motor` is taken from (or given to) the constant-impedance share there. Not
+    /// written when empty.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub motor_at: Vec<BusMotorShare>,
+}
+
+/// A bus's own motor share ([`LoadComposition::motor_at`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BusMotorShare {
+    /// The bus.
+    pub bus: u32,
+    /// Its induction-motor share of P0.
+    pub motor: f64,
 }
 
 impl LoadComposition {
+    /// The composition at `bus` (its own motor share, the constant-impedance share adjusted).
+    pub fn at(&self, bus: u32) -> LoadComposition {
+        let mut c = self.clone();
+        if let Some(m) = self.motor_at.iter().find(|m| m.bus == bus) {
+            c.constant_impedance += self.motor - m.motor;
+            c.motor = m.motor;
+        }
+        c.motor_at.clear();
+        c
+    }
+
     /// Sum of the shares (1 for a valid case).
     pub fn total_share(&self) -> f64 {
         self.constant_impedance + self.constant_power + self.exciting_current + self.motor
@@ -1263,6 +1294,23 @@ impl Case {
                 sum,
                 "constant_impedance + constant_power + exciting_current + motor must be 1",
             ));
+        }
+        for (i, m) in l.motor_at.iter().enumerate() {
+            if !self.buses.iter().any(|b| b.bus == m.bus) {
+                return Err(invalid(
+                    &format!("loads.motor_at[{i}].bus"),
+                    f64::from(m.bus),
+                    "no such bus",
+                ));
+            }
+            let z = l.constant_impedance + l.motor - m.motor;
+            if !(0.0..=1.0).contains(&m.motor) || z < -1e-12 {
+                return Err(invalid(
+                    &format!("loads.motor_at[{i}].motor"),
+                    m.motor,
+                    "must be in [0, 1] and at most motor + constant_impedance (the difference comes from the constant-impedance share)",
+                ));
+            }
         }
         non_negative(
             "loads.constant_power_to_z_below_pu",

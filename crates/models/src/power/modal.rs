@@ -664,7 +664,7 @@ pub fn analyse_plant(plant: &mut Plant, options: &ModalOptions) -> Result<ModalR
     let a = plant.linearise(options.eps)?;
     let b = plant.linearise(10.0 * options.eps)?;
     let jacobian_error = jacobian_error_between(&a, &b, options.eps);
-    let names = plant.state_names().to_vec();
+    let names = plant.linear_state_names();
     let modes = modes_impl(&a, &names, options.top, options.conjugates)?;
     let gens = plant.config().study_generators();
     let g4_bus = plant

@@ -9,7 +9,8 @@
 //! - [`governor`]: the optional TGOV1 governor;
 //! - [`esac1a`]: the IEEE Std 421.5 AC1A exciter (the baseline of the paper's Figs 11–12);
 //! - [`ieeest`]: the IEEE Std 421.5 IEEEST stabiliser;
-//! - [`linear_vc`]: a linear voltage controller (a designed controller inside the plant).
+//! - [`linear_vc`]: a linear voltage controller (a designed controller inside the plant);
+//! - [`supervised_vc`]: the supervised voltage controller of `enhanced`, a sampled device.
 //!
 //! Every device with states implements [`Device`]; the plant places them in its state vector
 //! (`power::plant::initialisation`). Static loads have no state and no [`Device`] impl.
@@ -25,6 +26,7 @@ pub mod linear_vc;
 pub mod one_axis;
 pub mod static_exciter;
 pub mod static_load;
+pub mod supervised_vc;
 
 /// The one shape of a dynamic device.
 ///

@@ -7,6 +7,7 @@
 //! | `manual` | `fixed` | `fixed` | `fixed` (no PSS anywhere) |
 //! | `baseline` | `esac1a` (IEEE 421.5 AC1A sample data, TR = 0.02 s), no PSS | `avr` + IEEEST ([`baseline_ieeest`]) | `avr` + conventional PSS |
 //! | `baseline-fmu` | `external_efd`, no PSS | `avr`, PSS `external` (the Vs input) | `avr` + conventional PSS |
+//! | `enhanced` | `external_vc` + the supervised controller ([`Supplementary::enhanced`]) | `avr` + the PSS tuned with it | `avr` + conventional PSS |
 //!
 //! `baseline` is docs/model.md §D2's conventional comparison (G4 `external_efd` with an ESAC1A,
 //! G2 `avr` with an IEEEST) with the ESAC1A run inside the plant (mode `esac1a`), so that it is
@@ -41,6 +42,7 @@ use serde::{Deserialize, Serialize};
 use crate::power::case::{
     Case, ExcitationMode, IeeestPss, LeadLagPss, LinearVoltageController, Pss,
 };
+use crate::power::devices::supervised_vc::SupervisedVcParams;
 
 /// Which generators carry the study's controllers (docs/model.md §D2): the voltage controller
 /// (and the baseline's ESAC1A) on `vc`, the PSS (and the baseline's IEEEST) on `pss`. The
@@ -98,7 +100,20 @@ pub struct Supplementary {
     pub voltage_controller: LinearVoltageController,
     /// Generator number carrying the PSS (G2 in the paper).
     pub pss_generator: u32,
-    /// The PSS (paper Fig. 4; used by `designed` and `design-b`, not by `vc`).
+    /// The PSS (paper Fig. 4; used by `designed`, `design-b` and `enhanced`, not by `vc`).
+    pub pss: LeadLagPss,
+    /// The controllers of `enhanced` (replacing `voltage_controller` and `pss` there). Not
+    /// written when absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub enhanced: Option<Enhanced>,
+}
+
+/// The controllers of configuration `enhanced` (docs/design.md, "The enhanced controller").
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Enhanced {
+    /// The supervised voltage controller (on the voltage controller's generator).
+    pub controller: SupervisedVcParams,
+    /// The PSS tuned with it in the loop (on the PSS's generator).
     pub pss: LeadLagPss,
 }
 
@@ -125,6 +140,9 @@ pub enum Configuration {
     Designed,
     /// Design B: the voltage controller on G4 and the PSS tuned before it, on G2.
     DesignB,
+    /// Beyond the paper: the supervised minimax LQG controller with integral action and
+    /// anti-windup on G4 (docs/design.md, "The enhanced controller"), the PSS tuned with it on G2.
+    Enhanced,
 }
 
 impl Supplementary {
@@ -150,6 +168,7 @@ impl Configuration {
             Self::Vc => "vc",
             Self::Designed => "designed",
             Self::DesignB => "design-b",
+            Self::Enhanced => "enhanced",
         }
     }
 
@@ -157,7 +176,8 @@ impl Configuration {
     pub const ALL: [Configuration; 4] = [Self::None, Self::Avr, Self::Manual, Self::Baseline];
 
     /// The configurations that carry designed controllers ([`Supplementary`]).
-    pub const DESIGNED: [Configuration; 3] = [Self::Vc, Self::Designed, Self::DesignB];
+    pub const DESIGNED: [Configuration; 4] =
+        [Self::Vc, Self::Designed, Self::DesignB, Self::Enhanced];
 
     /// Whether the configuration carries designed controllers.
     pub fn is_designed(self) -> bool {
@@ -184,8 +204,9 @@ impl FromStr for Configuration {
             "vc" => Ok(Self::Vc),
             "designed" => Ok(Self::Designed),
             "design-b" => Ok(Self::DesignB),
+            "enhanced" => Ok(Self::Enhanced),
             other => Err(format!(
-                "unknown configuration '{other}' (available: case, none, avr, manual, baseline, baseline-fmu, vc, designed, design-b)"
+                "unknown configuration '{other}' (available: case, none, avr, manual, baseline, baseline-fmu, vc, designed, design-b, enhanced)"
             )),
         }
     }
@@ -269,18 +290,24 @@ pub fn apply_configuration(case: &mut Case, config: Configuration, gens: StudyGe
             }
             (Configuration::BaselineFmu, Role::Vc) => (ExcitationMode::ExternalEfd, Pss::None),
             (Configuration::BaselineFmu, Role::Pss) => (ExcitationMode::Avr, Pss::External),
-            (Configuration::Vc | Configuration::Designed | Configuration::DesignB, Role::Vc) => {
-                (ExcitationMode::ExternalVc, Pss::None)
-            }
+            (
+                Configuration::Vc
+                | Configuration::Designed
+                | Configuration::DesignB
+                | Configuration::Enhanced,
+                Role::Vc,
+            ) => (ExcitationMode::ExternalVc, Pss::None),
             (Configuration::Vc, Role::Pss) => (ExcitationMode::Avr, Pss::None),
-            (Configuration::Designed | Configuration::DesignB, Role::Pss) => {
-                (ExcitationMode::Avr, Pss::External)
-            }
+            (
+                Configuration::Designed | Configuration::DesignB | Configuration::Enhanced,
+                Role::Pss,
+            ) => (ExcitationMode::Avr, Pss::External),
             _ => (ExcitationMode::Avr, conventional),
         };
         m.excitation = mode;
         m.pss = pss;
         m.voltage_controller = None;
+        m.supervised_vc = None;
     }
 }
 
@@ -295,13 +322,19 @@ pub fn apply_supplementary(case: &mut Case, config: Configuration, sup: &Supplem
         if m.generator == sup.vc_generator {
             m.excitation = ExcitationMode::ExternalVc;
             m.pss = Pss::None;
-            m.voltage_controller = Some(sup.voltage_controller.clone());
+            // `enhanced` without its controllers is the plant side of a co-simulation (Vc input).
+            if config == Configuration::Enhanced {
+                m.supervised_vc = sup.enhanced.as_ref().map(|e| e.controller.clone());
+            } else {
+                m.voltage_controller = Some(sup.voltage_controller.clone());
+            }
         } else if m.generator == sup.pss_generator {
             m.excitation = ExcitationMode::Avr;
-            m.pss = if config == Configuration::Vc {
-                Pss::None
-            } else {
-                Pss::LeadLag(sup.pss.clone())
+            m.pss = match (config, &sup.enhanced) {
+                (Configuration::Vc, _) => Pss::None,
+                (Configuration::Enhanced, Some(e)) => Pss::LeadLag(e.pss.clone()),
+                (Configuration::Enhanced, None) => Pss::External,
+                _ => Pss::LeadLag(sup.pss.clone()),
             };
         }
     }

@@ -32,6 +32,7 @@ use crate::power::devices::induction_motor::{
 };
 use crate::power::devices::lead_lag_pss::LeadLagPss;
 use crate::power::devices::linear_vc::LinearVc;
+use crate::power::devices::supervised_vc::SupervisedVc;
 use crate::power::devices::one_axis::{self, GeneratorParams, OneAxis, TerminalFlow};
 use crate::power::devices::static_exciter::{
     ExciterOperatingPoint, StaticExciter, StaticExciterError, StaticExciterParams,
@@ -115,6 +116,9 @@ pub(crate) struct GenUnit {
     pub esac1a: Option<Placed<Esac1a>>,
     /// Linear supplementary voltage controller inside the plant (mode `external_vc`).
     pub vc_ctrl: Option<Placed<LinearVc>>,
+    /// The supervised voltage controller (configuration `enhanced`): a sampled device, its states
+    /// outside the state vector, stepped by the plant before each internal step.
+    pub svc: Option<SupervisedVc>,
     pub governor: Option<Placed<Tgov1Governor>>,
     /// Norton admittance and saliency coefficient ([`salient_split`]).
     pub yg: Complex64,
@@ -293,6 +297,12 @@ fn generators(
             let Ok(init) = LinearVc::initialise(c.clone(), &steady.vt);
             layout.place(&owner, init)
         });
+        let svc = m
+            .supervised_vc
+            .as_ref()
+            .map(|p| SupervisedVc::new(p.clone()))
+            .transpose()
+            .map_err(|error| PlantError::SupervisedVc { generator, error })?;
         let governor = match &m.governor {
             Governor::Off => None,
             Governor::Tgov1(t) => {
@@ -317,6 +327,7 @@ fn generators(
             ieeest,
             esac1a,
             vc_ctrl,
+            svc,
             governor,
             yg,
             c_sal,
@@ -378,9 +389,9 @@ fn motors_and_loads(
         }
         let s0 = Complex64::new(bus.pd_mw, bus.qd_mvar) / base;
         if math::abs(s0) > 0.0 || shunt_b != 0.0 {
-            let stat = StaticLoad::new(s0, math::abs(v0), &case.loads);
+            let l = &case.loads.at(bus.bus);
+            let stat = StaticLoad::new(s0, math::abs(v0), l);
             let y_eq = stat.power(math::abs(v0)).conj() / v0.norm_sqr();
-            let l = &case.loads;
             loads.push(LoadUnit {
                 node: k,
                 stat,
@@ -397,9 +408,9 @@ fn motors_and_loads(
 /// Motor sizes per bus: (P in MW, share of Q0 the motor + shunt must draw, Mvar).
 fn motor_sizes(case: &Case) -> BTreeMap<u32, (f64, f64)> {
     let mut sizes = BTreeMap::new();
-    let share = case.loads.motor;
-    if share > 0.0 {
-        for b in case.buses.iter().filter(|b| b.pd_mw > 0.0) {
+    for b in case.buses.iter().filter(|b| b.pd_mw > 0.0) {
+        let share = case.loads.at(b.bus).motor;
+        if share > 0.0 {
             sizes.insert(b.bus, (share * b.pd_mw, share * b.qd_mvar));
         }
     }

@@ -176,6 +176,14 @@ pub enum PlantError {
         /// The device's error (names the field).
         error: crate::power::devices::esac1a::Esac1aError,
     },
+    /// Bad data of the supervised voltage controller.
+    #[error("G{generator}: {error}")]
+    SupervisedVc {
+        /// Generator number.
+        generator: u32,
+        /// The device's error.
+        error: crate::power::devices::supervised_vc::SupervisedVcError,
+    },
     /// Bad IEEEST data.
     #[error("G{generator}: {error}")]
     Ieeest {
@@ -599,6 +607,9 @@ impl Plant {
         s.extend(&self.inputs.vc);
         s.extend(&self.inputs.vs);
         s.extend(&self.inputs.d_efd);
+        for c in self.model.gens.iter().filter_map(|g| g.svc.as_ref()) {
+            c.save(&mut s);
+        }
         s
     }
 
@@ -623,7 +634,8 @@ impl Plant {
         };
         let g = self.inputs.vc.len();
         let capacity = self.node_capacity();
-        let total = 4 + m + n + Trapezoid::saved_len(n) + 2 + 2 * capacity + 3 * g;
+        let total =
+            4 + m + n + Trapezoid::saved_len(n) + 2 + 2 * capacity + 3 * g + self.sampled_len();
         if s.len() != total {
             return Err(PlantError::Length {
                 what: "full state",
@@ -682,6 +694,15 @@ impl Plant {
         }
         pos += 2 * capacity;
         model.solver.set_warm(warm);
+        let mut at = pos + 3 * g;
+        for c in model.gens.iter_mut().filter_map(|u| u.svc.as_mut()) {
+            let k = c.saved_len();
+            if c.restore(&s[at..at + k]).is_err() {
+                self.next_action = saved_next;
+                return Err(bad(s.len()));
+            }
+            at += k;
+        }
         self.model = model;
         self.inputs.vc.copy_from_slice(&s[pos..pos + g]);
         self.inputs.vs.copy_from_slice(&s[pos + g..pos + 2 * g]);
@@ -771,8 +792,64 @@ impl Plant {
     }
 
     /// Central finite-difference Jacobian ∂f/∂x at the current state and inputs (for modal
-    /// analysis), perturbation `eps·max(1, |x_j|)`.
+    /// analysis), perturbation `eps·max(1, |x_j|)`, closed with the continuous-time linear part
+    /// of every sampled controller (their states after the plant's, named by
+    /// [`Plant::linear_state_names`]): `[[J + b·Dc·e_Vtrᵀ, b·Ccᵀ], [Bc·e_Vtrᵀ, Ac]]`, b = ∂f/∂Vc.
     pub fn linearise(&mut self, eps: f64) -> Result<nalgebra::DMatrix<f64>, PlantError> {
+        let j = self.plant_jacobian(eps)?;
+        let sampled: Vec<(usize, usize, crate::numeric::lti::StateSpace)> = self
+            .model
+            .gens
+            .iter()
+            .enumerate()
+            .filter_map(|(i, g)| {
+                g.svc
+                    .as_ref()
+                    .map(|c| (i, g.exciter.offset, c.params().linear()))
+            })
+            .collect();
+        if sampled.is_empty() {
+            return Ok(j);
+        }
+        let n = self.x.len();
+        let total = n + sampled.iter().map(|(_, _, s)| s.order()).sum::<usize>();
+        let mut big = nalgebra::DMatrix::zeros(total, total);
+        big.view_mut((0, 0), (n, n)).copy_from(&j);
+        let mut at = n;
+        for (gi, vtr, sys) in sampled {
+            let b = nalgebra::DVector::from_vec(self.input_column(InputKind::Vc, gi, eps)?);
+            let k = sys.order();
+            for r in 0..n {
+                big[(r, vtr)] += b[r] * sys.d;
+                for q in 0..k {
+                    big[(r, at + q)] = b[r] * sys.c[q];
+                }
+            }
+            for q in 0..k {
+                big[(at + q, vtr)] = sys.b[q];
+                for p in 0..k {
+                    big[(at + q, at + p)] = sys.a[(q, p)];
+                }
+            }
+            at += k;
+        }
+        Ok(big)
+    }
+
+    /// The names of the states of [`Plant::linearise`]: the plant's, then each sampled
+    /// controller's (`G4.svc.x1`, …).
+    pub fn linear_state_names(&self) -> Vec<String> {
+        let mut names = self.model.state_names.clone();
+        for g in &self.model.gens {
+            if let Some(c) = &g.svc {
+                names.extend((1..=c.params().order()).map(|k| format!("G{}.svc.x{k}", g.number)));
+            }
+        }
+        names
+    }
+
+    /// ∂f/∂x of the plant's own states (sampled controllers' outputs held).
+    fn plant_jacobian(&mut self, eps: f64) -> Result<nalgebra::DMatrix<f64>, PlantError> {
         let n = self.x.len();
         let mut j = nalgebra::DMatrix::zeros(n, n);
         let mut x = self.x.clone();
@@ -865,6 +942,7 @@ impl Plant {
                 }
             }
             let dt = t_next - self.time;
+            self.step_sampled(dt);
             match self.advance(dt) {
                 Ok(()) => {}
                 Err(failure) => {
@@ -899,6 +977,32 @@ impl Plant {
             time: self.time,
             newly_stalled,
         })
+    }
+
+    /// Step the sampled devices (the supervised voltage controllers) over the internal step `dt`
+    /// from the present state: their outputs are held over it, as a co-simulation master holds a
+    /// controller FMU's (Gauss–Seidel, controller first).
+    fn step_sampled(&mut self, dt: f64) {
+        for g in &mut self.model.gens {
+            let vtr0 = g.vtr0();
+            let vtr = self.x[g.exciter.offset];
+            if let Some(c) = &mut g.svc {
+                let before = c.last_output();
+                if c.step(dt, vtr - vtr0).to_bits() != before.to_bits() {
+                    self.integrator.f_valid = false;
+                }
+            }
+        }
+    }
+
+    /// The sampled controllers' states, in generator order (for the full state).
+    fn sampled_len(&self) -> usize {
+        self.model
+            .gens
+            .iter()
+            .filter_map(|g| g.svc.as_ref())
+            .map(|c| c.saved_len())
+            .sum()
     }
 
     /// One internal step of `dt`; if the iteration does not converge, the same interval again in

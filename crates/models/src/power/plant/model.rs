@@ -283,10 +283,12 @@ fn gen_signals_rotated(
     };
     let ifd = one_axis::field_current(p, e_qp, id);
     let vs = internal_vs + u.vs.get(i).copied().unwrap_or(0.0);
-    let internal_vc = g
-        .vc_ctrl
-        .as_ref()
-        .map_or(0.0, |c| c.device.output(c.states(x)));
+    let internal_vc = match (&g.vc_ctrl, &g.svc) {
+        (Some(c), _) => c.device.output(c.states(x)),
+        // Sampled: the output it gave for the present internal step.
+        (_, Some(c)) => c.last_output(),
+        _ => 0.0,
+    };
     let inputs = ExciterInputs {
         vtr,
         vc: internal_vc + u.vc.get(i).copied().unwrap_or(0.0),
