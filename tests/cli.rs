@@ -275,12 +275,14 @@ fn reproduce_runs_the_design_and_the_experiments_through_the_fmus() {
     let dir = common::temp_dir("cli-reproduce");
     let (ok, stdout, err) = run(&["reproduce", "--out", dir.to_str().unwrap()]);
     assert!(ok, "{err}");
-    assert!(stdout.contains("[8/8]"), "{stdout}");
+    assert!(stdout.contains("[10/10]"), "{stdout}");
     let report = std::fs::read_to_string(dir.join("report.md")).unwrap();
     for section in [
         "## 5. The design pipeline",
         "## 6. The paper's experiments through the FMUs",
-        "## 7. The communication step is part of the loop",
+        "## 7. The title's claims",
+        "## 8. Robustness over the operating region",
+        "## 9. The communication step is part of the loop",
         "Figs. 11–12",
     ] {
         assert!(report.contains(section), "missing {section}");
@@ -328,9 +330,41 @@ fn reproduce_runs_the_design_and_the_experiments_through_the_fmus() {
     assert!(
         rows.iter().all(|r| r.contains("| **holds** |")
             || r.contains("| **does not hold** |")
-            || r.contains("| **cannot be judged** |")),
+            || r.contains("| **cannot be judged** |")
+            || r.contains("| **reference** |")),
         "{rows:?}"
     );
+    // The title's two claims, for every configuration: a transient-stability-limit row and a
+    // voltage-regulation row each (a claim for the designed ones, the reference numbers for the
+    // others), and the robustness study's ride-through claims.
+    for c in [
+        "none", "avr", "baseline", "enhanced", "designed", "design-b",
+    ] {
+        for what in ["transient stability limit", "voltage"] {
+            assert!(
+                rows.iter().any(|r| r.starts_with("| 7 |")
+                    && r.contains(&format!("`{c}`"))
+                    && r.contains(what)),
+                "no {what} row for {c}: {rows:?}"
+            );
+        }
+    }
+    assert_eq!(
+        rows.iter().filter(|r| r.starts_with("| 8 |")).count(),
+        2,
+        "{rows:?}"
+    );
+    for f in [
+        "cct/cct.csv",
+        "robustness/robustness.csv",
+        "design-enhanced.json",
+        "experiments/limits_bus20-3ph_G4.Efd.png",
+        "experiments/limits_bus20-3ph_G4.Vc.png",
+    ] {
+        assert!(dir.join(f).is_file(), "missing {f}");
+    }
+    assert!(report.contains("share one voltage controller by construction"));
+    assert!(report.contains("beside the certified region"));
     let experiment_rows = rows.iter().filter(|r| r.starts_with("| 6 | Figs.")).count();
     let supplementary = report.matches("Fault duration ").count();
     assert_eq!(experiment_rows, 4 + supplementary, "{rows:?}");

@@ -95,8 +95,8 @@ fn the_paper_pairs_run_bit_identical_in_fmi2_and_fmi3() {
         assert_eq!(r2.rows.len(), 2001);
         assert_eq!(
             r2.columns.len(),
-            1 + 2 + 7,
-            "time, ctrl's 2 outputs, 7 plant signals"
+            1 + 2 + 8,
+            "time, ctrl's 2 outputs, 8 plant signals"
         );
         // The disturbance moved the plant (the comparison is not one of constants).
         let vt = r3.column("plant.G4.Vt").unwrap();

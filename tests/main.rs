@@ -21,6 +21,7 @@ mod fmi_ssp;
 mod fmi_third_party;
 mod fmu_baseline;
 mod fmu_designed_pair;
+mod fmu_enhanced;
 mod fmu_hardening;
 mod fmu_plant;
 mod fmu_pulse_modes;

@@ -108,10 +108,12 @@ def gridfmu_bin() -> Path:
 
 @pytest.fixture(scope="session")
 def design_file(gridfmu_bin, tmp_path_factory):
-    """order ("A" or "B") -> the default design of that order (`gridfmu design`), computed once
-    per session: every export of the suite passes it with --design instead of designing again.
+    """order ("A", "B" or "enhanced") -> the default design of that order (`gridfmu design`;
+    "enhanced": `gridfmu design --enhanced`, Design A with the enhanced controller's section),
+    computed once per session: every export of the suite passes it with --design instead of
+    designing again.
 
-    With GRIDFMU_DESIGN_DIR set, design-A.json / design-B.json there are taken where they exist:
+    With GRIDFMU_DESIGN_DIR set, design-<order>.json there are taken where they exist:
     test.sh points it to the files the Rust tests of the same run wrote from the same pipeline
     (tests/common/mod.rs, default_designs), so that each design is computed once per run."""
     cache = {}
@@ -122,7 +124,9 @@ def design_file(gridfmu_bin, tmp_path_factory):
             cache[order] = Path(shared) / f"design-{order}.json"
         if order not in cache:
             out = tmp_path_factory.mktemp("designs") / f"design-{order}.json"
-            p = subprocess.run([str(gridfmu_bin), "design", "--order", order, "--out", str(out)],
+            # "enhanced": Design A's file with the enhanced controller's section.
+            args = (["--enhanced"] if order == "enhanced" else ["--order", order])
+            p = subprocess.run([str(gridfmu_bin), "design", *args, "--out", str(out)],
                                capture_output=True, text=True, timeout=300)
             assert p.returncode == 0, p.stderr
             cache[order] = out

@@ -10,7 +10,8 @@ and so is the wiring (connections and parameter bindings: gridfmu's `studies::pa
 Each configuration's FMUs: the plant side of `designed` (G4 `external_vc`, G2's PSS outside) with
 RobustExcitation.fmu of Design A (`designed`) or of Design B (`design-b`); the plant side of `vc`
 (G4 `external_vc`, G2 without PSS) with Design A and enablePss = false (`vc`); the plant side
-`baseline-fmu` with Ieee421Baseline.fmu (`baseline`).
+`baseline-fmu` with Ieee421Baseline.fmu (`baseline`); the plant side of `designed` with the
+enhanced controller's RobustExcitation.fmu (`enhanced`, beyond the paper's runs).
 """
 
 import subprocess
@@ -27,7 +28,10 @@ PLANT = ["plant.G4.Vt", "plant.G4.P", "plant.G2.Vt", "plant.G2.Q", "plant.G2.del
 RUNS = [("line16-19-3ph", "designed"), ("line16-19-3ph", "vc"),
         ("line5-6-2lg", "designed"), ("line5-6-2lg", "vc"),
         ("bus20-load-step", "designed"), ("bus20-load-step", "design-b"),
-        ("bus20-3ph", "designed"), ("bus20-3ph", "baseline")]
+        ("bus20-3ph", "designed"), ("bus20-3ph", "baseline"),
+        # The enhanced controller (its Vc has a direct term on dVtr, its supervision and
+        # integral states are inside the FMU): the same pair's wiring.
+        ("line16-19-3ph", "enhanced"), ("bus20-load-step", "enhanced")]
 
 
 @pytest.fixture(scope="module")
@@ -61,7 +65,7 @@ def setup(exports, scenario, config):
                 PLANT + ["base.G4.dEfd", "base.G2.Vs"], params, ssp_stop_time(ssp))
     # `vc`: its own export, whose SSD binds enablePss = false.
     d = exports(scenario, "vc" if config == "vc" else "designed",
-                "B" if config == "design-b" else "A")
+                {"design-b": "B", "enhanced": "enhanced"}.get(config, "A"))
     ssp = d / "NewEngland39_RobustExcitation.ssp"
     wires, params = pair_wiring(ssp)
     return ({"plant": d / "NewEngland39.fmu", "ctrl": d / "RobustExcitation.fmu"}, wires,

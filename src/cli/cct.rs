@@ -19,7 +19,7 @@ pub struct CctArgs {
     /// Built-in case name (ne39-paper, ne39-paper-a, ne39-paper-cgmes, ne39-pai) or a case file.
     #[arg(long, default_value = "ne39-paper")]
     pub case: String,
-    /// Comma-separated configurations (none, avr, manual, baseline, vc, designed, design-b, case).
+    /// Comma-separated configurations (none, avr, manual, baseline, vc, designed, design-b, enhanced, case).
     /// `ne39-pai` in `none` is always added as a reference.
     #[arg(long, value_delimiter = ',', default_value = "vc,baseline,designed")]
     pub configs: Vec<String>,
@@ -32,7 +32,7 @@ pub struct CctArgs {
     /// Bisection tolerance (s).
     #[arg(long, default_value_t = 0.005)]
     pub tolerance: f64,
-    /// Design file for the designed configurations (vc, designed, design-b); default: computed.
+    /// Design file for the designed configurations (vc, designed, design-b; enhanced: a file with an `enhanced` section); default: computed.
     #[arg(long)]
     pub design: Option<PathBuf>,
     /// Worker threads (default: all cores).

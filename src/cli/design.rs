@@ -83,7 +83,12 @@ pub fn enhanced_summary(e: &design::EnhancedOutcome, settings: &DesignSettings) 
     let _ = writeln!(
         s,
         "  τ* = {:.5e} in [{:.4e}, {:.4e}], V_τ* = {:.5e}; controller abscissa {:+.4} 1/s; design model in closed loop {:+.4} 1/s",
-        m.tau, m.tau_interval.0, m.tau_interval.1, m.v_tau, e.design.controller_abscissa, m.closed_loop_abscissa
+        m.tau,
+        m.tau_interval.0,
+        m.tau_interval.1,
+        m.v_tau,
+        e.design.controller_abscissa,
+        m.closed_loop_abscissa
     );
     let sv = &p.supervision;
     let _ = writeln!(
@@ -108,7 +113,11 @@ pub fn enhanced_summary(e: &design::EnhancedOutcome, settings: &DesignSettings) 
         let _ = writeln!(
             s,
             "  full plant, enhanced: rightmost {:+.4} ± j{:.4}, rightmost oscillatory {:+.4} ± j{:.4} (ζ {:.4})",
-            r.re, r.im.abs(), o.re, o.im.abs(), o.damping
+            r.re,
+            r.im.abs(),
+            o.re,
+            o.im.abs(),
+            o.damping
         );
     }
     s

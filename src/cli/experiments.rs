@@ -251,9 +251,9 @@ pub fn verdict_cells(x: &ExperimentRuns) -> (&'static str, String) {
                             "{mark} min voltage {:.3} vs {:.3} pu",
                             min_voltage[0], min_voltage[1]
                         ),
-                        Measure::Difference => format!(
-                            "{mark} max |ΔV| after the clearing {difference_after:.4} pu"
-                        ),
+                        Measure::Difference => {
+                            format!("{mark} max |ΔV| after the clearing {difference_after:.4} pu")
+                        }
                     }
                 })
                 .collect();
@@ -485,7 +485,7 @@ fn limit_figures(
     ctrls: &gridfmu::studies::pairs::Controllers,
     out: &Path,
 ) -> anyhow::Result<Vec<String>> {
-    use super::figures::{Curve, line_figure};
+    use super::figures::{Curve, Limit, line_figure_with_limits};
     let mut names = Vec::new();
     for x in experiments {
         let t: Vec<Vec<f64>> = x
@@ -493,20 +493,16 @@ fn limit_figures(
             .iter()
             .map(|r| r.run.rec.column("time").unwrap_or_default())
             .collect();
-        let t_last = t.iter().filter_map(|t| t.last()).copied().fold(0.0, f64::max);
-        let span = vec![0.0, t_last];
         let ended = |r: &gridfmu::studies::experiments::Versus| match &r.end {
             RunEnd::Completed => None,
             RunEnd::Terminated { time, .. } => Some(format!(
                 "lost synchronism at t\u{a0}=\u{a0}{time:.2}\u{a0}s"
             )),
         };
-        // Efd.
-        let efd: Vec<Vec<f64>> = x.rows.iter().map(|r| r.run.signal("G4.Efd")).collect();
         let labels: Vec<String> = x.rows.iter().map(|r| r.config.to_string()).collect();
-        let lim_lo = vec![efd_limits[0]; 2];
-        let lim_hi = vec![efd_limits[1]; 2];
-        let mut curves: Vec<Curve> = (0..x.rows.len())
+        // Efd of every configuration, the static exciter's limits.
+        let efd: Vec<Vec<f64>> = x.rows.iter().map(|r| r.run.signal("G4.Efd")).collect();
+        let curves: Vec<Curve> = (0..x.rows.len())
             .map(|i| Curve {
                 label: &labels[i],
                 x: &t[i],
@@ -514,30 +510,32 @@ fn limit_figures(
                 ended: ended(&x.rows[i]),
             })
             .collect();
-        let lim_label = format!("limits {:.0} / {:.0} pu", efd_limits[0], efd_limits[1]);
-        curves.push(Curve {
-            label: &lim_label,
-            x: &span,
-            y: &lim_hi,
-            ended: None,
-        });
-        curves.push(Curve {
-            label: "",
-            x: &span,
-            y: &lim_lo,
-            ended: None,
-        });
+        let lim_label = format!(
+            "exciter limits {:.0} / {:.0} pu",
+            efd_limits[0], efd_limits[1]
+        );
+        let limits = [
+            Limit {
+                label: &lim_label,
+                value: efd_limits[0],
+            },
+            Limit {
+                label: &lim_label,
+                value: efd_limits[1],
+            },
+        ];
         let name = format!("limits_{}_G4.Efd.png", x.scenario);
-        line_figure(
+        line_figure_with_limits(
             &out.join(&name),
-            &format!("G4.Efd, {} (static exciter limits drawn)", x.scenario),
+            &format!("G4.Efd, {}", x.scenario),
             "time (s)",
             "G4.Efd (pu)",
             &curves,
-            &["baseline: ESAC1A's own limits act inside its FMU".to_string()],
+            &limits,
+            &["baseline: its ESAC1A's own limits act inside its FMU".to_string()],
         )?;
         names.push(name);
-        // Vc of the controller FMUs.
+        // Vc of the controller FMUs, each one's limits.
         let with_vc: Vec<usize> = (0..x.rows.len())
             .filter(|&i| x.rows[i].run.rec.column("ctrl.G4.Vc").is_some())
             .collect();
@@ -545,20 +543,7 @@ fn limit_figures(
             .iter()
             .map(|&i| x.rows[i].run.rec.column("ctrl.G4.Vc").unwrap_or_default())
             .collect();
-        let lims: Vec<(String, Vec<f64>, Vec<f64>)> = with_vc
-            .iter()
-            .filter_map(|&i| {
-                let c = x.rows[i].config;
-                ctrls.vc_limits_of(c).map(|[lo, hi]| {
-                    (
-                        format!("{c} limits {lo:.3} / {hi:.3}"),
-                        vec![lo; 2],
-                        vec![hi; 2],
-                    )
-                })
-            })
-            .collect();
-        let mut curves: Vec<Curve> = with_vc
+        let curves: Vec<Curve> = with_vc
             .iter()
             .zip(&vc)
             .map(|(&i, y)| Curve {
@@ -568,35 +553,33 @@ fn limit_figures(
                 ended: ended(&x.rows[i]),
             })
             .collect();
-        // One limit pair per distinct limits (Designs A and B share theirs).
-        let mut seen: Vec<[f64; 2]> = Vec::new();
-        for (label, lo, hi) in &lims {
-            let key = [lo[0], hi[0]];
-            if seen.contains(&key) {
-                continue;
+        let mut lim_labels: Vec<(String, [f64; 2])> = Vec::new();
+        for &i in &with_vc {
+            let c = x.rows[i].config;
+            if let Some(l) = ctrls.vc_limits_of(c) {
+                match lim_labels.iter_mut().find(|(_, m)| *m == l) {
+                    Some((label, _)) => label.push_str(&format!(", {c}")),
+                    None => lim_labels.push((format!("limits: {c}"), l)),
+                }
             }
-            seen.push(key);
-            curves.push(Curve {
-                label,
-                x: &span,
-                y: hi,
-                ended: None,
-            });
-            curves.push(Curve {
-                label: "",
-                x: &span,
-                y: lo,
-                ended: None,
-            });
         }
+        let notes: Vec<String> = lim_labels
+            .iter()
+            .map(|(label, l)| format!("{label}: {:.3} / {:.3} pu", l[0], l[1]))
+            .collect();
+        let limits: Vec<Limit> = lim_labels
+            .iter()
+            .flat_map(|(label, l)| [Limit { label, value: l[0] }, Limit { label, value: l[1] }])
+            .collect();
         let name = format!("limits_{}_G4.Vc.png", x.scenario);
-        line_figure(
+        line_figure_with_limits(
             &out.join(&name),
-            &format!("Vc of RobustExcitation.fmu, {} (limits drawn)", x.scenario),
+            &format!("Vc of RobustExcitation.fmu, {}", x.scenario),
             "time (s)",
             "ctrl.G4.Vc (pu)",
             &curves,
-            &[],
+            &limits,
+            &notes,
         )?;
         names.push(name);
     }

@@ -39,7 +39,7 @@ pub struct ExportArgs {
     #[arg(long, default_value = "ne39-paper")]
     pub case: String,
     /// Configuration whose excitation modes become the plant's start values (none, avr, manual,
-    /// baseline, case; baseline-fmu: the plant side of Ieee421Baseline.fmu; vc, designed, design-b: the plant side, G4 `external_vc` and G2's PSS outside,
+    /// baseline, case; baseline-fmu: the plant side of Ieee421Baseline.fmu; vc, designed, design-b, enhanced: the plant side, G4 `external_vc` and G2's PSS outside,
     /// so that RobustExcitation.fmu connects to it); every mode stays a parameter of the FMU.
     #[arg(long, default_value = "designed")]
     pub plant_config: Configuration,

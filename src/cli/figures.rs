@@ -41,7 +41,27 @@ pub struct Curve<'a> {
 /// Size of every figure (px) and the width of its legend panel.
 const SIZE: (u32, u32) = (1100, 560);
 const LEGEND_WIDTH: u32 = 230;
-const COLOURS: [RGBColor; 5] = [BLUE, RED, BLACK, GREEN, MAGENTA];
+const COLOURS: [RGBColor; 8] = [
+    BLUE,
+    RED,
+    BLACK,
+    GREEN,
+    MAGENTA,
+    RGBColor(230, 120, 0),
+    RGBColor(0, 150, 150),
+    RGBColor(120, 80, 30),
+];
+/// The colour of limit lines.
+const LIMIT_COLOUR: RGBColor = RGBColor(130, 130, 130);
+
+/// A horizontal line at `value` (a limit), drawn thin and grey; entries with the same label share
+/// one legend line.
+pub struct Limit<'a> {
+    /// Legend label.
+    pub label: &'a str,
+    /// Where (y).
+    pub value: f64,
+}
 
 /// The style of curve `k`: solid for the first, dashed above it for the others, so that the first
 /// shows through the gaps where they coincide. (Strokes wider than 2 px come out hollow on
@@ -71,13 +91,19 @@ fn tick(v: f64, span: f64) -> String {
     } else {
         (-(span / 5.0).log10().floor()).clamp(0.0, 6.0) as usize
     };
-    format!("{v:.digits$}")
+    let t = format!("{v:.digits$}");
+    // A value that rounds to zero is written 0, not −0.
+    match t.strip_prefix('-') {
+        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+        _ => t,
+    }
 }
 
 /// The legend panel: one entry per label with its line style, then the notes (wrapped).
 fn draw_legend(
     area: &DrawingArea<BitMapBackend<'_>, Shift>,
     entries: &[(String, usize)],
+    limits: &[&str],
     notes: &[String],
 ) -> Result<(), Box<dyn std::error::Error>> {
     let font = ("sans-serif", 16).into_font();
@@ -93,6 +119,14 @@ fn draw_legend(
             area.draw(&PathElement::new(vec![from, to], style))?;
         }
         area.draw(&Text::new(label.clone(), (58, y), font.clone()))?;
+        y += 26;
+    }
+    for label in limits {
+        area.draw(&PathElement::new(
+            vec![(10, y + 8), (50, y + 8)],
+            LIMIT_COLOUR.stroke_width(1),
+        ))?;
+        area.draw(&Text::new(label.to_string(), (58, y), font.clone()))?;
         y += 26;
     }
     draw_notes(area, y, notes)
@@ -143,6 +177,19 @@ pub fn line_figure(
     curves: &[Curve<'_>],
     notes: &[String],
 ) -> anyhow::Result<()> {
+    line_figure_with_limits(path, title, x_label, y_label, curves, &[], notes)
+}
+
+/// [`line_figure`] with horizontal limit lines (thin, grey).
+pub fn line_figure_with_limits(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    curves: &[Curve<'_>],
+    limits: &[Limit<'_>],
+    notes: &[String],
+) -> anyhow::Result<()> {
     register_fonts();
     let finite = |v: &&f64| v.is_finite();
     let (mut x0, mut x1, mut y0, mut y1) = (
@@ -160,6 +207,10 @@ pub fn line_figure(
             y0 = y0.min(*y);
             y1 = y1.max(*y);
         }
+    }
+    for l in limits.iter().filter(|l| l.value.is_finite()) {
+        y0 = y0.min(l.value);
+        y1 = y1.max(l.value);
     }
     if x0.partial_cmp(&x1) != Some(std::cmp::Ordering::Less) {
         x1 = x0 + 1.0;
@@ -210,12 +261,27 @@ pub fn line_figure(
                 ))?;
             }
         }
+        let limit_style = LIMIT_COLOUR.stroke_width(1);
+        for l in limits {
+            chart.draw_series(DashedLineSeries::new(
+                [(x0, l.value), (x1, l.value)],
+                4,
+                4,
+                limit_style,
+            ))?;
+        }
         let entries: Vec<(String, usize)> = curves
             .iter()
             .enumerate()
             .map(|(k, c)| (c.label.to_string(), k))
             .collect();
-        draw_legend(&legend, &entries, &notes)?;
+        let mut limit_labels: Vec<&str> = Vec::new();
+        for l in limits {
+            if !limit_labels.contains(&l.label) {
+                limit_labels.push(l.label);
+            }
+        }
+        draw_legend(&legend, &entries, &limit_labels, &notes)?;
         root.present()?;
         Ok(())
     };

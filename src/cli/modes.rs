@@ -19,8 +19,8 @@ pub struct ModesArgs {
     /// Configuration, as for `simulate` (none, avr, manual, baseline, case, …).
     #[arg(long, default_value = "none")]
     pub config: Configuration,
-    /// Design file for the designed configurations (vc, designed, design-b); default: computed by
-    /// `gridfmu design` with default settings.
+    /// Design file for the designed configurations (vc, designed, design-b; enhanced: a file with
+    /// an `enhanced` section); default: computed by `gridfmu design` with default settings.
     #[arg(long)]
     pub design: Option<PathBuf>,
     /// Print the report as JSON instead of tables.

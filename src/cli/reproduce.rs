@@ -173,7 +173,14 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
         7,
         "the title's claims: critical clearing times of every line and of buses 16 and 20, every configuration",
     );
-    title_section(&mut report, &mut claims, &case, &enhanced_path, &versus, &a.out)?;
+    title_section(
+        &mut report,
+        &mut claims,
+        &case,
+        &enhanced_path,
+        &versus,
+        &a.out,
+    )?;
 
     progress(
         8,
@@ -644,7 +651,10 @@ fn excursions_section(
     let half = vc.polytope.half_widths(vc.local.n(), vc.scale);
     let names = vc.local.state_names();
     let at = |n: &str| names.iter().position(|x| x == n).map(|i| half[i]);
-    let (d_delta, d_vtr) = (at("delta").unwrap_or(f64::NAN), at("Vtr").unwrap_or(f64::NAN));
+    let (d_delta, d_vtr) = (
+        at("delta").unwrap_or(f64::NAN),
+        at("Vtr").unwrap_or(f64::NAN),
+    );
     writeln!(
         report,
         "### The experiments beside the certified region\n\n\
@@ -723,7 +733,9 @@ fn title_section(
             .tasks
             .iter()
             .zip(&out.results)
-            .filter(|((k, _), _)| out.tables[*k].config == t.config && out.tables[*k].case.name == t.case.name)
+            .filter(|((k, _), _)| {
+                out.tables[*k].config == t.config && out.tables[*k].case.name == t.case.name
+            })
             .map(|(_, r)| r.cct)
             .collect();
         v.sort_by(f64::total_cmp);
@@ -865,7 +877,8 @@ fn robustness_section(
         gridfmu::power::plant::Configuration::Baseline,
         gridfmu::power::plant::Configuration::Avr,
     ] {
-        let (tallies, lost) = robustness::summary(&rows, gridfmu::power::plant::Configuration::Enhanced, other);
+        let (tallies, lost) =
+            robustness::summary(&rows, gridfmu::power::plant::Configuration::Enhanced, other);
         let t = tallies[0];
         claims.push(Claim {
             section: "8",

@@ -122,10 +122,7 @@ pub fn summary_text(rows: &[Row], points: usize, bridges: &[(u32, u32)]) -> anyh
                 writeln!(s, "| {name} | {} | {} | {} |", t.wins, t.ties, t.losses)?;
             }
             if lost.is_empty() {
-                writeln!(
-                    s,
-                    "\n{first} rides through wherever {other} does.\n"
-                )?;
+                writeln!(s, "\n{first} rides through wherever {other} does.\n")?;
             } else {
                 writeln!(
                     s,

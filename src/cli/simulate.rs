@@ -21,13 +21,14 @@ pub struct SimulateArgs {
     pub case: String,
     /// Configuration: none (the paper's open loop), avr (G2, G4 on their AVRs), manual (fixed
     /// field everywhere), baseline (G4 ESAC1A, G2 AVR + IEEEST, inside the plant), vc, designed,
-    /// design-b (the designed controllers inside the plant), or case (the modes as the case file
+    /// design-b (the designed controllers inside the plant), enhanced (the enhanced controller
+    /// inside the plant, sampled at the integrator's step), or case (the modes as the case file
     /// has them). baseline-fmu, the plant side of the Ieee421Baseline.fmu pair, is refused here: its
     /// exciter and PSS are outside the plant (run the pair with `gridfmu cosim`, or use baseline).
     #[arg(long, default_value = "none")]
     pub config: Configuration,
-    /// Design file for the designed configurations (vc, designed, design-b); default: computed by
-    /// `gridfmu design` with default settings.
+    /// Design file for the designed configurations (vc, designed, design-b; enhanced: a file with
+    /// an `enhanced` section); default: computed by `gridfmu design` with default settings.
     #[arg(long)]
     pub design: Option<PathBuf>,
     /// Stop time (s); default: the scenario's.

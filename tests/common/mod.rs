@@ -103,8 +103,11 @@ fn all_designs() -> &'static ((Design, Design), EnhancedOutcome) {
             }
             let mut f = a.to_file(&case.name, &s);
             e.add_to(&mut f, &s);
-            std::fs::write(dir.join("design-enhanced.json"), format!("{}\n", f.to_json()))
-                .expect("design file in GRIDFMU_DESIGN_DIR");
+            std::fs::write(
+                dir.join("design-enhanced.json"),
+                format!("{}\n", f.to_json()),
+            )
+            .expect("design file in GRIDFMU_DESIGN_DIR");
         }
         ((a, b), e)
     })

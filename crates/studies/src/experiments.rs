@@ -641,7 +641,10 @@ impl Comparison {
     /// The criteria with their names, in the report's order.
     pub fn criteria(&self) -> [(&'static str, Margin); 6] {
         [
-            ("minimum voltage after the disturbance", self.minimum_voltage),
+            (
+                "minimum voltage after the disturbance",
+                self.minimum_voltage,
+            ),
             ("voltage recovery", self.voltage_recovery),
             ("voltage settling", self.voltage_settling),
             ("final voltage offset", self.voltage_offset),
@@ -737,7 +740,9 @@ fn time_on_limits(t: &[f64], y: &[f64], lo: f64, hi: f64, from: f64) -> f64 {
     (1..t.len().min(y.len()))
         .filter(|&k| t[k] >= from && (y[k] >= hi - tol || y[k] <= lo + tol))
         .map(|k| t[k] - t[k - 1])
-        .sum()
+        // + 0.0: an empty sum of f64 is −0.0.
+        .sum::<f64>()
+        + 0.0
 }
 
 /// The figures of one run of the comparison.

@@ -400,14 +400,24 @@ fn in_memory(source: gridfmu_models::control::design_file::DesignError) -> Study
 pub fn controller_warning(design: &DesignFile) -> Result<Option<String>, StudyError> {
     let ctrl = design.controller().map_err(in_memory)?;
     if let Some(e) = &design.enhanced {
-        let sa = e.controller.linear().spectral_abscissa();
+        // The integral's own pole at 0 is the point of it, not an instability.
+        let sa = e.controller.abscissa_without_integral();
         let sat = e.controller.saturated_abscissa();
-        return Ok((sa >= 0.0).then(|| {
+        return Ok((sa >= 0.0 || sat >= 0.0).then(|| {
             format!(
-                "the enhanced controller's Ac is not Hurwitz (largest real part {sa:.4} 1/s: unstable \
-                 on its own, which an LQG controller may be); on a limit its states follow \
-                 Ac − Bw·Cc with the integral held, largest real part {sat:.4} 1/s{}; exporting anyway",
-                if sat < 0.0 { ": no windup" } else { ": **it can wind up**" }
+                "the enhanced controller: largest real part of Ac's eigenvalues without the \
+                 integral's {sa:.4} 1/s{}; on a limit its states follow Ac − Bw·Cc with the \
+                 integral held, largest real part {sat:.4} 1/s{}; exporting anyway",
+                if sa >= 0.0 {
+                    " (unstable on its own, which an LQG controller may be)"
+                } else {
+                    ""
+                },
+                if sat < 0.0 {
+                    ": no windup"
+                } else {
+                    ": **it can wind up**"
+                }
             )
         }));
     }
@@ -502,7 +512,11 @@ pub fn controller_readme(design: &DesignFile) -> String {
             int = c.integrator.map_or("none".into(), |i| (i + 1).to_string()),
             lo = c.vc_min,
             hi = c.vc_max,
-            sup = if s.enabled { "on" } else { "off by default; parameter `supervision`" },
+            sup = if s.enabled {
+                "on"
+            } else {
+                "off by default; parameter `supervision`"
+            },
             dip = s.dip_pu,
             rec = s.recover_pu,
             hold = s.hold_s,

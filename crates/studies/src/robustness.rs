@@ -183,17 +183,20 @@ fn skipped(point: &str, config: Configuration, scenario: &'static str, why: Stri
 }
 
 /// One task: every experiment and the bus-20 CCT at one point in one configuration.
-fn task(
-    case: &Case,
-    op: &OperatingPoint,
-    cfg: &PlantConfig,
-) -> Result<Vec<Row>, StudyError> {
+fn task(case: &Case, op: &OperatingPoint, cfg: &PlantConfig) -> Result<Vec<Row>, StudyError> {
     let c = apply(case, op);
     let config = cfg.configuration;
     // The bus-20 CCT first: a point without an equilibrium skips everything.
     let cct_bus20 = match cct::prefault_plant(&c, cfg) {
         Ok(base) => {
-            let (r, _) = cct::bisect(&base, &Site::Bus(20), (0.0, 1.0), resolution::CCT_S, 5.0, None)?;
+            let (r, _) = cct::bisect(
+                &base,
+                &Site::Bus(20),
+                (0.0, 1.0),
+                resolution::CCT_S,
+                5.0,
+                None,
+            )?;
             Some((r.lower, r.upper))
         }
         Err(e) => {
@@ -216,12 +219,11 @@ fn task(
             ));
             continue;
         }
-        let ts = simulate(&c, cfg, &sc, sc.default_stop, STEP).map_err(|source| {
-            StudyError::Plant {
+        let ts =
+            simulate(&c, cfg, &sc, sc.default_stop, STEP).map_err(|source| StudyError::Plant {
                 what: format!("`{}` at {} in {config}", x.scenario, op.name),
                 source,
-            }
-        })?;
+            })?;
         let t = &ts.time;
         let vt = ts.column("G4.Vt").unwrap_or_default();
         let p = ts.column("G4.P").unwrap_or_default();
@@ -325,7 +327,10 @@ pub fn summary(
             .find(|r| r.config == c && r.point == p && r.scenario == s)
     };
     let mut cct_done = std::collections::BTreeSet::new();
-    for a in rows.iter().filter(|r| r.config == first && r.skipped.is_none()) {
+    for a in rows
+        .iter()
+        .filter(|r| r.config == first && r.skipped.is_none())
+    {
         let Some(b) = find(other, &a.point, a.scenario).filter(|b| b.skipped.is_none()) else {
             continue;
         };
@@ -391,7 +396,13 @@ pub fn write_csv(path: &Path, rows: &[Row]) -> Result<(), StudyError> {
     ])
     .map_err(io)?;
     for r in rows {
-        let f = |x: f64| if x.is_finite() { format!("{x:.6}") } else { String::new() };
+        let f = |x: f64| {
+            if x.is_finite() {
+                format!("{x:.6}")
+            } else {
+                String::new()
+            }
+        };
         w.write_record([
             r.point.clone(),
             r.config.to_string(),
@@ -440,7 +451,11 @@ mod tests {
         c.validate().unwrap();
         let o = ops.iter().find(|o| o.name == "line 4-5 out").unwrap();
         let c = apply(&case, o);
-        let br = c.branches.iter().find(|b| (b.from, b.to) == (4, 5)).unwrap();
+        let br = c
+            .branches
+            .iter()
+            .find(|b| (b.from, b.to) == (4, 5))
+            .unwrap();
         assert_eq!(br.status, 0);
         let sc = Scenario::named("line5-6-2lg").unwrap();
         assert!(!faults_line_out(&sc, o.line_out));
@@ -464,7 +479,14 @@ mod tests {
         };
         let (e, b) = (Configuration::Enhanced, Configuration::Baseline);
         let (t, lost) = summary(&[row(e, true, 0.10), row(b, true, 0.095)], e, b);
-        assert_eq!(t[0], Tally { wins: 0, ties: 1, losses: 0 });
+        assert_eq!(
+            t[0],
+            Tally {
+                wins: 0,
+                ties: 1,
+                losses: 0
+            }
+        );
         assert_eq!(t[1].ties, 1);
         assert_eq!(t[4].ties, 1, "0.005 apart is within the damping resolution");
         assert!(lost.is_empty());

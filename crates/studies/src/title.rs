@@ -46,6 +46,9 @@ pub fn cct_request(design: &Path, design_b: &Path) -> CctRequest {
         buses: CCT_BUSES.into(),
         design: Some(design.to_path_buf()),
         design_for: vec![(Configuration::DesignB, design_b.to_path_buf())],
+        // Each configuration bisected on its own: where stability is not monotone in the clearing
+        // time, a warm start from another configuration's bracket can end elsewhere.
+        cold: true,
         ..CctRequest::default()
     }
 }

@@ -40,8 +40,7 @@ use crate::power::case::{Case, LinearVoltageController};
 use crate::power::modal::{self, ModalError, Mode};
 use crate::power::plant::local::{LocalModel, idx};
 use crate::power::plant::{
-    Configuration, Plant, PlantConfig, PlantError, StudyGenerators, Supplementary,
-    config::Enhanced,
+    Configuration, Plant, PlantConfig, PlantError, StudyGenerators, Supplementary, config::Enhanced,
 };
 
 /// Half-widths of the polytope Ω around the operating point (docs/model.md §P4, the paper's own Ω).
@@ -589,6 +588,35 @@ pub fn uncertainty_input(local: &LocalModel) -> DMatrix<f64> {
     DMatrix::from_diagonal(&nalgebra::DVector::from_vec(d))
 }
 
+/// What the polytope iteration does with the controller synthesised at one fraction of the edge.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FractionStep {
+    /// Take it.
+    Accept,
+    /// Synthesise again with the certified α at this scale, and take that one if acceptable.
+    Confirm,
+    /// Try the next, smaller, fraction.
+    Lower,
+}
+
+/// The iteration's rule: a controller is acceptable if it is stable (`abscissa` < 0) or stability
+/// is not required (`stable_required` false, `polytope_search.stable_controller`); an acceptable
+/// one is taken if its α is certified (`certified`) or the edge itself is not (`edge_certified`),
+/// else it is confirmed with the certified α first; an unacceptable one lowers the fraction.
+pub fn fraction_step(
+    abscissa: f64,
+    stable_required: bool,
+    certified: bool,
+    edge_certified: bool,
+) -> FractionStep {
+    let acceptable = abscissa < 0.0 || !stable_required;
+    match (acceptable, certified || !edge_certified) {
+        (false, _) => FractionStep::Lower,
+        (true, true) => FractionStep::Accept,
+        (true, false) => FractionStep::Confirm,
+    }
+}
+
 /// The voltage controller: local model, bound, polytope iteration, minimax LQG.
 pub fn voltage_design(
     case: &Case,
@@ -728,27 +756,29 @@ pub fn voltage_design(
         let (d, m, mm) = synthesise(&e, &mut cache)?;
         let abscissa = controller_abscissa(&mm);
         fractions_tried.push((fraction, e.scale, abscissa));
-        let stable = abscissa < 0.0;
-        if (stable || !ps.stable_controller) && (certified || !edge.certified) {
-            break (e, d, m, mm);
-        }
-        if stable {
-            // Confirm with the certified α at this scale.
-            let ec = feasibility::evaluate(
-                &mut cache,
-                &chosen.spec,
-                e.scale,
-                true,
-                &us.multipliers,
-                Some(&e.multipliers),
-            )
-            .map_err(PipelineError::Settings)?;
-            if ec.feasible() {
-                let (d, m, mm) = synthesise(&ec, &mut cache)?;
-                let abscissa = controller_abscissa(&mm);
-                fractions_tried.push((fraction, ec.scale, abscissa));
-                if abscissa < 0.0 {
-                    break (ec, d, m, mm);
+        match fraction_step(abscissa, ps.stable_controller, certified, edge.certified) {
+            FractionStep::Accept => break (e, d, m, mm),
+            FractionStep::Lower => {}
+            FractionStep::Confirm => {
+                // Confirm with the certified α at this scale.
+                let ec = feasibility::evaluate(
+                    &mut cache,
+                    &chosen.spec,
+                    e.scale,
+                    true,
+                    &us.multipliers,
+                    Some(&e.multipliers),
+                )
+                .map_err(PipelineError::Settings)?;
+                if ec.feasible() {
+                    let (d, m, mm) = synthesise(&ec, &mut cache)?;
+                    let abscissa = controller_abscissa(&mm);
+                    fractions_tried.push((fraction, ec.scale, abscissa));
+                    if fraction_step(abscissa, ps.stable_controller, true, edge.certified)
+                        == FractionStep::Accept
+                    {
+                        break (ec, d, m, mm);
+                    }
                 }
             }
         }
@@ -1284,5 +1314,34 @@ impl crate::control::remainder::RemainderModel for LocalRemainder<'_> {
                 })
                 .collect(),
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `polytope_search.stable_controller = false` accepts an unstable controller at any fraction
+    /// of the edge; before, below the edge (`design_fraction` < 1 with a certified edge) an
+    /// unstable controller always lowered the fraction.
+    #[test]
+    fn an_unstable_controller_is_taken_when_stability_is_not_required() {
+        use FractionStep::*;
+        // Below the edge (α sampled) with a certified edge: confirm with the certified α.
+        assert_eq!(fraction_step(0.5, false, false, true), Confirm);
+        // … and with the certified α: take it.
+        assert_eq!(fraction_step(0.5, false, true, true), Accept);
+        // Stability required: an unstable one lowers the fraction, a stable one is confirmed.
+        assert_eq!(fraction_step(0.5, true, false, true), Lower);
+        assert_eq!(fraction_step(-0.5, true, false, true), Confirm);
+        assert_eq!(fraction_step(-0.5, true, true, true), Accept);
+        // An edge that is not certified needs no confirmation.
+        assert_eq!(fraction_step(0.5, false, false, false), Accept);
+        assert_eq!(fraction_step(-0.5, true, false, false), Accept);
+        assert_eq!(
+            fraction_step(0.0, true, true, true),
+            Lower,
+            "Hurwitz means < 0"
+        );
     }
 }

@@ -9,8 +9,8 @@ use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
 use super::lti::StateSpace;
-use crate::power::devices::supervised_vc::SupervisedVcParams;
 use super::pss::{self, LeadLagPss};
+use crate::power::devices::supervised_vc::SupervisedVcParams;
 
 /// A matrix as a list of rows.
 pub type Rows = Vec<Vec<f64>>;

@@ -34,7 +34,7 @@ use serde::{Deserialize, Serialize};
 use super::design::{PipelineError, VoltageDesign};
 use super::minimax_lqg::{self, DesignModel, MinimaxDesign, MinimaxOptions, Weights};
 use crate::power::case::Exciter;
-use crate::power::devices::supervised_vc::{Supervision, SupervisedVcParams};
+use crate::power::devices::supervised_vc::{SupervisedVcParams, Supervision};
 
 /// Where the robust controller acts.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -69,6 +69,9 @@ pub struct EnhancedSettings {
     pub integral_weight: f64,
     /// Weight of ω in R, replacing R's (1/pu²): the speed is what the damping is about.
     pub speed_weight: Option<f64>,
+    /// The diagonal of R on the voltage design's states (δ, ω, E'q, Vtr, δm, s, E'm), replacing
+    /// its R (empty: the voltage design's). The integral's weight is `integral_weight`.
+    pub r_diag: Vec<f64>,
     /// The fictitious noise on the measurement of z (pu·s).
     pub integral_noise: f64,
     /// Output limits.
@@ -88,6 +91,11 @@ impl Default for EnhancedSettings {
             avr_gain: 1.0,
             integral_weight: 1.0,
             speed_weight: None,
+            // The voltage weighted 30 times δ, E'q and the motor's states (whose equilibrium
+            // moves with a disturbance: weighting them pulls the machine back to the old operating
+            // point against the regulation), ω as the paper's R = I: the sweep's choice
+            // (docs/design.md), a stable controller (but for the integral).
+            r_diag: vec![0.1, 1.0, 0.1, 3.0, 0.1, 0.1, 0.1],
             integral_noise: 0.01,
             limits: Limits::Exciter,
             authority: Some(0.05),
@@ -115,7 +123,8 @@ pub struct EnhancedDesign {
     pub weights: Weights,
     /// The minimax LQG design of the augmented model.
     pub minimax: MinimaxDesign,
-    /// Spectral abscissa of the runtime controller's linear part (1/s).
+    /// Spectral abscissa of the runtime controller's linear part without the integral's pole at
+    /// 0 (1/s).
     pub controller_abscissa: f64,
 }
 
@@ -280,11 +289,13 @@ pub fn synthesise_on(
         && s.integral_weight > 0.0
         && s.integral_noise.is_finite()
         && s.integral_noise != 0.0
-        && s.speed_weight.is_none_or(|w| w.is_finite() && w >= 0.0);
+        && s.speed_weight.is_none_or(|w| w.is_finite() && w >= 0.0)
+        && s.r_diag.iter().all(|w| w.is_finite() && *w >= 0.0)
+        && (s.r_diag.is_empty() || s.r_diag.len() == on.model.a.nrows());
     if !ok {
         return Err(PipelineError::Settings(format!(
-            "enhanced: need avr_gain ≥ 0, integral_weight > 0, integral_noise ≠ 0, speed_weight ≥ 0 \
-             (got {s:?})"
+            "enhanced: need avr_gain ≥ 0, integral_weight > 0, integral_noise ≠ 0, speed_weight ≥ 0, \
+             r_diag empty or one weight ≥ 0 per state of the design model (got {s:?})"
         )));
     }
     let kp = match s.topology {
@@ -295,9 +306,19 @@ pub fn synthesise_on(
     let speed = s
         .speed_weight
         .map(|w| (crate::power::plant::local::idx::OMEGA, w));
+    let own_r;
+    let base_weights = if s.r_diag.is_empty() {
+        on.weights
+    } else {
+        own_r = Weights {
+            r: DMatrix::from_diagonal(&DVector::from_vec(s.r_diag.clone())),
+            g: on.weights.g.clone(),
+        };
+        &own_r
+    };
     let (model, weights) = augment(
         on.model,
-        on.weights,
+        base_weights,
         kp,
         s.integral_weight,
         s.integral_noise,
@@ -317,8 +338,8 @@ pub fn synthesise_on(
     })?;
     let mut params = controller(&minimax, &model.b1, kp, limits, s.supervision.clone());
     params.authority = s.authority;
-    let controller_abscissa =
-        super::care::spectral_abscissa(&params.linear().a).unwrap_or(f64::INFINITY);
+    // The integral's own pole at 0 left out: it is the point of the integral.
+    let controller_abscissa = params.abscissa_without_integral();
     Ok(EnhancedDesign {
         params,
         model,
@@ -350,7 +371,10 @@ mod tests {
             g: DMatrix::from_element(1, 1, 1.0),
         };
         let (m, wa) = augment(&model, &w, kp, 4.0, 0.02, None);
-        assert_eq!(m.a, DMatrix::from_row_slice(2, 2, &[-a - b * kp, 0.0, 1.0, 0.0]));
+        assert_eq!(
+            m.a,
+            DMatrix::from_row_slice(2, 2, &[-a - b * kp, 0.0, 1.0, 0.0])
+        );
         assert_eq!(m.b1, DMatrix::from_row_slice(2, 1, &[b, 0.0]));
         // ξ's first column (the noise) reaches the state through the AVR: −b·kp·d.
         assert_eq!(
@@ -416,9 +440,11 @@ mod tests {
             efd_max: 7.0,
         };
         let l = output_limits(Limits::Exciter, &e, 1.65).unwrap();
-        assert!((l[0] + 0.173).abs() < 1e-12 && (l[1] - 0.107).abs() < 1e-12, "{l:?}");
+        assert!(
+            (l[0] + 0.173).abs() < 1e-12 && (l[1] - 0.107).abs() < 1e-12,
+            "{l:?}"
+        );
         assert!(output_limits(Limits::Given([0.1, 0.2]), &e, 1.65).is_err());
         assert!(output_limits(Limits::Exciter, &e, 7.5).is_err());
     }
 }
-

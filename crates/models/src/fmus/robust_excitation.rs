@@ -25,9 +25,9 @@ use std::sync::Arc;
 use nalgebra::DVector;
 
 use crate::control::design_file::DesignFile;
-use crate::power::devices::supervised_vc::{Supervision, SupervisedVc, SupervisedVcParams};
 use crate::control::lti::{Discrete, StateSpace};
 use crate::control::pss::{self, LeadLagPss};
+use crate::power::devices::supervised_vc::{SupervisedVc, SupervisedVcParams, Supervision};
 use gridfmu_fmi::model::{Messages, Model, ModelBundle, ModelError, StepOutcome};
 use gridfmu_fmi::variables::{ModelInfo, TableBuilder, UnitDef, Values, VariableTable};
 
@@ -60,10 +60,10 @@ struct EnhancedLayout {
     dc: usize,
     bw: usize, // first of n
     authority: usize,
-    integrator: usize,  // Integer
-    supervision: usize, // Boolean
+    integrator: usize,      // Integer
+    supervision: usize,     // Boolean
     thresholds: [usize; 5], // dip, recover, hold, ramp, overvoltage
-    reset: usize,       // Boolean
+    reset: usize,           // Boolean
 }
 
 /// The variable table of a design (names follow its generators), and its layout.
@@ -105,7 +105,9 @@ fn table(design: &DesignFile) -> Result<(VariableTable, Layout), String> {
                 "excitation signal of the enhanced controller (regulator term Dc·dVtr plus the robust signal), limited",
             )
         } else {
-            v.describe("supplementary excitation signal of the voltage controller (eq. 29), limited")
+            v.describe(
+                "supplementary excitation signal of the voltage controller (eq. 29), limited",
+            )
         };
         v.vr() as usize
     };
@@ -179,10 +181,7 @@ fn table(design: &DesignFile) -> Result<(VariableTable, Layout), String> {
                 .describe("limit of the robust signal Cc·x (0: none)")
                 .vr() as usize;
             let integrator = b
-                .integer_constant(
-                    "integratorState",
-                    c.integrator.map_or(0, |i| i as i32 + 1),
-                )
+                .integer_constant("integratorState", c.integrator.map_or(0, |i| i as i32 + 1))
                 .describe("which state is ∫dVtr dt, held on a limit (1-based; 0: none)")
                 .vr() as usize;
             let sv = &c.supervision;
@@ -191,19 +190,41 @@ fn table(design: &DesignFile) -> Result<(VariableTable, Layout), String> {
                 .describe("fault supervision on: a deep dip forces the field ceiling")
                 .vr() as usize;
             let entries: [(&str, f64, &str, &str); 5] = [
-                ("dipThreshold", sv.dip_pu, "pu", "dVtr below −this starts forcing"),
-                ("recoverThreshold", sv.recover_pu, "pu", "dVtr above −this ends forcing"),
-                ("holdTime", sv.hold_s, "s", "ceiling held after the recovery"),
-                ("rampTime", sv.ramp_s, "s", "ramp from the ceiling back to the command"),
-                ("overvoltage", sv.overvoltage_pu, "pu", "dVtr above this ends the hold"),
+                (
+                    "dipThreshold",
+                    sv.dip_pu,
+                    "pu",
+                    "dVtr below −this starts forcing",
+                ),
+                (
+                    "recoverThreshold",
+                    sv.recover_pu,
+                    "pu",
+                    "dVtr above −this ends forcing",
+                ),
+                (
+                    "holdTime",
+                    sv.hold_s,
+                    "s",
+                    "ceiling held after the recovery",
+                ),
+                (
+                    "rampTime",
+                    sv.ramp_s,
+                    "s",
+                    "ramp from the ceiling back to the command",
+                ),
+                (
+                    "overvoltage",
+                    sv.overvoltage_pu,
+                    "pu",
+                    "dVtr above this ends the hold",
+                ),
             ];
             let mut thresholds = [0usize; 5];
             for (k, (name, v, unit, d)) in entries.into_iter().enumerate() {
-                thresholds[k] = b
-                    .real_parameter(name, v, false)
-                    .unit(unit)
-                    .describe(d)
-                    .vr() as usize;
+                thresholds[k] =
+                    b.real_parameter(name, v, false).unit(unit).describe(d).vr() as usize;
             }
             let reset = b
                 .boolean_parameter("resetOnHandback", sv.reset, false)
@@ -538,7 +559,9 @@ impl Model for RobustExcitation {
         }
         dp.advance(&mut self.xp, v.reals[self.l.domega], &mut self.scratch_p);
         let overflow = self.svc.as_ref().is_some_and(SupervisedVc::overflowed);
-        if overflow || !(self.x.iter().all(|x| x.is_finite()) && self.xp.iter().all(|x| x.is_finite())) {
+        if overflow
+            || !(self.x.iter().all(|x| x.is_finite()) && self.xp.iter().all(|x| x.is_finite()))
+        {
             return Err(ModelError(
                 "controller state overflowed (unstable controller run open loop?)".into(),
             ));

@@ -119,7 +119,23 @@ mod tests {
                 q_exponent: 8.0,
             },
             motor: 0.5,
+            motor_at: Vec::new(),
         }
+    }
+
+    #[test]
+    fn a_bus_motor_share_moves_the_difference_to_constant_impedance() {
+        let mut c = paper_composition();
+        c.motor_at.push(crate::power::case::BusMotorShare {
+            bus: 20,
+            motor: 0.25,
+        });
+        let at20 = c.at(20);
+        assert_eq!(at20.motor, 0.25);
+        assert!((at20.constant_impedance - 0.60).abs() < 1e-15);
+        assert!((at20.total_share() - 1.0).abs() < 1e-15);
+        assert!(at20.motor_at.is_empty());
+        assert_eq!(c.at(21), paper_composition());
     }
 
     #[test]
@@ -149,6 +165,7 @@ mod tests {
             constant_power: 1.0,
             exciting_current: 0.0,
             motor: 0.0,
+            motor_at: Vec::new(),
             ..paper_composition()
         };
         let load = StaticLoad::new(Complex64::new(2.0, 1.0), 1.0, &only_p);

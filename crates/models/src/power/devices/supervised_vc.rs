@@ -200,7 +200,12 @@ impl SupervisedVcParams {
             )));
         }
         let finite = self.ac.iter().flatten().all(|v| v.is_finite())
-            && self.bc.iter().chain(&self.cc).chain(&self.bw).all(|v| v.is_finite())
+            && self
+                .bc
+                .iter()
+                .chain(&self.cc)
+                .chain(&self.bw)
+                .all(|v| v.is_finite())
             && self.dc.is_finite();
         if !finite {
             return Err(SupervisedVcError::Value("a non-finite matrix entry".into()));
@@ -265,6 +270,25 @@ impl SupervisedVcParams {
 }
 
 impl SupervisedVcParams {
+    /// The largest real part of the eigenvalues of `Ac` without the integral's own pole at 0
+    /// (its row of `Ac` is zero: the integral's dynamics are dVtr alone, so the other
+    /// eigenvalues are those of the block without it) (1/s).
+    pub fn abscissa_without_integral(&self) -> f64 {
+        let n = self.order();
+        let keep: Vec<usize> = (0..n)
+            .filter(|&i| Some(i) != self.integrator || self.ac[i].iter().any(|v| *v != 0.0))
+            .collect();
+        let m = keep.len();
+        if m == 0 {
+            return f64::NEG_INFINITY;
+        }
+        DMatrix::from_fn(m, m, |r, c| self.ac[keep[r]][keep[c]])
+            .complex_eigenvalues()
+            .iter()
+            .map(|l| l.re)
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+
     /// The largest real part of the eigenvalues of the dynamics the states follow while the
     /// output is on a limit: `Ac − Bw·Cc` with the integral state held (1/s). Below 0 the
     /// controller cannot wind up, whatever `Ac` (unstable on its own, as an LQG controller may be).
@@ -563,7 +587,11 @@ mod tests {
         let x = c.states()[0];
         let v2 = c.step(0.1, -0.5);
         assert_eq!(v2, 0.11);
-        assert_eq!(c.states()[0], x, "conditional integration holds the integral");
+        assert_eq!(
+            c.states()[0],
+            x,
+            "conditional integration holds the integral"
+        );
     }
 
     #[test]
@@ -664,7 +692,10 @@ mod tests {
         let mut b = SupervisedVc::new(pi(2.0, 1.0, Supervision::default())).unwrap();
         b.restore(&s).unwrap();
         for _ in 0..50 {
-            assert_eq!(a.step(0.005, -0.02).to_bits(), b.step(0.005, -0.02).to_bits());
+            assert_eq!(
+                a.step(0.005, -0.02).to_bits(),
+                b.step(0.005, -0.02).to_bits()
+            );
         }
         assert!(b.restore(&s[1..]).is_err());
         let mut bad = s.clone();

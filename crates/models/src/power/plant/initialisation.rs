@@ -32,12 +32,12 @@ use crate::power::devices::induction_motor::{
 };
 use crate::power::devices::lead_lag_pss::LeadLagPss;
 use crate::power::devices::linear_vc::LinearVc;
-use crate::power::devices::supervised_vc::SupervisedVc;
 use crate::power::devices::one_axis::{self, GeneratorParams, OneAxis, TerminalFlow};
 use crate::power::devices::static_exciter::{
     ExciterOperatingPoint, StaticExciter, StaticExciterError, StaticExciterParams,
 };
 use crate::power::devices::static_load::{StaticLoad, compensating_shunt_susceptance};
+use crate::power::devices::supervised_vc::SupervisedVc;
 use crate::power::devices::{Device, Initialised};
 use crate::power::network::{Complex64, NetworkModel, salient_split};
 use crate::power::powerflow::{PowerFlowSolution, solve_case};
