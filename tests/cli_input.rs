@@ -197,3 +197,61 @@ fn a_file_that_is_not_a_zip_is_named_as_such() {
     );
     assert!(!err.contains("writing zip"), "{err}");
 }
+
+#[test]
+fn the_enhanced_configuration_needs_a_design_file_with_its_section() {
+    let dir = common::temp_dir("input-enhanced");
+    // Design A's file has no `enhanced` section: every command that takes `--design` says so.
+    let a = common::default_design_path().to_str().unwrap().to_string();
+    let csv = dir.join("sim.csv");
+    let (code, _, err) = run(&[
+        "simulate",
+        "--config",
+        "enhanced",
+        "--design",
+        &a,
+        "--out",
+        csv.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(
+        err.contains("`enhanced` section") && err.contains(&a),
+        "{err}"
+    );
+    assert!(!csv.exists(), "nothing written");
+    let out = dir.join("robust");
+    let (code, _, err) = run(&["robustness", "--out", out.to_str().unwrap(), "--design", &a]);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(err.contains("`enhanced` section"), "{err}");
+    assert!(files_in(&out).is_empty(), "{:?}", files_in(&out));
+    // The enhanced controller is designed on Design A's voltage design.
+    let (code, _, err) = run(&[
+        "design",
+        "--enhanced",
+        "--order",
+        "B",
+        "--out",
+        dir.join("d.json").to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(err.contains("--order A"), "{err}");
+    let (code, _, err) = run(&[
+        "export",
+        "--out",
+        dir.join("x").to_str().unwrap(),
+        "--order",
+        "B",
+    ]);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(err.contains("--controller paper --order B"), "{err}");
+    // An unknown configuration names the enhanced one among the available.
+    let (code, _, err) = run(&[
+        "simulate",
+        "--config",
+        "enhance",
+        "--out",
+        csv.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("enhanced"), "{err}");
+}

@@ -643,7 +643,18 @@ mod tests {
         let ctrl = ModelDescription::from_xml(&checked_in("RobustExcitation")).unwrap();
         let order = ctrl.variable("order").unwrap();
         assert_eq!(order.ty, Fmi3Type::Int32);
-        assert_eq!(order.start_values(), ["7"]);
+        // The default export's controller: the enhanced one, order 9 (the integral and the
+        // observer of the augmented 8-state design model), whose Vc depends on dVtr.
+        assert_eq!(order.start_values(), ["9"]);
+        let vc = ctrl.variable("G4.Vc").unwrap();
+        let dvtr = ctrl.variable("G4.dVtr").unwrap().value_reference;
+        let out_vc = ctrl
+            .model_structure
+            .outputs
+            .iter()
+            .find(|o| o.value_reference == vc.value_reference)
+            .unwrap();
+        assert_eq!(out_vc.dependencies().unwrap().unwrap(), [dvtr]);
         let vs = ctrl.variable("G2.Vs").unwrap();
         let out = ctrl
             .model_structure
