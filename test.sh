@@ -58,7 +58,10 @@ fi
 rustup target list --installed | grep -qx x86_64-pc-windows-gnu || rustup target add x86_64-pc-windows-gnu
 win64="$root/target/x86_64-pc-windows-gnu/release"
 cargo build --release --locked --target x86_64-pc-windows-gnu -p gridfmu-models --no-default-features --lib
-cargo build --release --locked --target x86_64-pc-windows-gnu --bin gridfmu --example conformance --example state_transfer
+# The tools drive the FMUs' (release) DLL and compute nothing the comparison depends on: built
+# without optimisation (profile wine-tools), in half the time of a release build.
+cargo build --profile wine-tools --locked --target x86_64-pc-windows-gnu --bin gridfmu --example conformance --example state_transfer
+win64_tools="$root/target/x86_64-pc-windows-gnu/wine-tools"
 cargo build --release --example state_transfer
 ls -l "$win64/gridfmu_models.dll" "$root/target/release/libgridfmu_models.so"
 
@@ -122,7 +125,7 @@ if [ ! -x "$venv/bin/python" ]; then
 fi
 "$venv/bin/pip" install -q --disable-pip-version-check -r validation/requirements.txt
 GRIDFMU_BIN="$root/target/release/gridfmu" GRIDFMU_FMU_DIR="$fmus" GRIDFMU_DESIGN_DIR="$designs" \
-    GRIDFMU_WIN64_DIR="$win64" "$venv/bin/python" -m pytest validation -q -p no:cacheprovider
+    GRIDFMU_WIN64_DIR="$win64_tools" "$venv/bin/python" -m pytest validation -q -p no:cacheprovider
 step "the work tree is as the tests found it"
 if [ -n "$git_before" ]; then
     git_after=$(git -C "$root" status --porcelain; echo end)

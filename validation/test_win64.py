@@ -38,7 +38,7 @@ def win64_dir() -> Path:
     d = os.environ.get("GRIDFMU_WIN64_DIR")
     if not d:
         pytest.skip("GRIDFMU_WIN64_DIR is not set: ./test.sh builds the win64 tools "
-                    "(target/x86_64-pc-windows-gnu/release) and sets it")
+                    "(target/x86_64-pc-windows-gnu/wine-tools) and sets it")
     p = Path(d)
     for exe in ["gridfmu.exe", "examples/conformance.exe", "examples/state_transfer.exe"]:
         if not (p / exe).is_file():
