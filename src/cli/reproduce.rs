@@ -767,21 +767,7 @@ fn title_section(
         out.stats.runs,
         started.elapsed().as_secs_f64()
     )?;
-    for c in title::stability_claims(&out, &case.name) {
-        writeln!(
-            report,
-            "- {}: **{}** — {}",
-            c.claim,
-            if c.holds { HOLDS } else { DOES_NOT_HOLD },
-            c.deciding
-        )?;
-        claims.push(Claim {
-            section: "7",
-            claim: c.claim,
-            verdict: if c.holds { HOLDS } else { DOES_NOT_HOLD },
-            deciding: c.deciding,
-        });
-    }
+    push_title_claims(report, claims, title::stability_claims(&out, &case.name))?;
     writeln!(
         report,
         "\n**Voltage regulation.** From the runs of section 6 (through the FMUs): G4's offset after \
@@ -826,22 +812,27 @@ fn title_section(
             });
         }
     }
-    for c in title::regulation_claims(versus) {
-        writeln!(
-            report,
-            "- {}: **{}** — {}",
-            c.claim,
-            if c.holds { HOLDS } else { DOES_NOT_HOLD },
-            c.deciding
-        )?;
+    push_title_claims(report, claims, title::regulation_claims(versus))?;
+    writeln!(report)?;
+    Ok(())
+}
+
+/// Each title claim as a line of section 7 and a row of the verdict table.
+fn push_title_claims(
+    report: &mut String,
+    claims: &mut Vec<Claim>,
+    title_claims: Vec<gridfmu::studies::title::TitleClaim>,
+) -> anyhow::Result<()> {
+    for c in title_claims {
+        let verdict = if c.holds { HOLDS } else { DOES_NOT_HOLD };
+        writeln!(report, "- {}: **{verdict}** — {}", c.claim, c.deciding)?;
         claims.push(Claim {
             section: "7",
             claim: c.claim,
-            verdict: if c.holds { HOLDS } else { DOES_NOT_HOLD },
+            verdict,
             deciding: c.deciding,
         });
     }
-    writeln!(report)?;
     Ok(())
 }
 

@@ -25,7 +25,7 @@ use std::sync::Arc;
 use nalgebra::DVector;
 
 use crate::control::design_file::DesignFile;
-use crate::control::lti::{Discrete, StateSpace};
+use crate::control::lti::{ByStep, Discrete, StateSpace};
 use crate::control::pss::{self, LeadLagPss};
 use crate::power::devices::supervised_vc::{SupervisedVc, SupervisedVcParams, Supervision};
 use gridfmu_fmi::model::{Messages, Model, ModelBundle, ModelError, StepOutcome};
@@ -353,11 +353,9 @@ struct RobustExcitation {
     xp: DVector<f64>,
     scratch: DVector<f64>,
     scratch_p: DVector<f64>,
-    /// Discretisations by exact step size: masters that compute h = t_next − t see a few values
-    /// one ulp apart, and each must get its own exact Φ(h) (a restored state then reproduces the
-    /// trajectory bit for bit whatever was cached before).
-    disc: Vec<(u64, Discrete, Discrete)>,
-    next_slot: usize,
+    /// Discretisations of the voltage part (none for the enhanced controller, which keeps its
+    /// own) and of the PSS, by exact step size.
+    disc: ByStep<(Option<Discrete>, Discrete)>,
 }
 
 /// How many step sizes to keep discretisations for.
@@ -375,8 +373,7 @@ impl RobustExcitation {
             xp: DVector::zeros(3),
             scratch: DVector::zeros(n),
             scratch_p: DVector::zeros(3),
-            disc: Vec::new(),
-            next_slot: 0,
+            disc: ByStep::new(DISC_CACHE),
         }
     }
 
@@ -524,38 +521,21 @@ impl Model for RobustExcitation {
         let (Some(vc_sys), Some(pss_sys)) = (&self.vc_sys, &self.pss_sys) else {
             return Err(ModelError("controller not initialised".into()));
         };
-        let key = h.to_bits();
-        let slot = match self.disc.iter().position(|(k, _, _)| *k == key) {
-            Some(s) => s,
-            None => {
-                // The enhanced controller discretises its own voltage part.
-                let dv = if self.svc.is_some() {
-                    Discrete {
-                        h,
-                        phi: nalgebra::DMatrix::zeros(0, 0),
-                        gamma: DVector::zeros(0),
-                    }
-                } else {
-                    vc_sys.zoh(h)
-                };
-                let entry = (key, dv, pss_sys.zoh(h));
-                if self.disc.len() < DISC_CACHE {
-                    self.disc.push(entry);
-                    self.disc.len() - 1
-                } else {
-                    let s = self.next_slot;
-                    self.disc[s] = entry;
-                    self.next_slot = (s + 1) % DISC_CACHE;
-                    s
-                }
-            }
-        };
-        let (_, dv, dp) = &self.disc[slot];
-        match &mut self.svc {
-            Some(c) => {
+        let enhanced = self.svc.is_some();
+        let (dv, dp) = self
+            .disc
+            .get_or_make(h, || ((!enhanced).then(|| vc_sys.zoh(h)), pss_sys.zoh(h)));
+        match (&mut self.svc, dv) {
+            (Some(c), _) => {
                 c.step(h, v.reals[self.l.dvtr]);
             }
-            None => dv.advance(&mut self.x, v.reals[self.l.dvtr], &mut self.scratch),
+            (None, Some(dv)) => dv.advance(&mut self.x, v.reals[self.l.dvtr], &mut self.scratch),
+            // Not reached: the cache is cleared whenever the voltage part changes kind.
+            (None, None) => {
+                return Err(ModelError(
+                    "the voltage controller has no discretisation".into(),
+                ));
+            }
         }
         dp.advance(&mut self.xp, v.reals[self.l.domega], &mut self.scratch_p);
         let overflow = self.svc.as_ref().is_some_and(SupervisedVc::overflowed);

@@ -148,8 +148,73 @@ impl Discrete {
     }
 }
 
+/// Discretisations kept by exact step size (the bits of h), the most recent `capacity`: masters
+/// that compute h = t_next − t send a few values one ulp apart, and each must get its own exact
+/// Φ(h) (a restored state then reproduces the trajectory bit for bit whatever was cached before).
+#[derive(Debug, Clone)]
+pub struct ByStep<T> {
+    entries: Vec<(u64, T)>,
+    next: usize,
+    capacity: usize,
+}
+
+impl<T> ByStep<T> {
+    /// An empty cache of `capacity` (≥ 1) step sizes.
+    pub fn new(capacity: usize) -> Self {
+        Self {
+            entries: Vec::new(),
+            next: 0,
+            capacity: capacity.max(1),
+        }
+    }
+
+    /// The entry for step `h`, made by `make` if it is not kept (replacing the oldest when full).
+    pub fn get_or_make(&mut self, h: f64, make: impl FnOnce() -> T) -> &T {
+        let key = h.to_bits();
+        if let Some(i) = self.entries.iter().position(|(k, _)| *k == key) {
+            return &self.entries[i].1;
+        }
+        let entry = (key, make());
+        let i = if self.entries.len() < self.capacity {
+            self.entries.push(entry);
+            self.entries.len() - 1
+        } else {
+            let i = self.next;
+            self.entries[i] = entry;
+            self.next = (i + 1) % self.capacity;
+            i
+        };
+        &self.entries[i].1
+    }
+
+    /// Forget every entry.
+    pub fn clear(&mut self) {
+        self.entries.clear();
+        self.next = 0;
+    }
+}
+
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn by_step_keeps_the_most_recent_step_sizes_by_their_bits() {
+        let mut c = super::ByStep::new(2);
+        let made = std::cell::Cell::new(0);
+        let mut get = |h: f64| {
+            *c.get_or_make(h, || {
+                made.set(made.get() + 1);
+                2.0 * h
+            })
+        };
+        assert_eq!(get(0.1), 0.2);
+        assert_eq!(get(0.1), 0.2);
+        let one_ulp = f64::from_bits(0.1f64.to_bits() + 1);
+        get(one_ulp);
+        get(0.3); // replaces 0.1, the oldest
+        get(0.1);
+        assert_eq!(made.get(), 4, "0.1 twice, its neighbour, 0.3");
+    }
+
     use super::*;
     use approx::assert_relative_eq;
 

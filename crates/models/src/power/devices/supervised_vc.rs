@@ -32,7 +32,7 @@
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
-use crate::numeric::lti::{Discrete, StateSpace};
+use crate::numeric::lti::{ByStep, Discrete, StateSpace};
 
 /// Fault supervision settings (docs/design.md, "Supervision").
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -175,9 +175,8 @@ pub struct SupervisedVc {
     timer: f64,
     /// The output after the last step (pu).
     out: f64,
-    /// Discretisations by exact step size (bits), each (Φ with Γ of Bc, Γ of Bw).
-    disc: Vec<(u64, Discrete, DVector<f64>)>,
-    next_slot: usize,
+    /// Discretisations by exact step size, each (Φ with Γ of Bc, Γ of Bw).
+    disc: ByStep<(Discrete, DVector<f64>)>,
 }
 
 impl SupervisedVcParams {
@@ -327,8 +326,7 @@ impl SupervisedVc {
             mode: Mode::Normal,
             timer: 0.0,
             out: 0.0,
-            disc: Vec::new(),
-            next_slot: 0,
+            disc: ByStep::new(DISC_CACHE),
             p,
         })
     }
@@ -445,8 +443,8 @@ impl SupervisedVc {
             let applied = self.output(dvtr);
             let deficit = applied - cmd;
             let held = self.p.integrator.map(|i| (i, self.x[i]));
-            let slot = self.discretisation(h);
-            let (_, d, gw) = &self.disc[slot];
+            let (sys, bw, aw) = (&self.sys, &self.bw, self.aw);
+            let (d, gw) = self.disc.get_or_make(h, || discretise(sys, bw, aw, h));
             d.advance(&mut self.x, dvtr, &mut self.scratch);
             if self.aw && deficit != 0.0 {
                 self.x.axpy(deficit, gw, 1.0);
@@ -463,34 +461,6 @@ impl SupervisedVc {
         }
         self.out = self.output(dvtr);
         self.out
-    }
-
-    fn discretisation(&mut self, h: f64) -> usize {
-        let key = h.to_bits();
-        if let Some(s) = self.disc.iter().position(|(k, _, _)| *k == key) {
-            return s;
-        }
-        let d = self.sys.zoh(h);
-        let gw = if self.aw {
-            StateSpace {
-                b: self.bw.clone(),
-                ..self.sys.clone()
-            }
-            .zoh(h)
-            .gamma
-        } else {
-            DVector::zeros(self.x.len())
-        };
-        let entry = (key, d, gw);
-        if self.disc.len() < DISC_CACHE {
-            self.disc.push(entry);
-            self.disc.len() - 1
-        } else {
-            let s = self.next_slot;
-            self.disc[s] = entry;
-            self.next_slot = (s + 1) % DISC_CACHE;
-            s
-        }
     }
 
     /// New output limits (tunable in the FMU), the states kept.
@@ -551,6 +521,22 @@ impl SupervisedVc {
         self.out = s[n + 2];
         Ok(())
     }
+}
+
+/// The zero-order-hold discretisation of `sys` over `h` and the response Γ of `bw` (zero without
+/// anti-windup).
+fn discretise(sys: &StateSpace, bw: &DVector<f64>, aw: bool, h: f64) -> (Discrete, DVector<f64>) {
+    let gw = if aw {
+        StateSpace {
+            b: bw.clone(),
+            ..sys.clone()
+        }
+        .zoh(h)
+        .gamma
+    } else {
+        DVector::zeros(bw.len())
+    };
+    (sys.zoh(h), gw)
 }
 
 #[cfg(test)]
