@@ -74,7 +74,8 @@ pub const TEST_DESIGN: &str = include_str!("../../../../data/designs/test-diagon
 
 /// The design of the default export: `gridfmu design --enhanced` with default settings on the
 /// default case (deterministic): Design A with the enhanced controller's section, which the
-/// controller FMU runs (it beats Design A on every criterion measured: docs/design.md).
+/// controller FMU runs (against Design A: Σ CCT 11.70 s against 10.77 s, though 5 ms lower on 5
+/// of 36 sites; no load-step offset against 2.7 %; damping as good or better: docs/design.md).
 #[cfg(feature = "design")]
 pub fn default_design() -> Result<DesignFile, String> {
     use crate::control::design::{self, DesignOrder, DesignSettings};
