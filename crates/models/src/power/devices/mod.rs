@@ -10,13 +10,16 @@
 //! - [`esac1a`]: the IEEE Std 421.5 AC1A exciter (the baseline of the paper's Figs 11–12);
 //! - [`ieeest`]: the IEEE Std 421.5 IEEEST stabiliser;
 //! - [`linear_vc`]: a linear voltage controller (a designed controller inside the plant);
-//! - [`supervised_vc`]: the supervised voltage controller of `enhanced`, a sampled device.
+//! - [`supervised_vc`]: the supervised voltage controller of `enhanced`, a sampled device;
+//! - [`slot`]: the shape of a device in a generator's role slot of an imported grid, and
+//!   [`blocks`]: the transfer-function blocks such devices are drawn from.
 //!
 //! Every device with states implements [`Device`]; the plant places them in its state vector
 //! (`power::plant::initialisation`). Static loads have no state and no [`Device`] impl.
 
 use nalgebra::DMatrix;
 
+pub mod blocks;
 pub mod esac1a;
 pub mod governor;
 pub mod ieeest;
@@ -24,6 +27,7 @@ pub mod induction_motor;
 pub mod lead_lag_pss;
 pub mod linear_vc;
 pub mod one_axis;
+pub mod slot;
 pub mod static_exciter;
 pub mod static_load;
 pub mod supervised_vc;
