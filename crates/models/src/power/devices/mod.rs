@@ -11,6 +11,7 @@
 //! - [`ieeest`]: the IEEE Std 421.5 IEEEST stabiliser;
 //! - [`linear_vc`]: a linear voltage controller (a designed controller inside the plant);
 //! - [`supervised_vc`]: the supervised voltage controller of `enhanced`, a sampled device;
+//! - [`genrou`], [`gencls`]: the PSS/E machine models of imported grids, in [`machine_slot`];
 //! - [`slot`]: the shape of a device in a generator's role slot of an imported grid, and
 //!   [`blocks`]: the transfer-function blocks such devices are drawn from.
 //!
@@ -21,13 +22,19 @@ use nalgebra::DMatrix;
 
 pub mod blocks;
 pub mod esac1a;
+pub mod exciter_slot;
+pub mod gencls;
+pub mod genrou;
 pub mod governor;
+pub mod governor_slot;
 pub mod ieeest;
 pub mod induction_motor;
 pub mod lead_lag_pss;
 pub mod linear_vc;
+pub mod machine_slot;
 pub mod one_axis;
 pub mod slot;
+pub mod stabiliser_slot;
 pub mod static_exciter;
 pub mod static_load;
 pub mod supervised_vc;

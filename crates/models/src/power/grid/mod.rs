@@ -1,0 +1,677 @@
+//! The dynamic simulation of an imported grid (PSS/E `.raw` + `.dyr`, MATPOWER + `.dyr`): each
+//! generator built from role slots — a machine, and an optional exciter, stabiliser and governor,
+//! each an enum over the device kinds ([`crate::power::devices::machine_slot`],
+//! [`crate::power::devices::exciter_slot`], [`crate::power::devices::stabiliser_slot`],
+//! [`crate::power::devices::governor_slot`]) — so that any combination a `.dyr` gives composes.
+//!
+//! # Network
+//! Every machine model here is a voltage behind a source impedance (GENROU with X''q = X''d), so
+//! the network is linear at an instant: its admittance matrix (the branches, the bus shunts, each
+//! load as a constant admittance at its power-flow voltage, each machine's source admittance)
+//! times the bus voltages equals the machines' Norton currents. It is factored once per topology
+//! (at t = 0 and at each disturbance) and solved at every evaluation.
+//!
+//! # Loads and netting ([`GridOptions`], docs/cases.md)
+//! - loads: constant admittance at the power-flow voltage, P and Q (ANDES's default conversion,
+//!   `PQ.config.p2z = q2z = 1`; PSS/E's `CONL` with 100 % admittance);
+//! - a generator without a machine record is netted: a negative constant admittance carrying its
+//!   power-flow output (reported);
+//! - a record of a model gridfmu lacks refuses the case, listing such models and their counts,
+//!   unless [`GridOptions::drop_unsupported`] (each dropped record reported; a dropped machine
+//!   takes its generator's controllers with it and nets the generator).
+//!
+//! # Integration ([`simulate`])
+//! Classical fourth-order Runge–Kutta at a fixed step (default 1/240 s, [`GridOptions::step_s`]),
+//! steps shortened to land on every disturbance instant; the controllers' non-windup limits are
+//! enforced after each step.
+
+use std::collections::BTreeMap;
+
+use nalgebra::DMatrix;
+use thiserror::Error;
+
+use crate::numeric::math;
+use crate::power::case::Case;
+use crate::power::devices::exciter_slot::{self, ExciterSlot};
+use crate::power::devices::governor_slot::{self, GovernorSlot};
+use crate::power::devices::machine_slot::{self, MachineSlot};
+use crate::power::devices::slot::{MachineSignals, SlotDevice};
+use crate::power::devices::stabiliser_slot::{self, StabiliserSlot};
+use crate::power::import::dyr::DyrFile;
+use crate::power::import::{ImportedCase, Location};
+use crate::power::powerflow::{self, Complex64, PowerFlowSolution};
+#[cfg(test)]
+use crate::power::disturbance::{Disturbance, FaultKind};
+
+mod simulate;
+pub use simulate::{GridRun, simulate};
+
+/// Choices of the grid's dynamic model that a user can change (docs/cases.md).
+#[derive(Debug, Clone, PartialEq)]
+pub struct GridOptions {
+    /// Drop the records of models gridfmu lacks (each reported) instead of refusing the case.
+    pub drop_unsupported: bool,
+    /// Impedance of a 3-phase bus fault (pu, system base); default j1e-4 (ANDES's `Fault` default).
+    pub fault_impedance: Complex64,
+    /// Integrator step (s); default 1/240.
+    pub step_s: f64,
+    /// Loss of synchronism: the run ends when two machines' rotor angles differ by more than this
+    /// (rad); default π.
+    pub angle_limit_rad: f64,
+}
+
+impl Default for GridOptions {
+    fn default() -> Self {
+        Self {
+            drop_unsupported: false,
+            fault_impedance: Complex64::new(0.0, 1e-4),
+            step_s: 1.0 / 240.0,
+            angle_limit_rad: std::f64::consts::PI,
+        }
+    }
+}
+
+/// Why an imported grid cannot be built or run.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum GridError {
+    /// The `.dyr` holds models gridfmu does not have.
+    #[error(
+        "the dynamic data hold models gridfmu does not have: {}; gridfmu has machines {}, exciters {}, stabilisers {}, governors {}; pass --drop-unsupported to run without them (each dropped record is reported)",
+        list_counts(.models), machine_slot::SUPPORTED.join(" "), list_or_none(exciter_slot::SUPPORTED), list_or_none(stabiliser_slot::SUPPORTED), list_or_none(governor_slot::SUPPORTED)
+    )]
+    Unsupported {
+        /// Model name and its number of records.
+        models: Vec<(String, usize)>,
+    },
+    /// A record cannot be used (bad parameters, no such generator, a second device in a slot).
+    #[error("{at}: {record}: {message}")]
+    Record {
+        /// Where it is.
+        at: Location,
+        /// `MODEL at bus B id 'I'`.
+        record: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// The power flow failed.
+    #[error("power flow: {0}")]
+    PowerFlow(String),
+    /// A generator's devices cannot hold its power-flow operating point.
+    #[error("initialisation of {generator}: {message}")]
+    Initialisation {
+        /// Generator name (`G30`).
+        generator: String,
+        /// What is out of range.
+        message: String,
+    },
+    /// The network admittance matrix is singular (an island without a machine, a fault with zero
+    /// impedance).
+    #[error("the network does not solve at t = {t} s: its admittance matrix is singular")]
+    Network {
+        /// Instant (s).
+        t: f64,
+    },
+    /// A disturbance names what the grid lacks.
+    #[error("disturbance {index}: {message}")]
+    Disturbance {
+        /// Position in the scenario (0-based).
+        index: usize,
+        /// What is wrong.
+        message: String,
+    },
+    /// An option is out of range.
+    #[error("{0}")]
+    Option(String),
+}
+
+fn list_counts(m: &[(String, usize)]) -> String {
+    m.iter()
+        .map(|(n, c)| format!("{n} ({c} record{})", if *c == 1 { "" } else { "s" }))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn list_or_none(m: &[&str]) -> String {
+    if m.is_empty() { "none".into() } else { m.join(" ") }
+}
+
+/// What the building of a grid changed or left out, one sentence each.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct BuildReport {
+    /// Records dropped (model gridfmu lacks, with `drop_unsupported`; a controller of a dropped or
+    /// netted machine).
+    pub dropped: Vec<String>,
+    /// Generators netted as constant admittances (no machine record).
+    pub netted: Vec<String>,
+    /// Other notes (the readers', ANDES `Toggle` records ignored).
+    pub notes: Vec<String>,
+}
+
+/// One generator built from its role slots.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Unit {
+    /// Name: `G<bus>`, or `G<bus>_<id>` where a bus has more than one machine.
+    pub name: String,
+    /// Bus number.
+    pub bus: u32,
+    /// Machine identifier.
+    pub id: String,
+    /// Index of its bus in the network.
+    pub bus_index: usize,
+    /// Machine MVA base over the system base.
+    pub sn_over_sb: f64,
+    /// The machine.
+    pub machine: MachineSlot,
+    /// The exciter (none: Efd held at its initial value).
+    pub exciter: Option<ExciterSlot>,
+    /// The stabiliser (none: Vs = 0).
+    pub stabiliser: Option<StabiliserSlot>,
+    /// The governor (none: Tm held at its initial value).
+    pub governor: Option<GovernorSlot>,
+    /// Offsets of the machine's, exciter's, stabiliser's and governor's states in the state vector.
+    pub offsets: [usize; 4],
+    /// Number of states of each slot.
+    pub counts: [usize; 4],
+    /// Efd at t = 0.
+    pub efd0: f64,
+    /// Tm at t = 0 (machine base).
+    pub tm0: f64,
+}
+
+/// An imported grid ready to run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Grid {
+    /// The network tables.
+    pub case: Case,
+    /// Bus numbers in network order.
+    pub bus_numbers: Vec<u32>,
+    /// The generators with machines.
+    pub units: Vec<Unit>,
+    /// Initial states.
+    pub x0: Vec<f64>,
+    /// State names (`G1.delta`, `G1.EXDC2.vr`, …).
+    pub state_names: Vec<String>,
+    /// Each bus's constant load (and netted generation) admittance (pu, system base).
+    pub load_admittance: Vec<Complex64>,
+    /// The power-flow voltages (pu).
+    pub v0: Vec<Complex64>,
+    /// Options in force.
+    pub options: GridOptions,
+    /// Nominal frequency (Hz).
+    pub f_hz: f64,
+}
+
+fn record_name(model: &str, bus: u32, id: &str) -> String {
+    format!("{model} at bus {bus} id '{id}'")
+}
+
+/// Which slot a model belongs in.
+enum Role {
+    Machine,
+    Exciter,
+    Stabiliser,
+    Governor,
+}
+
+fn role_of(model: &str) -> Option<Role> {
+    if machine_slot::SUPPORTED.contains(&model) {
+        Some(Role::Machine)
+    } else if exciter_slot::SUPPORTED.contains(&model) {
+        Some(Role::Exciter)
+    } else if stabiliser_slot::SUPPORTED.contains(&model) {
+        Some(Role::Stabiliser)
+    } else if governor_slot::SUPPORTED.contains(&model) {
+        Some(Role::Governor)
+    } else {
+        None
+    }
+}
+
+/// Builds the grid of an imported case and its dynamic data, initialised at its power flow.
+pub fn build(
+    imported: &ImportedCase,
+    dyr: &DyrFile,
+    options: &GridOptions,
+) -> Result<(Grid, BuildReport), GridError> {
+    if !(options.step_s > 0.0 && options.step_s.is_finite()) {
+        return Err(GridError::Option(format!(
+            "the integrator step must be positive, not {}",
+            options.step_s
+        )));
+    }
+    let mut report = BuildReport {
+        notes: imported.notes.clone(),
+        ..BuildReport::default()
+    };
+    report.notes.extend(dyr.ignored.iter().cloned());
+    let case = &imported.case;
+
+    // Unsupported models: refuse, or drop with a report.
+    let mut unsupported: BTreeMap<String, usize> = BTreeMap::new();
+    for r in &dyr.records {
+        if role_of(&r.model).is_none() {
+            *unsupported.entry(r.model.clone()).or_default() += 1;
+        }
+    }
+    if !unsupported.is_empty() && !options.drop_unsupported {
+        return Err(GridError::Unsupported {
+            models: unsupported.into_iter().collect(),
+        });
+    }
+
+    // The generators by (bus, id).
+    let key = |bus: u32, id: &str| (bus, id.trim().to_string());
+    let mut gen_row: BTreeMap<(u32, String), usize> = BTreeMap::new();
+    for (g, ig) in imported.generators.iter().enumerate() {
+        gen_row.insert(key(ig.bus, &ig.id), g);
+    }
+
+    // Slots per generator row, in file order.
+    #[derive(Default)]
+    struct Slots<'a> {
+        machine: Option<&'a crate::power::import::DyrRecord>,
+        exciter: Option<&'a crate::power::import::DyrRecord>,
+        stabiliser: Option<&'a crate::power::import::DyrRecord>,
+        governor: Option<&'a crate::power::import::DyrRecord>,
+    }
+    let mut slots: BTreeMap<usize, Slots> = BTreeMap::new();
+    for r in &dyr.records {
+        let name = record_name(&r.model, r.bus, &r.id);
+        let Some(role) = role_of(&r.model) else {
+            report
+                .dropped
+                .push(format!("{}: {name}: dropped (gridfmu has no {})", r.at, r.model));
+            continue;
+        };
+        let Some(&g) = gen_row.get(&key(r.bus, &r.id)) else {
+            return Err(GridError::Record {
+                at: r.at.clone(),
+                record: name,
+                message: "no generator with this bus and ID in the power-flow data".into(),
+            });
+        };
+        if !case.generators[g].in_service() {
+            report
+                .dropped
+                .push(format!("{}: {name}: dropped (its generator is out of service)", r.at));
+            continue;
+        }
+        if let Some((pos, text)) = &r.not_a_number {
+            return Err(GridError::Record {
+                at: r.at.clone(),
+                record: name,
+                message: format!("parameter {pos} `{text}` is not a number"),
+            });
+        }
+        let s = slots.entry(g).or_default();
+        let slot = match role {
+            Role::Machine => &mut s.machine,
+            Role::Exciter => &mut s.exciter,
+            Role::Stabiliser => &mut s.stabiliser,
+            Role::Governor => &mut s.governor,
+        };
+        if let Some(first) = slot {
+            return Err(GridError::Record {
+                at: r.at.clone(),
+                record: name,
+                message: format!(
+                    "the generator already has {} in this slot ({})",
+                    first.model, first.at
+                ),
+            });
+        }
+        *slot = Some(r);
+    }
+
+    // Power flow.
+    let pf: PowerFlowSolution =
+        powerflow::solve_case(case).map_err(|e| GridError::PowerFlow(e.to_string()))?;
+    let v0 = pf.voltages();
+    let index = case.bus_index();
+    let base = case.base_mva;
+    let f_hz = case.frequency_hz;
+
+    // Loads at their power-flow voltage.
+    let mut load_admittance: Vec<Complex64> = (0..case.buses.len())
+        .map(|k| {
+            let vm2 = pf.vm[k] * pf.vm[k];
+            Complex64::new(pf.load_p_mw[k], -pf.load_q_mvar[k]) / (base * vm2)
+        })
+        .collect();
+
+    // Machines per bus (for the names).
+    let mut per_bus: BTreeMap<u32, usize> = BTreeMap::new();
+    for (&g, s) in &slots {
+        if s.machine.is_some() {
+            *per_bus.entry(case.generators[g].bus).or_default() += 1;
+        }
+    }
+
+    let mut units = Vec::new();
+    let mut x0 = Vec::new();
+    let mut state_names = Vec::new();
+    for (g, unit_gen) in case.generators.iter().enumerate() {
+        if !unit_gen.in_service() {
+            continue;
+        }
+        let ig = &imported.generators[g];
+        let k = index[&unit_gen.bus];
+        let s_sys = Complex64::new(pf.gen_p_mw[g], pf.gen_q_mvar[g]) / base;
+        let s = slots.remove(&g).unwrap_or_default();
+        let Some(mrec) = s.machine else {
+            // Netting: a negative constant admittance carrying its output.
+            let vm2 = pf.vm[k] * pf.vm[k];
+            load_admittance[k] -= s_sys.conj() / vm2;
+            report.netted.push(format!(
+                "generator at bus {} id '{}' ({}): no machine record, netted as a constant \
+                 admittance carrying {:.3} MW, {:.3} Mvar",
+                unit_gen.bus, ig.id.trim(), ig.at, pf.gen_p_mw[g], pf.gen_q_mvar[g]
+            ));
+            for r in [s.exciter, s.stabiliser, s.governor].into_iter().flatten() {
+                report.dropped.push(format!(
+                    "{}: {}: dropped (its generator has no machine record and is netted)",
+                    r.at,
+                    record_name(&r.model, r.bus, &r.id)
+                ));
+            }
+            continue;
+        };
+        let name = if per_bus.get(&unit_gen.bus).copied().unwrap_or(0) > 1 {
+            format!("G{}_{}", unit_gen.bus, ig.id.trim())
+        } else {
+            format!("G{}", unit_gen.bus)
+        };
+        let rec_err = |r: &crate::power::import::DyrRecord, message: String| GridError::Record {
+            at: r.at.clone(),
+            record: record_name(&r.model, r.bus, &r.id),
+            message,
+        };
+        if !(ig.mbase_mva > 0.0) {
+            return Err(rec_err(
+                mrec,
+                format!("the generator's MBASE is {} MVA: must be positive", ig.mbase_mva),
+            ));
+        }
+        let sn_over_sb = ig.mbase_mva / base;
+        let z_source = Complex64::new(ig.r_source, ig.x_source);
+        let mut machine = MachineSlot::from_dyr(&mrec.model, &mrec.params, z_source, f_hz)
+            .expect("role checked")
+            .map_err(|e| rec_err(mrec, e.message))?;
+        let mut exciter = match s.exciter {
+            Some(r) => Some(
+                ExciterSlot::from_dyr(&r.model, &r.params)
+                    .expect("role checked")
+                    .map_err(|e| rec_err(r, e.message))?,
+            ),
+            None => None,
+        };
+        if exciter.is_some() && !machine.has_field() {
+            let r = s.exciter.expect("present");
+            report.dropped.push(format!(
+                "{}: {}: dropped ({} has no field winding)",
+                r.at,
+                record_name(&r.model, r.bus, &r.id),
+                machine.model()
+            ));
+            exciter = None;
+        }
+        let mut stabiliser = match s.stabiliser {
+            Some(r) => Some(
+                StabiliserSlot::from_dyr(&r.model, &r.params)
+                    .expect("role checked")
+                    .map_err(|e| rec_err(r, e.message))?,
+            ),
+            None => None,
+        };
+        if stabiliser.is_some() && exciter.is_none() {
+            let r = s.stabiliser.expect("present");
+            report.dropped.push(format!(
+                "{}: {}: dropped (no exciter to take its output)",
+                r.at,
+                record_name(&r.model, r.bus, &r.id)
+            ));
+            stabiliser = None;
+        }
+        let mut governor = match s.governor {
+            Some(r) => Some(
+                GovernorSlot::from_dyr(&r.model, &r.params)
+                    .expect("role checked")
+                    .map_err(|e| rec_err(r, e.message))?,
+            ),
+            None => None,
+        };
+
+        // Steady state at the power-flow point.
+        let v = v0[k];
+        let i_sys = (s_sys / v).conj();
+        let i = i_sys / sn_over_sb;
+        let init_err = |m: String| GridError::Initialisation {
+            generator: name.clone(),
+            message: m,
+        };
+        let ss = machine.steady_state(v, i).map_err(|e| init_err(e.to_string()))?;
+        let mut sig = MachineSignals {
+            omega: 1.0,
+            pe: (v * i.conj()).re,
+            tm: ss.tm0,
+            vt: math::abs(v),
+            v,
+            i,
+            xadifd: machine.xadifd(&ss.x0, i),
+            vs: 0.0,
+            bus_frequency_deviation: 0.0,
+        };
+        let offset0 = x0.len();
+        let mut counts = [ss.x0.len(), 0, 0, 0];
+        for n in machine.state_names() {
+            state_names.push(format!("{name}.{n}"));
+        }
+        x0.extend_from_slice(&ss.x0);
+        let mut place = |dev: &mut dyn SlotDevice,
+                         out0: f64,
+                         sig: &MachineSignals,
+                         slot: usize,
+                         x0: &mut Vec<f64>,
+                         counts: &mut [usize; 4]|
+         -> Result<(), GridError> {
+            let n = dev.state_count();
+            let mut xs = vec![0.0; n];
+            dev.initialise(out0, sig, &mut xs)
+                .map_err(|e| init_err(e.to_string()))?;
+            for s in dev.state_names() {
+                state_names.push(format!("{name}.{}.{s}", dev.model()));
+            }
+            x0.extend_from_slice(&xs);
+            counts[slot] = n;
+            Ok(())
+        };
+        if let Some(gv) = governor.as_mut() {
+            place(gv, ss.tm0, &sig, 3, &mut x0, &mut counts)?;
+        }
+        if let Some(ps) = stabiliser.as_mut() {
+            place(ps, 0.0, &sig, 2, &mut x0, &mut counts)?;
+            let xs = &x0[x0.len() - counts[2]..];
+            sig.vs = ps.output(xs, &sig);
+        }
+        if let Some(ex) = exciter.as_mut() {
+            place(ex, ss.efd0, &sig, 1, &mut x0, &mut counts)?;
+        }
+        // State order: machine, governor, stabiliser, exciter (the order placed).
+        let mut offsets = [0; 4];
+        offsets[0] = offset0;
+        offsets[3] = offset0 + counts[0];
+        offsets[2] = offsets[3] + counts[3];
+        offsets[1] = offsets[2] + counts[2];
+        units.push(Unit {
+            name,
+            bus: unit_gen.bus,
+            id: ig.id.trim().to_string(),
+            bus_index: k,
+            sn_over_sb,
+            machine,
+            exciter,
+            stabiliser,
+            governor,
+            offsets,
+            counts,
+            efd0: ss.efd0,
+            tm0: ss.tm0,
+        });
+    }
+    let grid = Grid {
+        case: case.clone(),
+        bus_numbers: case.buses.iter().map(|b| b.bus).collect(),
+        units,
+        x0,
+        state_names,
+        load_admittance,
+        v0,
+        options: options.clone(),
+        f_hz,
+    };
+    Ok((grid, report))
+}
+
+impl Grid {
+    /// The network admittance matrix with every load and machine source admittance, and the
+    /// extra shunts given (faults), without the branches listed as tripped.
+    pub fn admittance(&self, shunts: &[(usize, Complex64)], tripped: &[usize], load_scale: &[f64]) -> DMatrix<Complex64> {
+        let mut case = self.case.clone();
+        for &b in tripped {
+            case.branches[b].status = 0;
+        }
+        let mut y = powerflow::ybus(&case);
+        for (k, yl) in self.load_admittance.iter().enumerate() {
+            y[(k, k)] += yl * load_scale.get(k).copied().unwrap_or(1.0);
+        }
+        for u in &self.units {
+            let z = u.machine.source_impedance();
+            y[(u.bus_index, u.bus_index)] += Complex64::new(u.sn_over_sb, 0.0) / z;
+        }
+        for &(k, ys) in shunts {
+            y[(k, k)] += ys;
+        }
+        y
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::power::case::load_case;
+    use crate::power::import::dyr;
+    use crate::power::import::ImportedGenerator;
+
+    /// The 39-bus network tables with its ten generators as an imported case (MBASE 1000 MVA,
+    /// ZSORCE j0.25), and `.dyr` text giving each a GENROU (every third a GENCLS).
+    fn ne39_imported() -> (ImportedCase, DyrFile) {
+        let case = load_case("ne39-pai").unwrap();
+        let at = Location { file: "t.raw".into(), line: 1 };
+        let generators = case
+            .generators
+            .iter()
+            .map(|g| ImportedGenerator {
+                bus: g.bus,
+                id: "1".into(),
+                mbase_mva: 1000.0,
+                r_source: 0.0,
+                x_source: 0.25,
+                at: at.clone(),
+            })
+            .collect();
+        let mut text = String::new();
+        for (k, g) in case.generators.iter().enumerate() {
+            if k % 3 == 2 {
+                text += &format!("{} 'GENCLS' 1 4.0 0.0 /\n", g.bus);
+            } else {
+                text += &format!(
+                    "{} 'GENROU' 1 6.5 0.06 0.2 0.05 4.0 0.0 1.8 1.75 0.6 0.8 0.25 0.15 0.09 0.38 /\n",
+                    g.bus
+                );
+            }
+        }
+        let dyr = dyr::parse(&text, "t.dyr").unwrap();
+        (
+            ImportedCase {
+                case,
+                generators,
+                loads: Vec::new(),
+                bus_names: Vec::new(),
+                notes: Vec::new(),
+            },
+            dyr,
+        )
+    }
+
+    #[test]
+    fn the_initial_state_reproduces_the_power_flow_and_stays_at_rest() {
+        let (ic, dyr) = ne39_imported();
+        let (grid, report) = build(&ic, &dyr, &GridOptions::default()).unwrap();
+        assert_eq!(grid.units.len(), 10);
+        assert!(report.netted.is_empty() && report.dropped.is_empty());
+        let run = simulate(&grid, &[], 2.0, 24, true).unwrap();
+        assert!(run.ended_early.is_none());
+        // Bus voltages at t = 0 are the power flow's.
+        for (k, b) in grid.bus_numbers.iter().enumerate() {
+            let v = run.column(&format!("V{b}")).unwrap();
+            assert!((v[0] - math::abs(grid.v0[k])).abs() < 1e-9, "bus {b}: {} vs {}", v[0], grid.v0[k]);
+            assert!((v[v.len() - 1] - v[0]).abs() < 1e-8, "bus {b} drifts");
+        }
+        for u in &grid.units {
+            let d = run.column(&format!("{}.delta", u.name)).unwrap();
+            assert!((d[d.len() - 1] - d[0]).abs() < 1e-8, "{} drifts: {}", u.name, d[d.len() - 1] - d[0]);
+        }
+    }
+
+    #[test]
+    fn a_bus_fault_swings_the_machines_and_they_recover() {
+        let (ic, dyr) = ne39_imported();
+        let (grid, _) = build(&ic, &dyr, &GridOptions::default()).unwrap();
+        let fault = Disturbance::BusFault { bus: 16, fault: FaultKind::ThreePhase, at: 0.5, clear_at: 0.55 };
+        let run = simulate(&grid, &[fault], 3.0, 1, false).unwrap();
+        assert!(run.ended_early.is_none(), "{:?}", run.ended_early);
+        let w = run.column("G31.omega").unwrap();
+        let peak = w.iter().fold(0.0f64, |m, v| m.max((v - 1.0).abs()));
+        assert!(peak > 1e-4 && peak < 0.02, "{peak}");
+        // During the fault the faulted bus's neighbours' voltages collapse.
+        let i = run.time.iter().position(|&t| t > 0.52).unwrap();
+        let vt = run.column("G39.Vt").unwrap();
+        assert!(vt[i] < vt[0] - 0.05);
+    }
+
+    #[test]
+    fn unsupported_models_are_refused_with_their_counts_or_dropped_and_reported() {
+        let (ic, mut dyr) = ne39_imported();
+        let extra = dyr::parse("30 'GGOV9' 1 1 2 3 /\n31 'GGOV9' 1 1 /\n32 'XYZ' 1 /\n", "u.dyr").unwrap();
+        dyr.records.extend(extra.records);
+        let e = build(&ic, &dyr, &GridOptions::default()).unwrap_err();
+        let m = e.to_string();
+        assert!(m.contains("GGOV9 (2 records), XYZ (1 record)"), "{m}");
+        assert!(m.contains("--drop-unsupported"), "{m}");
+        let opt = GridOptions { drop_unsupported: true, ..GridOptions::default() };
+        let (_, report) = build(&ic, &dyr, &opt).unwrap();
+        assert_eq!(report.dropped.len(), 3);
+        assert!(report.dropped[0].starts_with("u.dyr:1: GGOV9 at bus 30 id '1'"), "{}", report.dropped[0]);
+    }
+
+    #[test]
+    fn machines_without_records_are_netted_and_bad_records_named() {
+        let (ic, mut dyr) = ne39_imported();
+        dyr.records.retain(|r| r.bus != 30);
+        let (grid, report) = build(&ic, &dyr, &GridOptions::default()).unwrap();
+        assert_eq!(grid.units.len(), 9);
+        assert_eq!(report.netted.len(), 1);
+        assert!(report.netted[0].contains("bus 30"), "{}", report.netted[0]);
+        // The netted case still starts at rest.
+        let run = simulate(&grid, &[], 1.0, 240, false).unwrap();
+        let d = run.column("G31.delta").unwrap();
+        assert!((d[d.len() - 1] - d[0]).abs() < 1e-8);
+        let mut bad = ne39_imported().1;
+        bad.records[0].params[4] = -1.0;
+        let e = build(&ic, &bad, &GridOptions::default()).unwrap_err();
+        assert!(e.to_string().starts_with("t.dyr:1: GENROU at bus 30 id '1': GENROU H = -1"), "{e}");
+        let stray = dyr::parse("7 'GENCLS' 1 4.0 0.0 /\n", "s.dyr").unwrap();
+        let e = build(&ic, &stray, &GridOptions::default()).unwrap_err();
+        assert!(e.to_string().contains("s.dyr:1: GENCLS at bus 7 id '1': no generator"), "{e}");
+    }
+}
