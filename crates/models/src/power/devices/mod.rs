@@ -12,7 +12,11 @@
 //! - [`linear_vc`]: a linear voltage controller (a designed controller inside the plant);
 //! - [`supervised_vc`]: the supervised voltage controller of `enhanced`, a sampled device;
 //! - [`slot`]: the shape of a device in a generator's role slot of an imported grid, and
-//!   [`blocks`]: the transfer-function blocks such devices are drawn from.
+//!   [`blocks`]: the transfer-function blocks such devices are drawn from;
+//! - slot governors of `.dyr` records, machine base: [`tgov1`] (PSS/E TGOV1), [`ieeeg1`]
+//!   (IEEE type 1 steam governor), gathered in [`governor_slot`];
+//! - slot stabilisers of `.dyr` records: [`ieeest_dyr`] (PSS/E IEEEST over [`ieeest`]'s
+//!   equations), [`st2cut`] (PSS/E ST2CUT), gathered in [`stabiliser_slot`].
 //!
 //! Every device with states implements [`Device`]; the plant places them in its state vector
 //! (`power::plant::initialisation`). Static loads have no state and no [`Device`] impl.
@@ -22,15 +26,21 @@ use nalgebra::DMatrix;
 pub mod blocks;
 pub mod esac1a;
 pub mod governor;
+pub mod governor_slot;
+pub mod ieeeg1;
 pub mod ieeest;
+pub mod ieeest_dyr;
 pub mod induction_motor;
 pub mod lead_lag_pss;
 pub mod linear_vc;
 pub mod one_axis;
 pub mod slot;
+pub mod st2cut;
+pub mod stabiliser_slot;
 pub mod static_exciter;
 pub mod static_load;
 pub mod supervised_vc;
+pub mod tgov1;
 
 /// The one shape of a dynamic device.
 ///
@@ -113,4 +123,97 @@ pub(crate) fn finite_difference_jacobian<D: Device>(
         }
     }
     j
+}
+
+/// Runs a slot device from `x` for `t_end` s at the signals `s` held, classical fourth-order
+/// Runge–Kutta with step `h`, holding its non-windup limits after each step (tests of the slot
+/// devices' step responses).
+#[cfg(test)]
+pub(crate) fn run_slot<D: slot::SlotDevice + ?Sized>(
+    d: &D,
+    x: &mut [f64],
+    s: &slot::MachineSignals,
+    t_end: f64,
+    h: f64,
+) {
+    let n = x.len();
+    let steps = (t_end / h).round() as usize;
+    let (mut k1, mut k2, mut k3, mut k4) = (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let mut xt = vec![0.0; n];
+    for _ in 0..steps {
+        d.derivatives(x, s, &mut k1);
+        for j in 0..n {
+            xt[j] = x[j] + 0.5 * h * k1[j];
+        }
+        d.derivatives(&xt, s, &mut k2);
+        for j in 0..n {
+            xt[j] = x[j] + 0.5 * h * k2[j];
+        }
+        d.derivatives(&xt, s, &mut k3);
+        for j in 0..n {
+            xt[j] = x[j] + h * k3[j];
+        }
+        d.derivatives(&xt, s, &mut k4);
+        for j in 0..n {
+            x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+        }
+        d.enforce_limits(x);
+    }
+}
+
+/// Checks shared by the slot devices' `from_dyr` (messages name the model, the parameter as the
+/// `.dyr` record's definition spells it, and its value).
+pub(crate) mod dyr_check {
+    use super::slot::ParamError;
+
+    /// A `ParamError` for `model`.
+    pub(crate) fn error(model: &str, message: impl std::fmt::Display) -> ParamError {
+        ParamError {
+            message: format!("{model}: {message}"),
+        }
+    }
+
+    /// Every parameter finite (`names[j]` names `p[j]`).
+    pub(crate) fn finite(model: &str, names: &[&str], p: &[f64]) -> Result<(), ParamError> {
+        for (name, v) in names.iter().zip(p) {
+            if !v.is_finite() {
+                return Err(error(model, format!("{name} = {v} is not a finite number")));
+            }
+        }
+        Ok(())
+    }
+
+    /// A time constant (or another parameter that cannot be negative) ≥ 0.
+    pub(crate) fn non_negative(model: &str, name: &str, v: f64) -> Result<(), ParamError> {
+        if v < 0.0 {
+            return Err(error(model, format!("{name} = {v} must not be negative")));
+        }
+        Ok(())
+    }
+
+    /// A lead-lag `(1 + s·lead)/(1 + s·lag)` (or washout `s·lead/(1 + s·lag)`): a lead without
+    /// its lag is a pure derivative, which no block realises.
+    pub(crate) fn proper(
+        model: &str,
+        lead_name: &str,
+        lead: f64,
+        lag_name: &str,
+        lag: f64,
+    ) -> Result<(), ParamError> {
+        if lag == 0.0 && lead != 0.0 {
+            return Err(error(
+                model,
+                format!("{lead_name} = {lead} with {lag_name} = 0 is a pure derivative (improper)"),
+            ));
+        }
+        Ok(())
+    }
+
+    /// An integer code (input code, bus number) carried as a number of the record.
+    pub(crate) fn integer(model: &str, name: &str, v: f64) -> Result<i64, ParamError> {
+        if v.fract() != 0.0 || v.abs() > 1e9 {
+            return Err(error(model, format!("{name} = {v} must be an integer")));
+        }
+        Ok(v as i64)
+    }
 }
