@@ -1,6 +1,7 @@
 //! The governors a generator's governor slot can hold, one enum over the slot governor models,
 //! built from a `.dyr` record by its model name.
 
+use super::hygov::Hygov;
 use super::ieeeg1::Ieeeg1;
 use super::slot::{MachineSignals, ParamError, SlotDevice, SlotInitError};
 use super::tgov1::Tgov1;
@@ -12,11 +13,13 @@ pub enum GovernorSlot {
     Tgov1(Tgov1),
     /// IEEE type 1 steam governor ([`super::ieeeg1`]).
     Ieeeg1(Ieeeg1),
+    /// PSS/E HYGOV hydro governor ([`super::hygov`]).
+    Hygov(Hygov),
 }
 
 impl GovernorSlot {
     /// The governor models gridfmu has, as PSS/E spells them.
-    pub const SUPPORTED: &[&str] = &["TGOV1", "IEEEG1"];
+    pub const SUPPORTED: &[&str] = &["TGOV1", "IEEEG1", "HYGOV"];
 
     /// The governor of a record of model `model` (PSS/E's spelling, case-insensitive) with the
     /// parameters after the ID; `None` when `model` is not a governor gridfmu has.
@@ -24,6 +27,7 @@ impl GovernorSlot {
         Some(match model.to_ascii_uppercase().as_str() {
             "TGOV1" => Tgov1::from_dyr(params).map(Self::Tgov1),
             "IEEEG1" => Ieeeg1::from_dyr(params).map(Self::Ieeeg1),
+            "HYGOV" => Hygov::from_dyr(params).map(Self::Hygov),
             _ => return None,
         })
     }
@@ -32,6 +36,7 @@ impl GovernorSlot {
         match self {
             Self::Tgov1(d) => d,
             Self::Ieeeg1(d) => d,
+            Self::Hygov(d) => d,
         }
     }
 
@@ -39,6 +44,7 @@ impl GovernorSlot {
         match self {
             Self::Tgov1(d) => d,
             Self::Ieeeg1(d) => d,
+            Self::Hygov(d) => d,
         }
     }
 }

@@ -193,10 +193,16 @@ impl SlotDevice for IeeestSlot {
     /// the lead-lags' and the washout's states u0; Vs = 0.
     fn initialise(
         &mut self,
-        _vs0: f64,
+        vs0: f64,
         s: &MachineSignals,
         x: &mut [f64],
     ) -> Result<(), SlotInitError> {
+        if vs0 != 0.0 {
+            return Err(SlotInitError {
+                model: MODEL,
+                message: format!("a stabiliser rests at Vs = 0, not at the asked Vs0 = {vs0}"),
+            });
+        }
         let u0 = self.input.value(s);
         if !u0.is_finite() {
             return Err(SlotInitError {

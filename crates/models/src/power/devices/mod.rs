@@ -14,7 +14,8 @@
 //! - [`slot`]: the shape of a device in a generator's role slot of an imported grid, and
 //!   [`blocks`]: the transfer-function blocks such devices are drawn from;
 //! - slot governors of `.dyr` records, machine base: [`tgov1`] (PSS/E TGOV1), [`ieeeg1`]
-//!   (IEEE type 1 steam governor), gathered in [`governor_slot`];
+//!   (IEEE type 1 steam governor), [`hygov`] (PSS/E HYGOV hydro governor), gathered in
+//!   [`governor_slot`];
 //! - slot stabilisers of `.dyr` records: [`ieeest_dyr`] (PSS/E IEEEST over [`ieeest`]'s
 //!   equations), [`st2cut`] (PSS/E ST2CUT), gathered in [`stabiliser_slot`].
 //!
@@ -27,6 +28,7 @@ pub mod blocks;
 pub mod esac1a;
 pub mod governor;
 pub mod governor_slot;
+pub mod hygov;
 pub mod ieeeg1;
 pub mod ieeest;
 pub mod ieeest_dyr;

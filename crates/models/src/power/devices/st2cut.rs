@@ -184,10 +184,16 @@ impl SlotDevice for St2cut {
     /// terminal voltage.
     fn initialise(
         &mut self,
-        _vs0: f64,
+        vs0: f64,
         s: &MachineSignals,
         x: &mut [f64],
     ) -> Result<(), SlotInitError> {
+        if vs0 != 0.0 {
+            return Err(SlotInitError {
+                model: MODEL,
+                message: format!("a stabiliser rests at Vs = 0, not at the asked Vs0 = {vs0}"),
+            });
+        }
         let (u1, u2) = self.inputs(s);
         if !(u1.is_finite() && u2.is_finite() && s.vt.is_finite()) {
             return Err(SlotInitError {

@@ -259,6 +259,8 @@ mod tests {
             let mut dx = vec![1.0; x.len()];
             d.derivatives(&x, &s, &mut dx);
             assert!(dx.iter().all(|v| v.abs() < 1e-12), "{m}: {dx:?}");
+            let e = d.initialise(0.01, &s, &mut x).unwrap_err();
+            assert!(e.message.contains("Vs0 = 0.01"), "{e}");
         }
         assert!(
             StabiliserSlot::from_dyr("IEEEST", &ieeest[..5])
