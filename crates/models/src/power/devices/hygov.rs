@@ -5,9 +5,10 @@
 //! TW At Dturb qNL`), after the IEEE Working Group report "Hydraulic turbine and turbine control
 //! models for system dynamic studies", IEEE Trans. PWRS-7 (1992); the order and names checked
 //! against ANDES's PSS/E mapping (`andes/io/psse-dyr.yaml`) and its model
-//! (`andes/models/governor/hygov.py`); the realisation of the governor's velocity limit (a limit
-//! on the whole rate of the desired gate c, followed by a non-windup integrator) as in the
-//! PSS/E-library Modelica models of Dynawo and OpalRT. With Δω = ω − 1:
+//! (`andes/models/governor/hygov.py`); the structure also as in Dynawo's Modelica HYGOV (which
+//! floors the gate in q/g the same way), and the realisation of the governor's velocity limit (a
+//! limit on the whole rate of the desired gate c, the proportional path included, then a
+//! non-windup integrator) as in OpalRT's Modelica library of the PSS/E models. With Δω = ω − 1:
 //!
 //! ```text
 //! e    = (Pref − Δω − R·c)/(1 + sTf)                          (filter; Tf > 0)

@@ -24,7 +24,8 @@
 //! lag (T4, T6, T8, T10) is improper and refused.
 //!
 //! The cut-off band is measured from the initial terminal voltage VT0, as PSS/E's ST2CUT diagram
-//! draws it and ANDES implements it (`VCU + v0`, `VCL + v0`); IEEEST's band is absolute
+//! draws it, ANDES implements it (`VCU + v0`, `VCL + v0`) and OpalRT's Modelica library of the
+//! PSS/E models does (VT0 captured at initialisation); IEEEST's band is absolute
 //! ([`super::ieeest_dyr`]). Differences from ANDES, which the integrator can measure: input code
 //! 4, accelerating power, is PSS/E's PMECH − PELEC here and `tm − tm0` (system base) in ANDES;
 //! ANDES compares the bus voltage (bus or IB1) with the band, here the terminal voltage.
