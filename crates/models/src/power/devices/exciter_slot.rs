@@ -23,7 +23,12 @@ impl SlotDevice for ExciterSlot {
     fn state_names(&self) -> Vec<&'static str> {
         match *self {}
     }
-    fn initialise(&mut self, _o: f64, _s: &MachineSignals, _x: &mut [f64]) -> Result<(), SlotInitError> {
+    fn initialise(
+        &mut self,
+        _o: f64,
+        _s: &MachineSignals,
+        _x: &mut [f64],
+    ) -> Result<(), SlotInitError> {
         match *self {}
     }
     fn output(&self, _x: &[f64], _s: &MachineSignals) -> f64 {

@@ -21,7 +21,10 @@ impl GenclsParams {
         expect_params("GENCLS", p, 2, 2)?;
         if !(p[0] > 0.0 && p[0].is_finite() && p[1].is_finite()) {
             return Err(ParamError {
-                message: format!("GENCLS H = {}, D = {}: H must be positive, D finite", p[0], p[1]),
+                message: format!(
+                    "GENCLS H = {}, D = {}: H must be positive, D finite",
+                    p[0], p[1]
+                ),
             });
         }
         Ok(Self { h: p[0], d: p[1] })
@@ -44,7 +47,12 @@ pub struct Gencls {
 impl Gencls {
     /// The machine; its |E'| is set at initialisation.
     pub fn new(p: GenclsParams, z: Complex64, f_hz: f64) -> Self {
-        Self { p, z, f_hz, e_magnitude: 1.0 }
+        Self {
+            p,
+            z,
+            f_hz,
+            e_magnitude: 1.0,
+        }
     }
 
     /// State names.
@@ -69,7 +77,11 @@ impl Gencls {
     }
 
     /// Steady state at terminal `v`, `i`: sets |E'| and returns the states and Tm0.
-    pub fn steady_state(&mut self, v: Complex64, i: Complex64) -> Result<(Vec<f64>, f64), SlotInitError> {
+    pub fn steady_state(
+        &mut self,
+        v: Complex64,
+        i: Complex64,
+    ) -> Result<(Vec<f64>, f64), SlotInitError> {
         if self.z.norm_sqr() == 0.0 {
             return Err(SlotInitError {
                 model: "GENCLS",
@@ -90,14 +102,21 @@ mod tests {
 
     #[test]
     fn steady_state_is_at_rest() {
-        let mut g = Gencls::new(GenclsParams::from_dyr(&[5.0, 1.0]).unwrap(), Complex64::new(0.0, 0.3), 60.0);
+        let mut g = Gencls::new(
+            GenclsParams::from_dyr(&[5.0, 1.0]).unwrap(),
+            Complex64::new(0.0, 0.3),
+            60.0,
+        );
         let v = math::polar(1.02, 0.2);
         let i = Complex64::new(0.9, -0.2);
         let (x, tm) = g.steady_state(v, i).unwrap();
         let mut dx = [0.0; 2];
         g.derivatives(&x, i, tm, &mut dx);
         assert!(dx.iter().all(|d| d.abs() < 1e-12));
-        assert!((tm - (v * i.conj()).re).abs() < 1e-12, "lossless source: Tm = P");
+        assert!(
+            (tm - (v * i.conj()).re).abs() < 1e-12,
+            "lossless source: Tm = P"
+        );
         assert!(GenclsParams::from_dyr(&[0.0, 0.0]).is_err());
         assert!(GenclsParams::from_dyr(&[1.0]).is_err());
     }

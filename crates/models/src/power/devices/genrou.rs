@@ -213,7 +213,8 @@ impl Genrou {
     /// The voltage behind the source impedance, network frame.
     pub fn source_voltage(&self, x: &[f64]) -> Complex64 {
         let (psi2d, psi2q) = self.flux(x);
-        Complex64::new(psi2q, psi2d) * math::polar(1.0, x[state::DELTA] - std::f64::consts::FRAC_PI_2)
+        Complex64::new(psi2q, psi2d)
+            * math::polar(1.0, x[state::DELTA] - std::f64::consts::FRAC_PI_2)
     }
 
     /// (Id, Iq) of a current in the network frame.
@@ -247,10 +248,12 @@ impl Genrou {
         let (psi2d, psi2q) = self.flux(x);
         let se = self.saturation(psi2d, psi2q);
         let xadifd = x[state::EQ1]
-            + (p.xd - p.xd_prime) * (self.gd1 * id - self.gd2 * x[state::PSIKD] + self.gd2 * x[state::EQ1])
+            + (p.xd - p.xd_prime)
+                * (self.gd1 * id - self.gd2 * x[state::PSIKD] + self.gd2 * x[state::EQ1])
             + se * psi2d;
         let xaqi1q = x[state::ED1]
-            + (p.xq - p.xq_prime) * (self.gq2 * x[state::ED1] - self.gq2 * x[state::PSIKQ] - self.gq1 * iq)
+            + (p.xq - p.xq_prime)
+                * (self.gq2 * x[state::ED1] - self.gq2 * x[state::PSIKQ] - self.gq1 * iq)
             + se * psi2q * self.gqd;
         let te = psi2d * iq + psi2q * id;
         let w = x[state::OMEGA];
@@ -258,14 +261,20 @@ impl Genrou {
         dx[state::OMEGA] = (tm - te - p.d * (w - 1.0)) / (2.0 * p.h);
         dx[state::EQ1] = (efd - xadifd) / p.td0_prime;
         dx[state::ED1] = -xaqi1q / p.tq0_prime;
-        dx[state::PSIKD] = (x[state::EQ1] - x[state::PSIKD] - (p.xd_prime - p.xl) * id) / p.td0_second;
-        dx[state::PSIKQ] = (x[state::ED1] - x[state::PSIKQ] + (p.xq_prime - p.xl) * iq) / p.tq0_second;
+        dx[state::PSIKD] =
+            (x[state::EQ1] - x[state::PSIKD] - (p.xd_prime - p.xl) * id) / p.td0_second;
+        dx[state::PSIKQ] =
+            (x[state::ED1] - x[state::PSIKQ] + (p.xq_prime - p.xl) * iq) / p.tq0_second;
     }
 
     /// Steady state at terminal voltage `v` and current `i` (network frame, machine base): the
     /// states, Efd0 and Tm0. Newton on δ, E'q, E'd, ψkd, ψkq and Efd from the unsaturated
     /// solution (δ on the axis of V + (Ra + jXq)·I).
-    pub fn steady_state(&self, v: Complex64, i: Complex64) -> Result<(Vec<f64>, f64, f64), SlotInitError> {
+    pub fn steady_state(
+        &self,
+        v: Complex64,
+        i: Complex64,
+    ) -> Result<(Vec<f64>, f64, f64), SlotInitError> {
         let p = &self.p;
         let eq_axis = v + Complex64::new(self.ra, p.xq) * i;
         let delta0 = math::arg(eq_axis);
@@ -286,7 +295,14 @@ impl Genrou {
             let mut dx = [0.0; 6];
             self.derivatives(&xs, i, u[5], 0.0, &mut dx);
             let e = self.source_voltage(&xs) - e_behind;
-            [dx[2] * p.td0_prime, dx[3] * p.tq0_prime, dx[4] * p.td0_second, dx[5] * p.tq0_second, e.re, e.im]
+            [
+                dx[2] * p.td0_prime,
+                dx[3] * p.tq0_prime,
+                dx[4] * p.td0_second,
+                dx[5] * p.tq0_second,
+                e.re,
+                e.im,
+            ]
         };
         for _ in 0..50 {
             let r = residual(&u);
@@ -316,7 +332,7 @@ impl Genrou {
             }
         }
         let r = residual(&u);
-        if r.iter().any(|v| !(v.abs() < 1e-9)) {
+        if r.iter().any(|v| v.is_nan() || v.abs() >= 1e-9) {
             return Err(SlotInitError {
                 model: "GENROU",
                 message: format!("no steady state found (residual {:?})", r),
@@ -387,9 +403,16 @@ mod tests {
     #[test]
     fn bad_records_are_refused() {
         assert!(GenrouParams::from_dyr(&[1.0; 13]).is_err());
-        let mut r = [6.5, 0.06, 0.2, 0.05, 4.0, 0.0, 1.8, 1.75, 0.6, 0.8, 0.23, 0.15, 0.09, 0.38];
+        let mut r = [
+            6.5, 0.06, 0.2, 0.05, 4.0, 0.0, 1.8, 1.75, 0.6, 0.8, 0.23, 0.15, 0.09, 0.38,
+        ];
         r[4] = 0.0;
-        assert!(GenrouParams::from_dyr(&r).unwrap_err().message.contains("H = 0"));
+        assert!(
+            GenrouParams::from_dyr(&r)
+                .unwrap_err()
+                .message
+                .contains("H = 0")
+        );
         r[4] = 4.0;
         r[10] = 0.1;
         assert!(GenrouParams::from_dyr(&r).is_err());

@@ -39,8 +39,11 @@ impl MachineSlot {
         f_hz: f64,
     ) -> Option<Result<Self, ParamError>> {
         Some(match model {
-            "GENCLS" => GenclsParams::from_dyr(params).map(|p| Self::Gencls(Gencls::new(p, z_source, f_hz))),
-            "GENROU" => GenrouParams::from_dyr(params).map(|p| Self::Genrou(Genrou::new(p, z_source.re, f_hz))),
+            "GENCLS" => {
+                GenclsParams::from_dyr(params).map(|p| Self::Gencls(Gencls::new(p, z_source, f_hz)))
+            }
+            "GENROU" => GenrouParams::from_dyr(params)
+                .map(|p| Self::Genrou(Genrou::new(p, z_source.re, f_hz))),
             _ => return None,
         })
     }
@@ -107,10 +110,19 @@ impl MachineSlot {
     }
 
     /// Steady state at terminal voltage `v` and current `i` (network frame, machine base).
-    pub fn steady_state(&mut self, v: Complex64, i: Complex64) -> Result<MachineSteadyState, SlotInitError> {
+    pub fn steady_state(
+        &mut self,
+        v: Complex64,
+        i: Complex64,
+    ) -> Result<MachineSteadyState, SlotInitError> {
         match self {
-            Self::Gencls(m) => m.steady_state(v, i).map(|(x0, tm0)| MachineSteadyState { x0, efd0: 0.0, tm0 }),
-            Self::Genrou(m) => m.steady_state(v, i).map(|(x0, efd0, tm0)| MachineSteadyState { x0, efd0, tm0 }),
+            Self::Gencls(m) => {
+                m.steady_state(v, i)
+                    .map(|(x0, tm0)| MachineSteadyState { x0, efd0: 0.0, tm0 })
+            }
+            Self::Genrou(m) => m
+                .steady_state(v, i)
+                .map(|(x0, efd0, tm0)| MachineSteadyState { x0, efd0, tm0 }),
         }
     }
 }

@@ -33,15 +33,15 @@ use thiserror::Error;
 use crate::numeric::math;
 use crate::power::case::Case;
 use crate::power::devices::exciter_slot::{self, ExciterSlot};
-use crate::power::devices::governor_slot::{self, GovernorSlot};
+use crate::power::devices::governor_slot::GovernorSlot;
 use crate::power::devices::machine_slot::{self, MachineSlot};
 use crate::power::devices::slot::{MachineSignals, SlotDevice};
-use crate::power::devices::stabiliser_slot::{self, StabiliserSlot};
+use crate::power::devices::stabiliser_slot::StabiliserSlot;
+#[cfg(test)]
+use crate::power::disturbance::{Disturbance, FaultKind};
 use crate::power::import::dyr::DyrFile;
 use crate::power::import::{ImportedCase, Location};
 use crate::power::powerflow::{self, Complex64, PowerFlowSolution};
-#[cfg(test)]
-use crate::power::disturbance::{Disturbance, FaultKind};
 
 mod simulate;
 pub use simulate::{GridRun, simulate};
@@ -77,7 +77,7 @@ pub enum GridError {
     /// The `.dyr` holds models gridfmu does not have.
     #[error(
         "the dynamic data hold models gridfmu does not have: {}; gridfmu has machines {}, exciters {}, stabilisers {}, governors {}; pass --drop-unsupported to run without them (each dropped record is reported)",
-        list_counts(.models), machine_slot::SUPPORTED.join(" "), list_or_none(exciter_slot::SUPPORTED), list_or_none(stabiliser_slot::SUPPORTED), list_or_none(governor_slot::SUPPORTED)
+        list_counts(.models), machine_slot::SUPPORTED.join(" "), list_or_none(exciter_slot::SUPPORTED), list_or_none(StabiliserSlot::SUPPORTED), list_or_none(GovernorSlot::SUPPORTED)
     )]
     Unsupported {
         /// Model name and its number of records.
@@ -132,7 +132,11 @@ fn list_counts(m: &[(String, usize)]) -> String {
 }
 
 fn list_or_none(m: &[&str]) -> String {
-    if m.is_empty() { "none".into() } else { m.join(" ") }
+    if m.is_empty() {
+        "none".into()
+    } else {
+        m.join(" ")
+    }
 }
 
 /// What the building of a grid changed or left out, one sentence each.
@@ -218,9 +222,9 @@ fn role_of(model: &str) -> Option<Role> {
         Some(Role::Machine)
     } else if exciter_slot::SUPPORTED.contains(&model) {
         Some(Role::Exciter)
-    } else if stabiliser_slot::SUPPORTED.contains(&model) {
+    } else if StabiliserSlot::SUPPORTED.contains(&model) {
         Some(Role::Stabiliser)
-    } else if governor_slot::SUPPORTED.contains(&model) {
+    } else if GovernorSlot::SUPPORTED.contains(&model) {
         Some(Role::Governor)
     } else {
         None
@@ -278,9 +282,10 @@ pub fn build(
     for r in &dyr.records {
         let name = record_name(&r.model, r.bus, &r.id);
         let Some(role) = role_of(&r.model) else {
-            report
-                .dropped
-                .push(format!("{}: {name}: dropped (gridfmu has no {})", r.at, r.model));
+            report.dropped.push(format!(
+                "{}: {name}: dropped (gridfmu has no {})",
+                r.at, r.model
+            ));
             continue;
         };
         let Some(&g) = gen_row.get(&key(r.bus, &r.id)) else {
@@ -291,9 +296,10 @@ pub fn build(
             });
         };
         if !case.generators[g].in_service() {
-            report
-                .dropped
-                .push(format!("{}: {name}: dropped (its generator is out of service)", r.at));
+            report.dropped.push(format!(
+                "{}: {name}: dropped (its generator is out of service)",
+                r.at
+            ));
             continue;
         }
         if let Some((pos, text)) = &r.not_a_number {
@@ -365,7 +371,11 @@ pub fn build(
             report.netted.push(format!(
                 "generator at bus {} id '{}' ({}): no machine record, netted as a constant \
                  admittance carrying {:.3} MW, {:.3} Mvar",
-                unit_gen.bus, ig.id.trim(), ig.at, pf.gen_p_mw[g], pf.gen_q_mvar[g]
+                unit_gen.bus,
+                ig.id.trim(),
+                ig.at,
+                pf.gen_p_mw[g],
+                pf.gen_q_mvar[g]
             ));
             for r in [s.exciter, s.stabiliser, s.governor].into_iter().flatten() {
                 report.dropped.push(format!(
@@ -386,10 +396,13 @@ pub fn build(
             record: record_name(&r.model, r.bus, &r.id),
             message,
         };
-        if !(ig.mbase_mva > 0.0) {
+        if ig.mbase_mva.is_nan() || ig.mbase_mva <= 0.0 {
             return Err(rec_err(
                 mrec,
-                format!("the generator's MBASE is {} MVA: must be positive", ig.mbase_mva),
+                format!(
+                    "the generator's MBASE is {} MVA: must be positive",
+                    ig.mbase_mva
+                ),
             ));
         }
         let sn_over_sb = ig.mbase_mva / base;
@@ -449,7 +462,9 @@ pub fn build(
             generator: name.clone(),
             message: m,
         };
-        let ss = machine.steady_state(v, i).map_err(|e| init_err(e.to_string()))?;
+        let ss = machine
+            .steady_state(v, i)
+            .map_err(|e| init_err(e.to_string()))?;
         let mut sig = MachineSignals {
             omega: 1.0,
             pe: (v * i.conj()).re,
@@ -535,7 +550,12 @@ pub fn build(
 impl Grid {
     /// The network admittance matrix with every load and machine source admittance, and the
     /// extra shunts given (faults), without the branches listed as tripped.
-    pub fn admittance(&self, shunts: &[(usize, Complex64)], tripped: &[usize], load_scale: &[f64]) -> DMatrix<Complex64> {
+    pub fn admittance(
+        &self,
+        shunts: &[(usize, Complex64)],
+        tripped: &[usize],
+        load_scale: &[f64],
+    ) -> DMatrix<Complex64> {
         let mut case = self.case.clone();
         for &b in tripped {
             case.branches[b].status = 0;
@@ -559,14 +579,17 @@ impl Grid {
 mod tests {
     use super::*;
     use crate::power::case::load_case;
-    use crate::power::import::dyr;
     use crate::power::import::ImportedGenerator;
+    use crate::power::import::dyr;
 
     /// The 39-bus network tables with its ten generators as an imported case (MBASE 1000 MVA,
     /// ZSORCE j0.25), and `.dyr` text giving each a GENROU (every third a GENCLS).
     fn ne39_imported() -> (ImportedCase, DyrFile) {
         let case = load_case("ne39-pai").unwrap();
-        let at = Location { file: "t.raw".into(), line: 1 };
+        let at = Location {
+            file: "t.raw".into(),
+            line: 1,
+        };
         let generators = case
             .generators
             .iter()
@@ -614,12 +637,22 @@ mod tests {
         // Bus voltages at t = 0 are the power flow's.
         for (k, b) in grid.bus_numbers.iter().enumerate() {
             let v = run.column(&format!("V{b}")).unwrap();
-            assert!((v[0] - math::abs(grid.v0[k])).abs() < 1e-9, "bus {b}: {} vs {}", v[0], grid.v0[k]);
+            assert!(
+                (v[0] - math::abs(grid.v0[k])).abs() < 1e-9,
+                "bus {b}: {} vs {}",
+                v[0],
+                grid.v0[k]
+            );
             assert!((v[v.len() - 1] - v[0]).abs() < 1e-8, "bus {b} drifts");
         }
         for u in &grid.units {
             let d = run.column(&format!("{}.delta", u.name)).unwrap();
-            assert!((d[d.len() - 1] - d[0]).abs() < 1e-8, "{} drifts: {}", u.name, d[d.len() - 1] - d[0]);
+            assert!(
+                (d[d.len() - 1] - d[0]).abs() < 1e-8,
+                "{} drifts: {}",
+                u.name,
+                d[d.len() - 1] - d[0]
+            );
         }
     }
 
@@ -627,7 +660,12 @@ mod tests {
     fn a_bus_fault_swings_the_machines_and_they_recover() {
         let (ic, dyr) = ne39_imported();
         let (grid, _) = build(&ic, &dyr, &GridOptions::default()).unwrap();
-        let fault = Disturbance::BusFault { bus: 16, fault: FaultKind::ThreePhase, at: 0.5, clear_at: 0.55 };
+        let fault = Disturbance::BusFault {
+            bus: 16,
+            fault: FaultKind::ThreePhase,
+            at: 0.5,
+            clear_at: 0.55,
+        };
         let run = simulate(&grid, &[fault], 3.0, 1, false).unwrap();
         assert!(run.ended_early.is_none(), "{:?}", run.ended_early);
         let w = run.column("G31.omega").unwrap();
@@ -642,16 +680,27 @@ mod tests {
     #[test]
     fn unsupported_models_are_refused_with_their_counts_or_dropped_and_reported() {
         let (ic, mut dyr) = ne39_imported();
-        let extra = dyr::parse("30 'GGOV9' 1 1 2 3 /\n31 'GGOV9' 1 1 /\n32 'XYZ' 1 /\n", "u.dyr").unwrap();
+        let extra = dyr::parse(
+            "30 'GGOV9' 1 1 2 3 /\n31 'GGOV9' 1 1 /\n32 'XYZ' 1 /\n",
+            "u.dyr",
+        )
+        .unwrap();
         dyr.records.extend(extra.records);
         let e = build(&ic, &dyr, &GridOptions::default()).unwrap_err();
         let m = e.to_string();
         assert!(m.contains("GGOV9 (2 records), XYZ (1 record)"), "{m}");
         assert!(m.contains("--drop-unsupported"), "{m}");
-        let opt = GridOptions { drop_unsupported: true, ..GridOptions::default() };
+        let opt = GridOptions {
+            drop_unsupported: true,
+            ..GridOptions::default()
+        };
         let (_, report) = build(&ic, &dyr, &opt).unwrap();
         assert_eq!(report.dropped.len(), 3);
-        assert!(report.dropped[0].starts_with("u.dyr:1: GGOV9 at bus 30 id '1'"), "{}", report.dropped[0]);
+        assert!(
+            report.dropped[0].starts_with("u.dyr:1: GGOV9 at bus 30 id '1'"),
+            "{}",
+            report.dropped[0]
+        );
     }
 
     #[test]
@@ -669,9 +718,17 @@ mod tests {
         let mut bad = ne39_imported().1;
         bad.records[0].params[4] = -1.0;
         let e = build(&ic, &bad, &GridOptions::default()).unwrap_err();
-        assert!(e.to_string().starts_with("t.dyr:1: GENROU at bus 30 id '1': GENROU H = -1"), "{e}");
+        assert!(
+            e.to_string()
+                .starts_with("t.dyr:1: GENROU at bus 30 id '1': GENROU H = -1"),
+            "{e}"
+        );
         let stray = dyr::parse("7 'GENCLS' 1 4.0 0.0 /\n", "s.dyr").unwrap();
         let e = build(&ic, &stray, &GridOptions::default()).unwrap_err();
-        assert!(e.to_string().contains("s.dyr:1: GENCLS at bus 7 id '1': no generator"), "{e}");
+        assert!(
+            e.to_string()
+                .contains("s.dyr:1: GENCLS at bus 7 id '1': no generator"),
+            "{e}"
+        );
     }
 }

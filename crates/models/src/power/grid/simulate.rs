@@ -70,11 +70,17 @@ fn schedule(grid: &Grid, disturbances: &[Disturbance]) -> Result<Vec<(f64, Chang
     let mut out = Vec::new();
     for (index, d) in disturbances.iter().enumerate() {
         match *d {
-            Disturbance::BusFault { bus: b, fault, at, clear_at } => {
+            Disturbance::BusFault {
+                bus: b,
+                fault,
+                at,
+                clear_at,
+            } => {
                 if fault != FaultKind::ThreePhase {
                     return Err(GridError::Disturbance {
                         index,
-                        message: "an imported grid has no sequence networks: only 3-phase faults".into(),
+                        message: "an imported grid has no sequence networks: only 3-phase faults"
+                            .into(),
                     });
                 }
                 let k = bus(index, b)?;
@@ -86,8 +92,22 @@ fn schedule(grid: &Grid, disturbances: &[Disturbance]) -> Result<Vec<(f64, Chang
                     });
                 }
                 let _ = yf;
-                out.push((t0, Change::Shunt { id: index, bus: k, on: true }));
-                out.push((t1, Change::Shunt { id: index, bus: k, on: false }));
+                out.push((
+                    t0,
+                    Change::Shunt {
+                        id: index,
+                        bus: k,
+                        on: true,
+                    },
+                ));
+                out.push((
+                    t1,
+                    Change::Shunt {
+                        id: index,
+                        bus: k,
+                        on: false,
+                    },
+                ));
             }
             Disturbance::LineTrip { from, to, at } => {
                 let t = time(index, at)?;
@@ -97,7 +117,8 @@ fn schedule(grid: &Grid, disturbances: &[Disturbance]) -> Result<Vec<(f64, Chang
                     .iter()
                     .position(|br| {
                         br.in_service()
-                            && ((br.from == from && br.to == to) || (br.from == to && br.to == from))
+                            && ((br.from == from && br.to == to)
+                                || (br.from == to && br.to == from))
                     })
                     .ok_or(GridError::Disturbance {
                         index,
@@ -105,7 +126,11 @@ fn schedule(grid: &Grid, disturbances: &[Disturbance]) -> Result<Vec<(f64, Chang
                     })?;
                 out.push((t, Change::Trip { branch }));
             }
-            Disturbance::LoadStep { bus: b, fraction, at } => {
+            Disturbance::LoadStep {
+                bus: b,
+                fraction,
+                at,
+            } => {
                 let k = bus(index, b)?;
                 if !(fraction.is_finite() && fraction > -1.0) {
                     return Err(GridError::Disturbance {
@@ -113,7 +138,13 @@ fn schedule(grid: &Grid, disturbances: &[Disturbance]) -> Result<Vec<(f64, Chang
                         message: format!("load step {fraction}: must be finite and > −1"),
                     });
                 }
-                out.push((time(index, at)?, Change::Load { bus: k, factor: 1.0 + fraction }));
+                out.push((
+                    time(index, at)?,
+                    Change::Load {
+                        bus: k,
+                        factor: 1.0 + fraction,
+                    },
+                ));
             }
             Disturbance::LineFault { .. } => {
                 return Err(GridError::Disturbance {
@@ -233,7 +264,9 @@ pub fn simulate(
     bus_voltages: bool,
 ) -> Result<GridRun, GridError> {
     if !(stop_s > 0.0 && stop_s.is_finite()) {
-        return Err(GridError::Option(format!("the stop time must be positive, not {stop_s}")));
+        return Err(GridError::Option(format!(
+            "the stop time must be positive, not {stop_s}"
+        )));
     }
     let record_every = record_every.max(1);
     let events = schedule(grid, disturbances)?;
@@ -278,10 +311,23 @@ pub fn simulate(
         next_event += 1;
     }
     let mut ev = Evaluator::new(grid, &topo, t)?;
-    let record = |ev: &Evaluator, x: &[f64], t: f64, run: &mut GridRun, scratch: &mut [f64]| -> Result<(), GridError> {
-        let mut snap = Snapshot { v: Vec::new(), per_unit: Vec::new() };
-        ev.eval(x, scratch, Some(&mut snap)).map_err(|_| GridError::Network { t })?;
-        let mut row: Vec<f64> = snap.per_unit.iter().flat_map(|r| r.iter().copied()).collect();
+    let record = |ev: &Evaluator,
+                  x: &[f64],
+                  t: f64,
+                  run: &mut GridRun,
+                  scratch: &mut [f64]|
+     -> Result<(), GridError> {
+        let mut snap = Snapshot {
+            v: Vec::new(),
+            per_unit: Vec::new(),
+        };
+        ev.eval(x, scratch, Some(&mut snap))
+            .map_err(|_| GridError::Network { t })?;
+        let mut row: Vec<f64> = snap
+            .per_unit
+            .iter()
+            .flat_map(|r| r.iter().copied())
+            .collect();
         if bus_voltages {
             row.extend(snap.v.iter().map(math::abs));
         }
@@ -328,7 +374,11 @@ pub fn simulate(
                 d.enforce_limits(&mut x[sl(3)]);
             }
         }
-        t = if (target - stop_s).abs() <= eps { stop_s } else { target };
+        t = if (target - stop_s).abs() <= eps {
+            stop_s
+        } else {
+            target
+        };
         steps += 1;
         let mut changed = false;
         while next_event < events.len() && events[next_event].0 <= t + eps {
@@ -347,7 +397,9 @@ pub fn simulate(
             record(&ev, &x, t, &mut run, &mut tmp)?;
         }
         let deltas = grid.units.iter().map(|u| x[u.offsets[0]]);
-        let (lo, hi) = deltas.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), d| (a.min(d), b.max(d)));
+        let (lo, hi) = deltas.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), d| {
+            (a.min(d), b.max(d))
+        });
         if grid.units.len() > 1 && hi - lo > grid.options.angle_limit_rad {
             run.ended_early = Some(format!(
                 "loss of synchronism at t = {t:.4} s: rotor angles {:.1}° apart (limit {:.1}°)",
