@@ -12,7 +12,10 @@
 //! - [`linear_vc`]: a linear voltage controller (a designed controller inside the plant);
 //! - [`supervised_vc`]: the supervised voltage controller of `enhanced`, a sampled device;
 //! - [`slot`]: the shape of a device in a generator's role slot of an imported grid, and
-//!   [`blocks`]: the transfer-function blocks such devices are drawn from.
+//!   [`blocks`]: the transfer-function blocks such devices are drawn from;
+//! - the PSS/E exciters as slot devices: [`exdc2`] (IEEE DC2), [`ieeex1`] (IEEE DC1),
+//!   [`ieeet1`] (IEEE 1968 type 1), [`exst1`] (IEEE ST1), [`esst3a`] (IEEE ST3A), [`sexs`]
+//!   (simplified), and [`exciter_slot`]: the one enum over them, built from a `.dyr` record.
 //!
 //! Every device with states implements [`Device`]; the plant places them in its state vector
 //! (`power::plant::initialisation`). Static loads have no state and no [`Device`] impl.
@@ -21,12 +24,19 @@ use nalgebra::DMatrix;
 
 pub mod blocks;
 pub mod esac1a;
+pub mod esst3a;
+pub mod exciter_slot;
+pub mod exdc2;
+pub mod exst1;
 pub mod governor;
 pub mod ieeest;
+pub mod ieeet1;
+pub mod ieeex1;
 pub mod induction_motor;
 pub mod lead_lag_pss;
 pub mod linear_vc;
 pub mod one_axis;
+pub mod sexs;
 pub mod slot;
 pub mod static_exciter;
 pub mod static_load;
