@@ -95,10 +95,14 @@ impl QuadraticSaturation {
     /// The curve through the two points (E1, SE(E1)) and (E2, SE(E2)), in either order.
     ///
     /// With Pi = SE(Ei)·Ei and both points above A, sqrt(P_hi/P_lo) = r = (E_hi − A)/(E_lo − A),
-    /// so `A = (r·E_lo − E_hi)/(r − 1)` and `B = P_hi/(E_hi − A)²`. A zero SE at the lower point
-    /// puts the threshold there (A = E_lo, which may be 0: the point (0, 0)), and SE(E1) = SE(E2)
-    /// = 0 is no saturation whatever E1 and E2 are. Errors (as text, the caller names the model):
-    /// a negative SE or E, E1 = E2 with some SE non-zero, a product SE·E that does not grow with E.
+    /// so `A = (r·E_lo − E_hi)/(r − 1)` and `B = P_hi/(E_hi − A)²`; a zero SE at the lower
+    /// (non-zero) voltage puts the threshold there, A = E_lo (the same formula's limit).
+    ///
+    /// No saturation: SE(E1) = SE(E2) = 0, or a point at zero voltage (E1 = 0 or E2 = 0: the
+    /// `.dyr` convention for "not given", as in ANDES's `kundur_full.dyr`, E1 = SE1 = 0,
+    /// E2 = SE2 = 1, which a literal fit would read as SE(x) = x). Errors (as text, the caller
+    /// names the model): a negative SE or E, E1 = E2 ≠ 0 with some SE non-zero, a product SE·E
+    /// that does not grow with E.
     pub fn from_points(e1: f64, se1: f64, e2: f64, se2: f64) -> Result<Self, String> {
         for (name, v) in [("E1", e1), ("SE1", se1), ("E2", e2), ("SE2", se2)] {
             if !v.is_finite() {
@@ -108,7 +112,7 @@ impl QuadraticSaturation {
                 return Err(format!("saturation point {name} = {v} must be ≥ 0"));
             }
         }
-        if se1 == 0.0 && se2 == 0.0 {
+        if (se1 == 0.0 && se2 == 0.0) || e1 == 0.0 || e2 == 0.0 {
             return Ok(Self::NONE);
         }
         if e1 == e2 {
@@ -129,7 +133,7 @@ impl QuadraticSaturation {
             ));
         }
         if plo == 0.0 {
-            // SE = 0 at the lower point (or the lower point is E = 0): the threshold is there.
+            // SE = 0 at the lower point: the threshold is there.
             return Ok(Self {
                 a: elo,
                 b: phi / ((ehi - elo) * (ehi - elo)),
@@ -206,10 +210,14 @@ mod tests {
         assert!((s.se(3.1) - 0.33).abs() < 1e-12);
         assert!((s.se(2.3) - 0.1).abs() < 1e-12);
         assert_eq!(s.se_times(s.a), 0.0);
-        // The point (0, 0) and (1, 1) (kundur_full.dyr's EXDC2): A = 0, B = 1, SE(x) = x.
-        let k = QuadraticSaturation::from_points(0.0, 0.0, 1.0, 1.0).unwrap();
-        assert_eq!((k.a, k.b), (0.0, 1.0));
-        assert_eq!(k.se(1.8), 1.8);
+        // A zero SE at the lower voltage: the threshold there.
+        let t = QuadraticSaturation::from_points(2.0, 0.0, 4.0, 0.5).unwrap();
+        assert_eq!((t.a, t.b), (2.0, 0.5));
+        // A point at zero voltage (kundur_full.dyr's EXDC2: 0, 0, 1, 1): no saturation.
+        assert_eq!(
+            QuadraticSaturation::from_points(0.0, 0.0, 1.0, 1.0).unwrap(),
+            QuadraticSaturation::NONE
+        );
         assert_eq!(
             QuadraticSaturation::from_points(0.0, 0.0, 0.0, 0.0).unwrap(),
             QuadraticSaturation::NONE

@@ -381,6 +381,36 @@ mod tests {
     }
 
     #[test]
+    fn initialise_agrees_with_andes_at_ieee14_generator_1() {
+        // GENROU_1 of ieee14 after ANDES 1.9's power flow and TDS initialisation (its machine
+        // dq frame: the magnitudes VE takes do not depend on the frame): VE = 3.7205404777120172,
+        // VB = 3.7112074173016834 (FEX with the standard's rounded 0.577), VM = 0.43584597156800897,
+        // VR = 1.671995548930254, Vref0 = 1.1135997774465245.
+        let efd0 = 1.6175148024842534;
+        let s = MachineSignals {
+            omega: 1.0,
+            vt: 1.0300000000000118,
+            v: Complex64::new(0.9086379337115653, 0.48505371395382757),
+            i: Complex64::new(0.5985710190356957, 0.5574388995416362),
+            xadifd: efd0,
+            ..Default::default()
+        };
+        let mut d = Esst3a::from_dyr(&IEEE14).unwrap();
+        let mut x = [0.0; 4];
+        d.initialise(efd0, &s, &mut x).unwrap();
+        assert!(
+            (d.ve(&s) - 3.7205404777120172).abs() < 1e-12,
+            "{}",
+            d.ve(&s)
+        );
+        assert!((d.vb(&s) - 3.7112074173016834).abs() < 1e-5);
+        assert!((x[3] - 0.43584597156800897).abs() < 1e-6);
+        assert!((x[2] - 1.671995548930254).abs() < 1e-7);
+        assert!((d.vref() - 1.1135997774465245).abs() < 1e-8, "{}", d.vref());
+        assert!(max_abs_derivative(&d, &x, &s) < 1e-12);
+    }
+
+    #[test]
     fn a_vref_step_settles_at_the_inner_loop_closed_form() {
         let (mut d, mut x) = initialised();
         let s = signals();

@@ -26,12 +26,13 @@
 //!   output in use is always clamped. IEEEX1 and IEEET1 have fixed limits, clamped in
 //!   `enforce_limits`.
 //! - Saturation: PSS/E's quadratic form `SE(EFD)·EFD = B·(EFD − A)²` above A, through the two
-//!   points ([`blocks::QuadraticSaturation`]). ANDES (`ExcQuadSat`) fits the same curve (its
-//!   `A = E2 − (E1 − E2)/(a − 1)`, `a = sqrt(SE1·E1/(SE2·E2))` is the same threshold). One
-//!   consequence both share: ANDES's `kundur_full.dyr` writes E1 = SE1 = 0, E2 = SE2 = 1, which
-//!   is the point (0, 0) and the point (1, 1), hence A = 0, B = 1 and SE(EFD) = EFD — a strong
-//!   saturation, not "none" (ANDES's source comment says these defaults mean none; its equations
-//!   do not). Saturation is none only when SE(E1) = SE(E2) = 0.
+//!   points ([`blocks::QuadraticSaturation`]); ANDES (`andes/models/exciter/saturation.py`,
+//!   `ExcQuadSat`) fits the same curve (its `A = E2 − (E1 − E2)/(a − 1)` with
+//!   `a = sqrt(SE1·E1/(SE2·E2))` is the same threshold). Where they part: ANDES switches
+//!   saturation off whenever SE1·E1 = 0 (its `a = 0` gate); here it is off when SE1 = SE2 = 0 or
+//!   a point is at zero voltage (E1 = 0 or E2 = 0, the case of `kundur_full.dyr`, E1 = SE1 = 0,
+//!   E2 = SE2 = 1, which both read as no saturation), while SE1 = 0 at an E1 > 0 is the fit's own
+//!   limit, a threshold A = E1 (ANDES: none).
 //! - KE = 0 in the data: PSS/E's convention for the DC exciters (quoted in the IEC 61970-302
 //!   description of ExcDC2A) is to compute the effective KE that makes the initial VR zero,
 //!   KE = −SE(EFD0); done in `initialise`.
@@ -414,14 +415,17 @@ mod tests {
     }
 
     #[test]
-    fn initialise_is_a_steady_state() {
-        let (d, x) = initialised(1.5, 1.03);
-        let s = signals(1.03);
+    fn initialise_is_a_steady_state_and_agrees_with_andes() {
+        // G1 of kundur_full after ANDES 1.9's power flow and TDS initialisation: EFD0 =
+        // 1.8965232530533755 at VT = 0.9999999965851382, where ANDES's EXDC2 has VR0 = EFD0 (no
+        // saturation) and Vref0 = 1.094826159237807.
+        let (efd0, vt) = (1.8965232530533755, 0.9999999965851382);
+        let (d, x) = initialised(efd0, vt);
+        let s = signals(vt);
         assert!(max_abs_derivative(&d, &x, &s) < 1e-12);
-        assert_eq!(d.output(&x, &s), 1.5);
-        // VR0 = (KE + SE(1.5))·1.5 = (1 + 1.5)·1.5 with SE(x) = x (A = 0, B = 1).
-        assert!((x[2] - 3.75).abs() < 1e-12);
-        assert!((d.vref() - (1.03 + 3.75 / 20.0)).abs() < 1e-12);
+        assert_eq!(d.output(&x, &s), efd0);
+        assert!((x[2] - efd0).abs() < 1e-15);
+        assert!((d.vref() - 1.094826159237807).abs() < 1e-12, "{}", d.vref());
     }
 
     #[test]
@@ -436,11 +440,10 @@ mod tests {
         assert!((dx[2] - 10.0).abs() < 1e-9, "{}", dx[2]);
         assert!((dx[1] - 0.01).abs() < 1e-12);
         assert_eq!(dx[3], 0.0);
-        // Final value, VT held: VF = 0, VR = 3.75 + KA·Δ = 3.95, and EFD + EFD² = 3.95.
-        simulate(&d, &mut x, &s, 1e-3, 40.0);
-        let efd_f = (-1.0 + (1.0_f64 + 4.0 * 3.95).sqrt()) / 2.0;
-        assert!((x[3] - efd_f).abs() < 1e-7, "{} vs {efd_f}", x[3]);
-        assert!((x[2] - 3.95).abs() < 1e-7);
+        // Final value, VT held: VF = 0, VR = KE·EFD0 + KA·Δ = 1.7, EFD = VR/KE = 1.7.
+        simulate(&d, &mut x, &s, 1e-3, 120.0);
+        assert!((x[3] - 1.7).abs() < 1e-7, "{}", x[3]);
+        assert!((x[2] - 1.7).abs() < 1e-7);
     }
 
     #[test]
@@ -452,10 +455,9 @@ mod tests {
         simulate(&d, &mut x, &s, 1e-3, 2.0);
         let hi = 5.2 * 1.03;
         assert!(x[2] <= hi + 1e-12 && x[2] > hi - 1e-9, "VR = {}", x[2]);
-        // EFD heads for the root of EFD + EFD² = VRMAX·VT.
+        // EFD heads for VRMAX·VT/KE.
         simulate(&d, &mut x, &s, 1e-3, 20.0);
-        let efd_max = (-1.0 + (1.0 + 4.0 * hi).sqrt()) / 2.0;
-        assert!((x[3] - efd_max).abs() < 1e-6);
+        assert!((x[3] - hi).abs() < 1e-6, "{}", x[3]);
         // The error reverses: VR leaves the limit at once.
         d.set_vref(v0 - 1.0);
         let mut dx = [0.0; 5];
@@ -472,20 +474,28 @@ mod tests {
     fn an_efd0_beyond_the_limit_is_refused_with_the_values() {
         let mut d = Exdc2::from_dyr(&KUNDUR).unwrap();
         let mut x = [0.0; 5];
-        // EFD0 = 2: VR0 = 2 + 4 = 6 > 5.2·1.0.
-        let e = d.initialise(2.0, &signals(1.0), &mut x).unwrap_err();
+        // EFD0 = 5.3: VR0 = KE·EFD0 = 5.3 > 5.2·1.0.
+        let e = d.initialise(5.3, &signals(1.0), &mut x).unwrap_err();
         assert_eq!(e.model, "EXDC2");
         assert!(e.message.contains("VRMAX·VT = 5.2"), "{}", e.message);
     }
 
     #[test]
-    fn ke_zero_makes_the_initial_vr_zero() {
+    fn saturation_and_ke_zero_make_the_initial_vr() {
+        // IEEE DC1A-like saturation, SE(2.3) = 0.1, SE(3.1) = 0.33; EFD0 = 3.1.
         let mut p = KUNDUR;
-        p[7] = 0.0;
+        (p[12], p[13], p[14], p[15]) = (2.3, 0.1, 3.1, 0.33);
         let mut d = Exdc2::from_dyr(&p).unwrap();
         let mut x = [0.0; 5];
-        d.initialise(1.5, &signals(1.0), &mut x).unwrap();
-        assert!((d.effective_ke() + 1.5).abs() < 1e-12);
+        d.initialise(3.1, &signals(1.0), &mut x).unwrap();
+        // VR0 = (KE + SE(3.1))·3.1 = 1.33·3.1.
+        assert!((x[2] - 1.33 * 3.1).abs() < 1e-12);
+        assert!(max_abs_derivative(&d, &x, &signals(1.0)) < 1e-12);
+        // KE = 0: KE = −SE(EFD0) = −0.33, VR0 = 0.
+        p[7] = 0.0;
+        let mut d = Exdc2::from_dyr(&p).unwrap();
+        d.initialise(3.1, &signals(1.0), &mut x).unwrap();
+        assert!((d.effective_ke() + 0.33).abs() < 1e-12);
         assert!(x[2].abs() < 1e-12);
         assert!(max_abs_derivative(&d, &x, &signals(1.0)) < 1e-12);
     }

@@ -285,6 +285,25 @@ mod tests {
     }
 
     #[test]
+    fn initialise_agrees_with_andes_at_ieee14_generator_2() {
+        // GENROU_2 of ieee14 after ANDES 1.9's TDS initialisation: EFD0 = 1.9709041251739947 at
+        // VT = 1.0300000000000578, Vref0 = 1.0694180825035378.
+        let mut d = Exst1::from_dyr(&IEEE14).unwrap();
+        let s = MachineSignals {
+            vt: 1.0300000000000578,
+            xadifd: 1.9709041251739947,
+            ..signals()
+        };
+        let mut x = [0.0; 4];
+        d.initialise(1.9709041251739947, &s, &mut x).unwrap();
+        assert!(
+            (d.vref() - 1.0694180825035378).abs() < 1e-12,
+            "{}",
+            d.vref()
+        );
+    }
+
+    #[test]
     fn a_vref_step_gives_the_closed_form_slope_and_final_value() {
         let (mut d, mut x) = initialised(&IEEE14, 1.9);
         let s = signals();
