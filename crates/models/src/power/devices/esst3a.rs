@@ -382,7 +382,7 @@ mod tests {
 
     #[test]
     fn initialise_agrees_with_andes_at_ieee14_generator_1() {
-        // GENROU_1 of ieee14 after ANDES 1.9's power flow and TDS initialisation (its machine
+        // GENROU_1 of ieee14 after ANDES 2.0.0's power flow and TDS initialisation (its machine
         // dq frame: the magnitudes VE takes do not depend on the frame): VE = 3.7205404777120172,
         // VB = 3.7112074173016834 (FEX with the standard's rounded 0.577), VM = 0.43584597156800897,
         // VR = 1.671995548930254, Vref0 = 1.1135997774465245.

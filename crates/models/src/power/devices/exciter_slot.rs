@@ -254,6 +254,41 @@ mod tests {
     }
 
     #[test]
+    fn the_andes_records_build_with_their_state_counts() {
+        let cases: [(&str, &[f64], usize); 3] = [
+            (
+                "EXDC2",
+                &[
+                    0.02, 20.0, 0.02, 1.0, 1.0, 5.2, -4.16, 1.0, 0.83, 0.0754, 1.246, 0.0, 0.0,
+                    0.0, 1.0, 1.0,
+                ],
+                5,
+            ),
+            (
+                "ESST3A",
+                &[
+                    0.02, 0.2, -0.2, 8.0, 1.0, 5.0, 20.0, 0.0, 99.0, -99.0, 1.0, 3.67, 0.435, 5.48,
+                    0.01, 0.0098, 3.86, 3.33, 0.4, 99.0, 0.0,
+                ],
+                4,
+            ),
+            (
+                "EXST1",
+                &[
+                    0.02, 99.0, -99.0, 0.0, 0.02, 50.0, 0.02, 9999.0, -9999.0, 0.0, 0.01, 1.0,
+                ],
+                4,
+            ),
+        ];
+        for (name, p, n) in cases {
+            let e = ExciterSlot::from_dyr(name, p).unwrap().unwrap();
+            assert_eq!((e.model(), e.state_count()), (name, n));
+            // One value more or less is refused.
+            assert!(ExciterSlot::from_dyr(name, &p[1..]).unwrap().is_err());
+        }
+    }
+
+    #[test]
     fn the_enum_delegates_initialise_output_and_derivatives() {
         let exst1 = [
             0.02, 99.0, -99.0, 0.0, 0.02, 50.0, 0.02, 9999.0, -9999.0, 0.0, 0.01, 1.0,

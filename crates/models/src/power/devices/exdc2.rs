@@ -416,7 +416,7 @@ mod tests {
 
     #[test]
     fn initialise_is_a_steady_state_and_agrees_with_andes() {
-        // G1 of kundur_full after ANDES 1.9's power flow and TDS initialisation: EFD0 =
+        // G1 of kundur_full after ANDES 2.0.0's power flow and TDS initialisation: EFD0 =
         // 1.8965232530533755 at VT = 0.9999999965851382, where ANDES's EXDC2 has VR0 = EFD0 (no
         // saturation) and Vref0 = 1.094826159237807.
         let (efd0, vt) = (1.8965232530533755, 0.9999999965851382);

@@ -286,7 +286,7 @@ mod tests {
 
     #[test]
     fn initialise_agrees_with_andes_at_ieee14_generator_2() {
-        // GENROU_2 of ieee14 after ANDES 1.9's TDS initialisation: EFD0 = 1.9709041251739947 at
+        // GENROU_2 of ieee14 after ANDES 2.0.0's TDS initialisation: EFD0 = 1.9709041251739947 at
         // VT = 1.0300000000000578, Vref0 = 1.0694180825035378.
         let mut d = Exst1::from_dyr(&IEEE14).unwrap();
         let s = MachineSignals {
