@@ -19,6 +19,9 @@
 //!   [`governor_slot`];
 //! - slot stabilisers of `.dyr` records: [`ieeest_dyr`] (PSS/E IEEEST over [`ieeest`]'s
 //!   equations), [`st2cut`] (PSS/E ST2CUT), gathered in [`stabiliser_slot`].
+//! - the PSS/E exciters as slot devices: [`exdc2`] (IEEE DC2), [`ieeex1`] (IEEE DC1),
+//!   [`ieeet1`] (IEEE 1968 type 1), [`exst1`] (IEEE ST1), [`esst3a`] (IEEE ST3A), [`sexs`]
+//!   (simplified), and [`exciter_slot`]: the one enum over them, built from a `.dyr` record.
 //!
 //! Every device with states implements [`Device`]; the plant places them in its state vector
 //! (`power::plant::initialisation`). Static loads have no state and no [`Device`] impl.
@@ -27,7 +30,10 @@ use nalgebra::DMatrix;
 
 pub mod blocks;
 pub mod esac1a;
+pub mod esst3a;
 pub mod exciter_slot;
+pub mod exdc2;
+pub mod exst1;
 pub mod gencls;
 pub mod genrou;
 pub mod governor;
@@ -36,11 +42,14 @@ pub mod hygov;
 pub mod ieeeg1;
 pub mod ieeest;
 pub mod ieeest_dyr;
+pub mod ieeet1;
+pub mod ieeex1;
 pub mod induction_motor;
 pub mod lead_lag_pss;
 pub mod linear_vc;
 pub mod machine_slot;
 pub mod one_axis;
+pub mod sexs;
 pub mod slot;
 pub mod st2cut;
 pub mod stabiliser_slot;

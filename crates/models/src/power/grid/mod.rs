@@ -32,7 +32,7 @@ use thiserror::Error;
 
 use crate::numeric::math;
 use crate::power::case::Case;
-use crate::power::devices::exciter_slot::{self, ExciterSlot};
+use crate::power::devices::exciter_slot::ExciterSlot;
 use crate::power::devices::governor_slot::GovernorSlot;
 use crate::power::devices::machine_slot::{self, MachineSlot};
 use crate::power::devices::slot::{MachineSignals, SlotDevice};
@@ -77,7 +77,7 @@ pub enum GridError {
     /// The `.dyr` holds models gridfmu does not have.
     #[error(
         "the dynamic data hold models gridfmu does not have: {}; gridfmu has machines {}, exciters {}, stabilisers {}, governors {}; pass --drop-unsupported to run without them (each dropped record is reported)",
-        list_counts(.models), machine_slot::SUPPORTED.join(" "), list_or_none(exciter_slot::SUPPORTED), list_or_none(StabiliserSlot::SUPPORTED), list_or_none(GovernorSlot::SUPPORTED)
+        list_counts(.models), machine_slot::SUPPORTED.join(" "), list_or_none(ExciterSlot::SUPPORTED), list_or_none(StabiliserSlot::SUPPORTED), list_or_none(GovernorSlot::SUPPORTED)
     )]
     Unsupported {
         /// Model name and its number of records.
@@ -220,7 +220,7 @@ enum Role {
 fn role_of(model: &str) -> Option<Role> {
     if machine_slot::SUPPORTED.contains(&model) {
         Some(Role::Machine)
-    } else if exciter_slot::SUPPORTED.contains(&model) {
+    } else if ExciterSlot::SUPPORTED.contains(&model) {
         Some(Role::Exciter)
     } else if StabiliserSlot::SUPPORTED.contains(&model) {
         Some(Role::Stabiliser)
