@@ -4,12 +4,16 @@ use std::fmt::Write as _;
 
 use anyhow::Context as _;
 use gridfmu::power::case::{CaseError, DEFAULT_CASE, load_case};
-use gridfmu::power::powerflow::{PowerFlowReport, solve_case};
+use gridfmu::power::import::{is_network_file, read_network};
+use gridfmu::power::powerflow::{
+    PowerFlowOptions, PowerFlowReport, PowerFlowSolution, solve_case, solve_network,
+};
 
 /// Arguments of `gridfmu powerflow`.
 #[derive(Debug, Clone, clap::Args)]
 pub struct PowerflowArgs {
-    /// Built-in case name (ne39-paper, ne39-paper-a, ne39-paper-cgmes, ne39-pai) or path of a case file (TOML).
+    /// Built-in case name (ne39-paper, ne39-paper-a, ne39-paper-cgmes, ne39-pai), path of a case
+    /// file (TOML), or of a network file: PSS/E `.raw` (revisions 32-34) or MATPOWER `.m`.
     #[arg(long, value_name = "NAME|FILE", default_value = DEFAULT_CASE)]
     pub case: String,
     /// Print the report as JSON instead of a table.
@@ -19,20 +23,43 @@ pub struct PowerflowArgs {
 
 /// Solve the case's power flow (listed loads plus its terminal motors) and print the report.
 pub fn run(args: &PowerflowArgs) -> anyhow::Result<()> {
-    let case = load_case(&args.case).map_err(|e| match e {
-        // These two name the case themselves.
-        CaseError::Parse { .. } | CaseError::NotFound { .. } => anyhow::Error::new(e),
-        other => anyhow::Error::new(other).context(format!("invalid case '{}'", args.case)),
-    })?;
-    let solution =
-        solve_case(&case).with_context(|| format!("power flow of case '{}'", case.name))?;
-    let report = PowerFlowReport::new(&case, &solution);
+    let (report, notes) = if is_network_file(&args.case) {
+        imported(&args.case)?
+    } else {
+        (builtin_or_toml(&args.case)?, Vec::new())
+    };
     if args.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
         print!("{}", render_table(&report));
+        for n in &notes {
+            println!("note: {n}");
+        }
     }
     Ok(())
+}
+
+/// The power flow of a PSS/E or MATPOWER network file (no machine data: the network tables are
+/// checked, the loads are the imported ones) and the reader's notes.
+fn imported(path: &str) -> anyhow::Result<(PowerFlowReport, Vec<String>)> {
+    let imported = read_network(std::path::Path::new(path))?;
+    let case = &imported.case;
+    let solution: PowerFlowSolution = solve_network(case, &[], &PowerFlowOptions::default())
+        .with_context(|| format!("power flow of case '{path}'"))?;
+    Ok((PowerFlowReport::new(case, &solution), imported.notes))
+}
+
+/// The power flow of a built-in case or a TOML case file (as before network files were read).
+fn builtin_or_toml(name: &str) -> anyhow::Result<PowerFlowReport> {
+    let args_case = name;
+    let case = load_case(args_case).map_err(|e| match e {
+        // These two name the case themselves.
+        CaseError::Parse { .. } | CaseError::NotFound { .. } => anyhow::Error::new(e),
+        other => anyhow::Error::new(other).context(format!("invalid case '{args_case}'")),
+    })?;
+    let solution =
+        solve_case(&case).with_context(|| format!("power flow of case '{}'", case.name))?;
+    Ok(PowerFlowReport::new(&case, &solution))
 }
 
 /// Human-readable table of a report, with units.

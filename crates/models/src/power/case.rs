@@ -1088,6 +1088,40 @@ impl Case {
         self.check_connected(&index)
     }
 
+    /// Check the network tables only (buses, branches, generators, connectivity, finite numbers,
+    /// base and frequency): what a power flow needs, without the machine, motor, load-composition
+    /// and sequence data that [`Case::validate`] demands. For networks read from PSS/E or MATPOWER
+    /// files ([`crate::power::import`]), which carry no machine data: a branch may have a negative
+    /// reactance (series capacitors, the star branches of three-winding transformers) or resistance,
+    /// but not a zero impedance.
+    pub fn validate_network(&self) -> Result<(), CaseError> {
+        check_finite(self)?;
+        positive("base_mva", self.base_mva)?;
+        positive("frequency_hz", self.frequency_hz)?;
+        let index = self.check_buses()?;
+        for (i, br) in self.branches.iter().enumerate() {
+            known_bus(&index, &format!("branches[{i}].from"), br.from)?;
+            known_bus(&index, &format!("branches[{i}].to"), br.to)?;
+            if br.r == 0.0 && br.x == 0.0 {
+                return Err(invalid(
+                    &format!("branches[{i}].x"),
+                    br.x,
+                    "a branch needs a non-zero impedance",
+                ));
+            }
+            non_negative(&format!("branches[{i}].ratio"), br.ratio)?;
+            if br.from == br.to {
+                return Err(invalid(
+                    &format!("branches[{i}].to"),
+                    f64::from(br.to),
+                    "a branch must join two different buses",
+                ));
+            }
+        }
+        self.check_generators(&index)?;
+        self.check_connected(&index)
+    }
+
     /// Map from bus number to its position in `buses` (the row/column of [`crate::power::powerflow::ybus`]).
     pub fn bus_index(&self) -> HashMap<u32, usize> {
         self.buses

@@ -243,6 +243,20 @@ pub fn solve(
     Ok(problem.solution(case, &y, &v, iterations, mismatch_pu))
 }
 
+/// [`solve`] for a network without machine data (an imported PSS/E or MATPOWER case): the case is
+/// checked by [`Case::validate_network`] instead of [`Case::validate`]; everything else is the same.
+pub fn solve_network(
+    case: &Case,
+    extra: &[BusDemand],
+    options: &PowerFlowOptions,
+) -> Result<PowerFlowSolution, PowerFlowError> {
+    case.validate_network()?;
+    let problem = Problem::new(case, extra)?;
+    let y = ybus(case);
+    let (v, iterations, mismatch_pu) = newton(&problem, &y, options)?;
+    Ok(problem.solution(case, &y, &v, iterations, mismatch_pu))
+}
+
 /// The data of one solve, in per unit and bus order.
 struct Problem {
     /// Scheduled injection (generation − load) (pu); only P at PV and P, Q at PQ buses are used.

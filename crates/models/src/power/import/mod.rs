@@ -13,6 +13,8 @@ use thiserror::Error;
 use super::case::Case;
 
 pub mod dyr;
+pub mod matpower;
+pub mod raw;
 
 /// Why a file could not be read: always with the file, the line (1-based) and the record.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -137,7 +139,131 @@ pub struct ImportedCase {
     pub loads: Vec<ImportedLoad>,
     /// Bus names by bus number (PSS/E's `NAME`; empty where the format has none).
     pub bus_names: Vec<(u32, String)>,
+    /// Area names by area number (PSS/E's area data; empty for MATPOWER).
+    pub area_names: Vec<(u32, String)>,
+    /// Zone names by zone number (PSS/E's zone data; empty for MATPOWER).
+    pub zone_names: Vec<(u32, String)>,
+    /// Owner names by owner number (PSS/E's owner data; empty for MATPOWER).
+    pub owner_names: Vec<(u32, String)>,
     /// What the reader converted or left out, one sentence each (three-winding transformers
     /// replaced by their star point, switched shunts fixed at their initial value, …).
     pub notes: Vec<String>,
+}
+
+/// Whether `name` is a network file this module reads: a `.raw` or `.m` extension, any case.
+pub fn is_network_file(name: &str) -> bool {
+    network_kind(std::path::Path::new(name)).is_some()
+}
+
+/// The two network formats, by extension.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum NetworkKind {
+    Raw,
+    Matpower,
+}
+
+fn network_kind(path: &std::path::Path) -> Option<NetworkKind> {
+    let ext = path.extension()?.to_str()?.to_ascii_lowercase();
+    match ext.as_str() {
+        "raw" => Some(NetworkKind::Raw),
+        "m" => Some(NetworkKind::Matpower),
+        _ => None,
+    }
+}
+
+/// Reads a network file by its extension (case-insensitive): `.raw` with [`raw::read`], `.m` with
+/// [`matpower::read`]; any other extension is an [`ImportError::Io`].
+pub fn read_network(path: &std::path::Path) -> Result<ImportedCase, ImportError> {
+    match network_kind(path) {
+        Some(NetworkKind::Raw) => raw::read(path),
+        Some(NetworkKind::Matpower) => matpower::read(path),
+        None => Err(ImportError::Io {
+            file: path.display().to_string(),
+            message: "not a network file (expected the extension .raw or .m)".to_string(),
+        }),
+    }
+}
+
+/// Reads a file as text (invalid UTF-8 replaced), for the readers.
+fn read_text(path: &std::path::Path) -> Result<(String, String), ImportError> {
+    let file = path.display().to_string();
+    let bytes = std::fs::read(path).map_err(|e| ImportError::Io {
+        file: file.clone(),
+        message: e.to_string(),
+    })?;
+    Ok((String::from_utf8_lossy(&bytes).into_owned(), file))
+}
+
+/// A [`Case`] holding only a network: the given tables, no machines, motors or terminal motors;
+/// the other sections at neutral values (every load constant power, the sequence and fault
+/// defaults of the built-in cases) so that the case serialises and the power flow
+/// ([`crate::power::powerflow::solve_network`]) takes it.
+pub fn network_case(
+    name: &str,
+    description: &str,
+    source: &str,
+    base_mva: f64,
+    frequency_hz: f64,
+) -> Case {
+    use super::case::{
+        ExponentialLoad, FaultDefaults, Impedance, LoadComposition, LoadTorque, Motors,
+        NegativeSequenceGenerator, NegativeSequenceMotor, SequenceAssumptions, Stability,
+    };
+    Case {
+        name: name.to_string(),
+        description: description.to_string(),
+        source: source.to_string(),
+        base_mva,
+        frequency_hz,
+        buses: Vec::new(),
+        generators: Vec::new(),
+        branches: Vec::new(),
+        machines: Vec::new(),
+        motors: Motors {
+            parameter_set: String::new(),
+            parameter_sets: Default::default(),
+            loading_factor: 0.7,
+            torque: LoadTorque { a: 1.0, b: 0.0 },
+            terminal: Vec::new(),
+        },
+        loads: LoadComposition {
+            constant_impedance: 0.0,
+            constant_power: 1.0,
+            constant_power_to_z_below_pu: 0.0,
+            exciting_current: 0.0,
+            exciting_current_model: ExponentialLoad {
+                p_exponent: 2.0,
+                q_exponent: 2.0,
+            },
+            motor: 0.0,
+            motor_at: Vec::new(),
+        },
+        sequence: SequenceAssumptions {
+            negative_generator: NegativeSequenceGenerator::XdPrime,
+            negative_motor: NegativeSequenceMotor::RsPlusJxPrime,
+            zero_line_r_factor: 3.0,
+            zero_line_x_factor: 3.0,
+            zero_line_b_factor: 0.6,
+            transformers: Vec::new(),
+            grounded_generator_buses: Vec::new(),
+            loads_grounded: false,
+        },
+        faults: FaultDefaults {
+            three_phase_impedance: Impedance { r: 0.0, x: 1e-4 },
+            unbalanced_zf: Impedance { r: 0.0, x: 0.0 },
+        },
+        stability: Stability {
+            loss_of_synchronism_deg: 180.0,
+        },
+    }
+}
+
+/// A number as PSS/E and MATPOWER write them: Fortran `1.D0` too; finite only.
+fn parse_number(t: &str) -> Option<f64> {
+    let v: f64 = if t.contains(['D', 'd']) {
+        t.replace(['D', 'd'], "E").parse().ok()?
+    } else {
+        t.parse().ok()?
+    };
+    v.is_finite().then_some(v)
 }
