@@ -583,3 +583,123 @@ pub fn parse(text: &str, file: &str) -> Result<ImportedCase, ImportError> {
         notes,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const CASE: &str = "function mpc = t3\n\
+% a three-bus case written for these tests\n\
+mpc.version = '2';\n\
+mpc.baseMVA = 50;\n\
+mpc.bus = [\n\
+\t1\t3\t0\t0\t0\t0\t1\t1.02\t0\t230\t1\t1.1\t0.9;\n\
+\t2\t2\t10\t5\t0\t2.5\t1\t1\t0\t230\t1\t1.1\t0.9; % comment\n\
+\t3\t1\t20, 8, 1, 0, 2, 1, -1, 230, 1, 1.1, ...\n\
+\t 0.9\n\
+\t4\t4\t0\t0\t0\t0\t1\t1\t0\t230\t1\t1.1\t0.9;\n\
+];\n\
+mpc.gen = [\n\
+\t1\t20\t0\t99\t-99\t1.02\t100\t1\t50\t0\t0;\n\
+\t2\t10\t0\t99\t-99\t1.01\t80\t1\t50\t0;\n\
+\t2\t5\t0\t99\t-99\t1.01\t60\t0\t50\t0;\n\
+];\n\
+mpc.branch = [\n\
+\t1\t2\t0.01\t0.1\t0.02\t100\t0\t0\t0\t0\t1\t-360\t360;\n\
+\t2\t3\t0.01\t-0.1\t0\t0\t0\t0\t1.05\t3\t1;\n\
+\t3\t4\t0.01\t0.1\t0\t0\t0\t0\t0\t0\t1;\n\
+];\n\
+mpc.gencost = [ 2 0 0 3 0.1 1 0; ];\n\
+mpc.bus_name = { 'A'; 'B'; };\n";
+
+    #[test]
+    fn tables_rows_and_conversions() {
+        let c = parse(CASE, "t3.m").unwrap();
+        let case = &c.case;
+        assert_eq!(case.base_mva, 50.0);
+        assert_eq!(case.buses.len(), 3);
+        assert_eq!(case.buses[2].vmin, 0.9);
+        assert_eq!(case.buses[1].bs_mvar, 2.5);
+        assert_eq!(case.buses[2].va_deg, -1.0);
+        assert_eq!(case.generators.len(), 3);
+        assert_eq!(case.generators[2].status, 0);
+        assert_eq!(
+            c.generators
+                .iter()
+                .map(|g| (g.bus, g.id.as_str(), g.mbase_mva, g.x_source))
+                .collect::<Vec<_>>(),
+            vec![
+                (1, "1", 100.0, 0.0),
+                (2, "1", 80.0, 0.0),
+                (2, "2", 60.0, 0.0)
+            ]
+        );
+        assert_eq!(case.branches.len(), 2);
+        assert_eq!(
+            (case.branches[1].ratio, case.branches[1].angle_deg),
+            (1.05, 3.0)
+        );
+        assert_eq!(c.loads.len(), 2);
+        assert_eq!(c.loads[1].pq, (20.0, 8.0));
+        assert_eq!(c.loads[1].at.line, 8);
+        assert!(c.notes.iter().any(|n| n.contains("isolated")));
+        assert!(case.validate_network().is_ok());
+    }
+
+    #[test]
+    fn errors_name_file_line_and_row() {
+        let e = parse(&CASE.replace("\t20\t0\t99", "\t2x\t0\t99"), "a.m")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("a.m:13: generator 1 at bus 1: column 2 (PG)"),
+            "{e}"
+        );
+        let e = parse(
+            &CASE.replace("\t2\t3\t0.01\t-0.1", "\t2\t7\t0.01\t-0.1"),
+            "b.m",
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.starts_with("b.m:19: branch 2 (2-7): bus 7 is not in mpc.bus"),
+            "{e}"
+        );
+        let e = parse(&CASE.replace("1.1\t0.9;\n\t2", "1.1;\n\t2"), "c.m")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("c.m:6: bus 1: 12 columns, at least 13"),
+            "{e}"
+        );
+        let e = parse(&CASE.replace("mpc.branch = [", "mpc.branchX = ["), "d.m")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("no `mpc.branch"), "{e}");
+        let cut = &CASE[..CASE.find("mpc.gen").unwrap() + 30];
+        let e = parse(cut, "e.m").unwrap_err().to_string();
+        assert!(
+            e.starts_with("e.m:12: mpc.gen: the file ends inside the matrix"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn hostile_inputs_never_panic() {
+        for t in [
+            "",
+            "mpc.bus = [",
+            "mpc.bus = [ 1 2 3 ]",
+            "mpc.baseMVA = ;",
+            "mpc.bus = [ ; ; ]; mpc.gen = []; mpc.branch = [];",
+            "mpc.bus = [ 1 3 0 0 0 0 1 1 0 1 1 1 1 ];\nmpc.gen=[1 0 0 0 0 1 1 1 0 0];\nmpc.branch=[];",
+            "'",
+            "mpc.bus = [ 1e999 ];",
+            "...\n...",
+            "a'b = [",
+            "mpc.bus = [ -4294967297 3 0 0 0 0 1 1 0 1 1 1 1 ];",
+        ] {
+            let _ = parse(t, "h.m");
+        }
+    }
+}

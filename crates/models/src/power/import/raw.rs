@@ -720,13 +720,13 @@ fn branch(rec: &Rec<'_>, data: &mut Data) -> Result<(), ImportError> {
         end_shunts: [
             (
                 from,
-                rec.num(shunt, "GI", 0.0)?,
-                rec.num(shunt + 1, "BI", 0.0)?,
+                rec.num(shunt, "GI", 0.0)? * data.sbase,
+                rec.num(shunt + 1, "BI", 0.0)? * data.sbase,
             ),
             (
                 to,
-                rec.num(shunt + 2, "GJ", 0.0)?,
-                rec.num(shunt + 3, "BJ", 0.0)?,
+                rec.num(shunt + 2, "GJ", 0.0)? * data.sbase,
+                rec.num(shunt + 3, "BJ", 0.0)? * data.sbase,
             ),
         ],
         line: rec.line,
@@ -1347,4 +1347,250 @@ fn assemble(
         owner_names: data.owners,
         notes,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A three-bus v33 case written for these tests: every section read, a two- and a
+    /// three-winding transformer, a switched shunt, empty fields, comments.
+    const V33: &str = "0, 100.0, 33, 0, 1, 50.0 / test case\n\
+TITLE ONE\n\
+TITLE TWO\n\
+1,'ONE  ', 230.0, 3, 1, 1, 1, 1.02, 0.0\n\
+2,'TWO', 230.0, 2, 1, 2, 1, 1.0, -1.0\n\
+3,'THREE', 115.0, 1, 2, 1, 1, 0.98, -3.0\n\
+4,'FOUR', 13.8, 1, 1, 1, 1, 1.0, -2.0\n\
+9,'ISOL', 13.8, 4, 1, 1, 1, 1.0, 0.0\n\
+0 / END OF BUS DATA\n\
+3,'1 ',1, 1, 1, 50.0, 10.0, 20.0, 5.0, 10.0, -4.0, 1\n\
+3,'2 ',0, 1, 1, 99.0, 9.0\n\
+9,'1 ',1, 1, 1, 1.0, 1.0\n\
+0 / END OF LOAD DATA\n\
+3,'1 ',1, 2.0, 30.0\n\
+0 / END OF FIXED SHUNT DATA\n\
+1,'1 ', 100.0, 0.0, 999, -999, 1.02, 0, 200.0, 0.0, 0.25, 0, 0, 1.0, 1, 100.0, 300, 0\n\
+2,'1 ', 80.0, 0.0, 999, -999, 1.01, 5, 150.0, 0.003, 0.3, 0, 0, 1.0, 1, 100.0, 200, 0\n\
+2,'2 ', 0.0, 0.0, 999, -999, 1.01,  ,  ,  , , 0, 0, 1.0, 0\n\
+0 / END OF GENERATOR DATA\n\
+1, 2,'1 ', 0.01, 0.1, 0.02, 100, 0, 0, 0.0, 0.01, 0.0, 0.01, 1\n\
+1, 2,'2 ', 0.01, -0.05, 0.0, 100, 0, 0, 0, 0, 0, 0, 0\n\
+0 / END OF BRANCH DATA\n\
+2, 3, 0,'1 ',1,2,1, 0.0, -0.02, 2,'T1',1\n\
+ 0.002, 0.08, 50.0\n\
+1.05, 0.0, 30.0, 100, 110, 120\n\
+1.0, 0.0\n\
+1, 3, 4,'1 ',1,1,1, 0, 0, 2,'T3',1\n\
+ 0.01, 0.10, 100.0, 0.02, 0.20, 100.0, 0.03, 0.30, 100.0, 1.01, -1.5\n\
+1.0, 0, 0\n\
+1.02, 0, 0\n\
+0.98, 0, 0\n\
+0 / END OF TRANSFORMER DATA\n\
+1, 1, 0, 10, 'AREA ONE'\n\
+0 / END OF AREA DATA\n\
+0 / two-terminal\n\
+0 / vsc\n\
+0 / impedance correction\n\
+0 / mtdc\n\
+0 / msline\n\
+1, 'ZONE A'\n\
+0 / END OF ZONE DATA\n\
+0 / inter-area\n\
+1, 'OWNER X'\n\
+0 / END OF OWNER DATA\n\
+0 / facts\n\
+3, 1, 0, 1, 1.05, 0.95, 0, 100.0, '', 12.5, 1, 12.5\n\
+0 / END OF SWITCHED SHUNT DATA\n\
+0 / gne\n\
+Q\n";
+
+    #[test]
+    fn every_section_of_v33_is_read_and_converted() {
+        let c = parse(V33, "t.raw").unwrap();
+        let case = &c.case;
+        assert_eq!((case.base_mva, case.frequency_hz), (100.0, 50.0));
+        // Buses 1..4 and the star bus 10 (above the isolated 9, which is left out).
+        let numbers: Vec<u32> = case.buses.iter().map(|b| b.bus).collect();
+        assert_eq!(numbers, vec![1, 2, 3, 4, 10]);
+        let types: Vec<BusType> = case.buses.iter().map(|b| b.bus_type).collect();
+        assert_eq!(
+            types,
+            vec![
+                BusType::REF,
+                BusType::PV,
+                BusType::PQ,
+                BusType::PQ,
+                BusType::PQ
+            ]
+        );
+        // Load at V0 = 0.98: 50 + 20·0.98 + 10·0.98², Q: 10 + 5·0.98 − (−4)·0.98²; the
+        // out-of-service load is kept but not counted.
+        let b3 = &case.buses[2];
+        assert!((b3.pd_mw - (50.0 + 20.0 * 0.98 + 10.0 * 0.98 * 0.98)).abs() < 1e-12);
+        assert!((b3.qd_mvar - (10.0 + 5.0 * 0.98 + 4.0 * 0.98 * 0.98)).abs() < 1e-12);
+        assert_eq!(c.loads.len(), 2);
+        assert!(!c.loads[1].in_service);
+        assert_eq!(c.loads[0].admittance, (10.0, 4.0));
+        // Fixed shunt 2 + j30, switched shunt at BINIT 12.5.
+        assert_eq!((b3.gs_mw, b3.bs_mvar), (2.0, 42.5));
+        // Line-end shunts of the in-service line (0.01 pu each side) on bus 1 and 2; the
+        // magnetizing B of T1 (−0.02 pu) on bus 2.
+        assert!((case.buses[0].bs_mvar - 1.0).abs() < 1e-12);
+        assert!((case.buses[1].bs_mvar - (1.0 - 2.0)).abs() < 1e-12);
+        // Generators: the empty fields take PSS/E's defaults (MBASE = SBASE, ZX = 1).
+        assert_eq!(case.generators.len(), 3);
+        assert_eq!(c.generators[2].mbase_mva, 100.0);
+        assert_eq!(c.generators[2].x_source, 1.0);
+        assert_eq!(case.generators[2].status, 0);
+        assert_eq!(
+            (c.generators[1].r_source, c.generators[1].x_source),
+            (0.003, 0.3)
+        );
+        // Branches: two lines, the two-winding transformer (CZ 2: ×100/50), three star branches.
+        assert_eq!(case.branches.len(), 6);
+        assert_eq!(case.branches[1].x, -0.05);
+        assert_eq!(case.branches[1].status, 0);
+        let t1 = &case.branches[2];
+        assert_eq!((t1.from, t1.to), (2, 3));
+        assert!((t1.r - 0.004).abs() < 1e-15 && (t1.x - 0.16).abs() < 1e-15);
+        assert_eq!((t1.ratio, t1.angle_deg, t1.rate_a_mva), (1.05, 30.0, 100.0));
+        let star: Vec<(u32, u32, f64, f64)> = case.branches[3..]
+            .iter()
+            .map(|b| (b.from, b.to, b.x, b.ratio))
+            .collect();
+        assert_eq!(star[0].0, 1);
+        assert_eq!(star[1].0, 3);
+        assert_eq!(star[2].0, 4);
+        assert!(star.iter().all(|s| s.1 == 10));
+        // X1 = (0.1 + 0.3 − 0.2)/2, X2 = (0.1 + 0.2 − 0.3)/2, X3 = (0.2 + 0.3 − 0.1)/2.
+        assert!((star[0].2 - 0.1).abs() < 1e-15);
+        assert!(star[1].2.abs() < 1e-15 || star[1].2 == 0.0);
+        assert!((star[2].2 - 0.2).abs() < 1e-15);
+        assert_eq!((star[1].3, star[2].3), (1.02, 0.98));
+        assert_eq!((case.buses[4].vm, case.buses[4].va_deg), (1.01, -1.5));
+        assert_eq!(c.area_names, vec![(1, "AREA ONE".to_string())]);
+        assert_eq!(c.zone_names, vec![(1, "ZONE A".to_string())]);
+        assert_eq!(c.owner_names, vec![(1, "OWNER X".to_string())]);
+        assert!(c.bus_names.contains(&(1, "ONE".to_string())));
+        let notes = c.notes.join("\n");
+        for n in ["star bus 10", "BINIT", "IREG", "isolated", "constant power"] {
+            assert!(notes.contains(n), "{n} missing in {notes}");
+        }
+    }
+
+    #[test]
+    fn v34_skips_system_wide_and_switching_data_and_moves_the_generator_fields() {
+        let text = "0, 100.0, 34, 0, 0, 60.0\nA\nB\n\
+GENERAL, THRSHZ=0.0001, PQBRAK=0.7\n\
+RATING, 1, \"RATE1 \", \"RATING SET 1\"\n\
+0 / END OF SYSTEM-WIDE DATA\n\
+@!   I,'NAME', BASKV, IDE\n\
+1,'A', 230.0, 3\n\
+2,'B', 230.0, 2\n\
+0 / END OF BUS DATA\n\
+0 / END OF LOAD DATA\n\
+0 / END OF FIXED SHUNT DATA\n\
+1,'1', 10.0, 0.0, 99, -99, 1.03, 0, 0, 500.0, 0.0, 0.2, 0, 0, 1, 1\n\
+2,'1', 10.0, 0.0, 99, -99, 1.01, 0, 0, 300.0, 0.0, 0.2, 0, 0, 1, 1\n\
+0 / END OF GENERATOR DATA\n\
+1, 2,'1 ', 0.01, 0.1, 0.0, 'L1', 100, 0,0,0,0,0,0,0,0,0,0,0, 0,0,0,0, 1\n\
+0 / END OF BRANCH DATA\n\
+1, 2, '@1', 0.0, 0.0001, 0, 0,0,0,0,0,0,0,0,0,0,0, 1\n\
+0 / END OF SYSTEM SWITCHING DEVICE DATA\n\
+0\n0\n0\n0\n0\n0\n0\n0\n0\n0\n0\n0\n0\nQ\n";
+        let c = parse(text, "v34.raw").unwrap();
+        assert_eq!(c.case.buses.len(), 2);
+        assert_eq!(c.generators[0].mbase_mva, 500.0);
+        assert_eq!(c.generators[1].x_source, 0.2);
+        assert_eq!(c.case.branches[0].status, 1);
+        assert!(
+            c.notes
+                .iter()
+                .any(|n| n.contains("system switching device"))
+        );
+    }
+
+    #[test]
+    fn errors_name_file_line_record_and_field() {
+        let bad_gen = V33.replace("2,'1 ', 80.0, 0.0, 999", "2,'1 ', 8x0, 0.0, 999");
+        let e = parse(&bad_gen, "g.raw").unwrap_err().to_string();
+        assert!(
+            e.starts_with("g.raw:17: generator at bus 2 id '1': field 3 (PG): `8x0`"),
+            "{e}"
+        );
+        let bad_bus = V33.replace("3,'THREE', 115.0, 1,", "3,'THREE', 115.0, 7,");
+        let e = parse(&bad_bus, "b.raw").unwrap_err().to_string();
+        assert!(e.starts_with("b.raw:6: bus 3: field 4 (IDE)"), "{e}");
+        let unknown = V33.replace("3,'1 ',1, 2.0, 30.0", "5,'1 ',1, 2.0, 30.0");
+        let e = parse(&unknown, "s.raw").unwrap_err().to_string();
+        assert!(e.starts_with("s.raw:14: fixed shunt at bus 5:"), "{e}");
+        let e = parse("0, 100.0, 30\nA\nB\n", "r.raw")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("r.raw:1: case identification: field 3 (REV)"),
+            "{e}"
+        );
+        let zero = V33.replace("1, 2,'1 ', 0.01, 0.1,", "1, 2,'1 ', 0.0, 0.0,");
+        let e = parse(&zero, "z.raw").unwrap_err().to_string();
+        assert!(
+            e.starts_with("z.raw:20: branch 1-2 circuit '1': R = X = 0"),
+            "{e}"
+        );
+        let quote = V33.replace("'TWO'", "'TWO");
+        let e = parse(&quote, "q.raw").unwrap_err().to_string();
+        assert!(e.contains("q.raw:5") && e.contains("unclosed quote"), "{e}");
+    }
+
+    #[test]
+    fn truncated_files_are_errors_naming_where_they_end() {
+        let lines: Vec<&str> = V33.lines().collect();
+        // Every prefix ending before the switched-shunt section's `0` record is an error.
+        let last_needed = lines
+            .iter()
+            .position(|l| l.contains("END OF SWITCHED SHUNT"))
+            .unwrap();
+        for n in 0..=last_needed {
+            let prefix = lines[..n].join("\n");
+            let e = parse(&prefix, "cut.raw");
+            assert!(e.is_err(), "prefix of {n} lines accepted");
+        }
+        let e = parse(&lines[..25].join("\n"), "cut.raw")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("transformer 2-3 circuit '1'") && e.contains("ends inside the record"),
+            "{e}"
+        );
+        let e = parse(&lines[..10].join("\n"), "cut.raw")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("ends inside the load data"), "{e}");
+    }
+
+    #[test]
+    fn q_ends_the_data_early_and_hostile_inputs_never_panic() {
+        let early = "0,100,33\nA\nB\n1,'A',230,3\n0\nQ\n";
+        // Bus 1 is a swing bus without a generator: read, and the network check refuses it.
+        let c = parse(early, "e.raw").unwrap();
+        assert!(c.case.validate_network().is_err());
+        for t in [
+            "",
+            "0",
+            "0,",
+            ",,,,",
+            "0,-5,33\n\n\n",
+            "0,100,34\na\nb\n",
+            "0,100,33\na\nb\n1,'\n",
+            "0,100,33\na\nb\n4294967296,'A'\n0\n",
+            "0,100,33\na\nb\n1\n0\n0\n0\n0\n0\n1,2,3,'1'\n",
+            "0,100,33\na\nb\n0\n0\n0\n0\n0\n1,2,0\n1\n",
+            "0,1e999,33\n",
+            "\u{0}\u{1}'/",
+            "Q",
+        ] {
+            let _ = parse(t, "h.raw");
+        }
+    }
 }
