@@ -6,6 +6,7 @@ pub mod design;
 pub mod experiments;
 pub mod export;
 pub mod figures;
+pub mod grid;
 pub mod modes;
 pub mod powerflow;
 pub mod reproduce;

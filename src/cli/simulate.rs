@@ -46,6 +46,17 @@ pub struct SimulateArgs {
     /// Output CSV.
     #[arg(long)]
     pub out: PathBuf,
+    /// PSS/E dynamic data of an imported case (`--case FILE.raw` or `FILE.m`): the machines,
+    /// exciters, stabilisers and governors of its generators.
+    #[arg(long, value_name = "FILE.dyr")]
+    pub dyr: Option<PathBuf>,
+    /// Run an imported case without the `.dyr` records of models gridfmu lacks (each dropped
+    /// record is reported) instead of refusing it.
+    #[arg(long)]
+    pub drop_unsupported: bool,
+    /// Imported cases: also write every bus's voltage magnitude (`V<bus>`).
+    #[arg(long)]
+    pub bus_voltages: bool,
 }
 
 /// Help after the options: the exit status.
@@ -53,7 +64,7 @@ pub const AFTER_HELP: &str = "Exit status: 0 when the run reached its stop time;
 early (loss of synchronism, a network that no longer solves), with the CSV written up to the end \
 and the reason printed; 1 on an error (nothing written); 2 on a usage error.";
 
-fn load_scenario(s: &str) -> anyhow::Result<Scenario> {
+pub(super) fn load_scenario(s: &str) -> anyhow::Result<Scenario> {
     let p = std::path::Path::new(s);
     if p.extension().is_some() && p.is_file() {
         let text =
@@ -82,6 +93,16 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<super::Outcome> {
     let step = super::positive_seconds("--step", a.step)?;
     if let Some(t) = a.stop_time {
         super::positive_seconds("--stop-time", t)?;
+    }
+    if gridfmu::power::import::is_network_file(&a.case) {
+        return super::grid::simulate(a, step);
+    }
+    if a.dyr.is_some() || a.drop_unsupported || a.bus_voltages {
+        bail!(
+            "--dyr, --drop-unsupported and --bus-voltages are for imported cases (--case FILE.raw \
+             or FILE.m); case `{}` is a gridfmu case file",
+            a.case
+        );
     }
     let case = load_case(&a.case).with_context(|| format!("loading case `{}`", a.case))?;
     let scenario = load_scenario(&a.scenario)?;

@@ -331,7 +331,7 @@ pub fn build(
 
     // Power flow.
     let pf: PowerFlowSolution =
-        powerflow::solve_case(case).map_err(|e| GridError::PowerFlow(e.to_string()))?;
+        powerflow::solve_network(case, &[], &powerflow::PowerFlowOptions::default()).map_err(|e| GridError::PowerFlow(e.to_string()))?;
     let v0 = pf.voltages();
     let index = case.bus_index();
     let base = case.base_mva;
