@@ -55,7 +55,9 @@ pub fn simulate(a: &SimulateArgs, step: f64) -> anyhow::Result<super::Outcome> {
         Some(h) => {
             let n = (step / h).round();
             if !(h.is_finite() && h > 0.0 && n >= 1.0 && (n * h - step).abs() <= 1e-9 * step) {
-                bail!("--integrator-step {h} s: the sampling step {step} s must be a whole multiple of it");
+                bail!(
+                    "--integrator-step {h} s: the sampling step {step} s must be a whole multiple of it"
+                );
             }
             (h, n as usize)
         }
@@ -66,6 +68,7 @@ pub fn simulate(a: &SimulateArgs, step: f64) -> anyhow::Result<super::Outcome> {
     };
     let options = GridOptions {
         drop_unsupported: a.drop_unsupported,
+        conventions: a.conventions,
         step_s: h,
         ..GridOptions::default()
     };
@@ -83,15 +86,20 @@ pub fn simulate(a: &SimulateArgs, step: f64) -> anyhow::Result<super::Outcome> {
             .iter()
             .map(|o| {
                 run.names.iter().position(|n| n == o).with_context(|| {
-                    format!("--outputs: no output `{o}` (outputs look like G1.delta, G1.Vt, G1.Efd)")
+                    format!(
+                        "--outputs: no output `{o}` (outputs look like G1.delta, G1.Vt, G1.Efd)"
+                    )
                 })
             })
             .collect::<anyhow::Result<_>>()?
     };
-    let mut w = csv::Writer::from_path(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
+    let mut w =
+        csv::Writer::from_path(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
     w.write_record(std::iter::once("time").chain(cols.iter().map(|&k| run.names[k].as_str())))?;
     for (t, row) in run.time.iter().zip(&run.rows) {
-        w.write_record(std::iter::once(format!("{t}")).chain(cols.iter().map(|&k| format!("{}", row[k]))))?;
+        w.write_record(
+            std::iter::once(format!("{t}")).chain(cols.iter().map(|&k| format!("{}", row[k]))),
+        )?;
     }
     w.flush()?;
     let end = run.time.last().copied().unwrap_or(0.0);

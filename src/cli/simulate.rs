@@ -54,6 +54,10 @@ pub struct SimulateArgs {
     /// record is reported) instead of refusing it.
     #[arg(long)]
     pub drop_unsupported: bool,
+    /// Imported cases: where PSS/E's and ANDES's definitions of a model differ, follow psse
+    /// (default) or andes (docs/cases.md).
+    #[arg(long, default_value = "psse")]
+    pub conventions: gridfmu::power::grid::Conventions,
     /// Imported cases: also write every bus's voltage magnitude (`V<bus>`).
     #[arg(long)]
     pub bus_voltages: bool,

@@ -150,6 +150,12 @@ pub struct Exdc2 {
 }
 
 impl Exdc2 {
+    /// Regulator limits VT·VRMAX, VT·VRMIN (true, PSS/E and IEEE DC2: the default) or the
+    /// constants VRMAX, VRMIN (false, ANDES's EXDC2).
+    pub fn set_vt_limits(&mut self, on: bool) {
+        self.core.set_vt_limits(on);
+    }
+
     /// The exciter of a `.dyr` record.
     pub fn from_dyr(p: &[f64]) -> Result<Self, ParamError> {
         let params = Exdc2Params::from_dyr(p)?;
@@ -291,6 +297,11 @@ impl DcExciter {
             ke_eff: d.ke,
             vref: 0.0,
         })
+    }
+
+    /// Whether the regulator limits scale with VT (PSS/E, IEEE DC2) or are constant (ANDES).
+    pub(crate) fn set_vt_limits(&mut self, on: bool) {
+        self.vt_limits = on;
     }
 
     fn limits(&self, vt: f64) -> (f64, f64) {

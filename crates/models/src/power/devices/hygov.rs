@@ -16,7 +16,7 @@
 //!                                                              ((1 + sTr)/(r·Tr·s), non-windup)
 //! g    = c/(1 + sTg)                                           (gate servo)
 //! h    = (q/g)²,   dq/dt = (1 − h)/TW                          (water column, unit head at the dam)
-//! PMECH = At·h·(q − qNL) − Dturb·Δω·g,   Tm = PMECH/ω
+//! PMECH = At·h·(q − qNL) − Dturb·Δω·g   (the output; the grid makes the torque)
 //! ```
 //!
 //! At the steady state of mechanical torque Tm0 at ω = 1: h = 1, `q = g = c = Tm0/At + qNL`
@@ -25,7 +25,7 @@
 //!
 //! Differences from ANDES, which the integrator can measure:
 //! - **power or torque**: PSS/E's machine models take the torque PMECH/ω; ANDES passes the
-//!   governor's output to the machine's `tm` unchanged. Here Tm = PMECH/ω.
+//!   governor's output to the machine's `tm` unchanged. Here the output is PMECH; the grid divides it by ω under PSS/E's conventions (the default).
 //! - **velocity limit**: ANDES limits the rate of the governor's integral part to ±VELM − e/r
 //!   and adds the proportional part e/r after the limiter, so its c can move faster than VELM
 //!   (and past GMAX by e/r); here the whole rate of c is limited and c held within its limits.
@@ -210,9 +210,9 @@ impl SlotDevice for Hygov {
         Ok(())
     }
 
-    /// Tm = PMECH/ω (pu on the machine base).
+    /// PMECH (pu on the machine base).
     fn output(&self, x: &[f64], s: &MachineSignals) -> f64 {
-        self.pmech(x, s) / s.omega
+        self.pmech(x, s)
     }
 
     fn derivatives(&self, x: &[f64], s: &MachineSignals, dx: &mut [f64]) {
@@ -285,7 +285,7 @@ mod tests {
         let c = c0 - dw / 0.06;
         let want = 1.0577 * (c - 0.1) - 0.5 * dw * c;
         assert!((x[1] - c).abs() < 1e-9, "{} vs {c}", x[1]);
-        assert!((g.output(&x, &s) * s.omega - want).abs() < 1e-9);
+        assert!((g.output(&x, &s) - want).abs() < 1e-9);
     }
 
     /// A large under-speed opens the desired gate at VELM and stops it on GMAX; back at speed it

@@ -20,7 +20,7 @@
 //!
 //! PSS/E gives PMECH_HP to the machine of the record's bus and PMECH_LP to the machine JBUS, M.
 //! gridfmu supports the common case of one machine: with JBUS = 0 both parts drive the record's
-//! machine, `Tm = (PMECH_HP + PMECH_LP)/ω`. A record with a second machine (JBUS ≠ 0) is refused
+//! machine, `PMECH_HP + PMECH_LP` (the grid makes the torque by its `Conventions`). A record with a second machine (JBUS ≠ 0) is refused
 //! when it gives that machine power (K2, K4, K6 or K8 ≠ 0); with all four 0 the second machine
 //! receives nothing, and it is left alone here.
 //!
@@ -31,7 +31,7 @@
 //!
 //! Differences from ANDES, which the integrator can measure:
 //! - **power or torque**: PSS/E's machine models take the torque PMECH/ω; ANDES passes the
-//!   governor's output to the machine's `tm` unchanged. Here Tm = PMECH/ω.
+//!   governor's output to the machine's `tm` unchanged. Here the output is PMECH; the grid divides it by ω under PSS/E's conventions (the default), not under ANDES's.
 //! - **the fractions**: here K1..K8 are used as the record gives them (PSS/E); ANDES divides each
 //!   by their sum. Identical when they sum to 1, as in ANDES's `ieee14.dyr`.
 //! - **no second machine**: ANDES then gives its machine PMECH_HP only (the LP part is dropped);
@@ -308,10 +308,10 @@ impl SlotDevice for Ieeeg1 {
         Ok(())
     }
 
-    /// Tm = (PMECH_HP + PMECH_LP)/ω (one machine: both shafts).
-    fn output(&self, x: &[f64], s: &MachineSignals) -> f64 {
+    /// PMECH_HP + PMECH_LP (one machine: both shafts).
+    fn output(&self, x: &[f64], _s: &MachineSignals) -> f64 {
         let o = self.pmech(x);
-        (o.hp + o.lp) / s.omega
+        o.hp + o.lp
     }
 
     fn derivatives(&self, x: &[f64], s: &MachineSignals, dx: &mut [f64]) {
@@ -399,12 +399,12 @@ mod tests {
             assert!((x[1] - gv(t)).abs() < 1e-10, "t {t}: {} vs {}", x[1], gv(t));
         }
         run_slot(&g, &mut x, &s, 250.0 - t, 1e-2);
-        let pm = g.output(&x, &s) * s.omega;
+        let pm = g.output(&x, &s);
         assert!((pm - (tm0 - k * dw)).abs() < 1e-8, "{pm}");
         // Both shafts of the tandem set, with its lead T2: the same final droop.
         let (g, mut x) = started(&TANDEM, 0.7);
         run_slot(&g, &mut x, &s, 120.0, 1e-3);
-        let pm = g.output(&x, &s) * s.omega;
+        let pm = g.output(&x, &s);
         assert!((pm - (0.7 - 20.0 * dw)).abs() < 1e-8, "{pm}");
     }
 

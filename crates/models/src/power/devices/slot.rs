@@ -88,7 +88,7 @@ pub trait SlotDevice {
     }
 
     /// Sets its states `x` so that every derivative is zero and its output is `output0` (Efd0 for
-    /// an exciter, Tm0 for a governor, 0 for a stabiliser) at the signals `s`, and its reference.
+    /// an exciter, Pm0 for a governor, 0 for a stabiliser) at the signals `s`, and its reference.
     fn initialise(
         &mut self,
         output0: f64,
@@ -96,7 +96,9 @@ pub trait SlotDevice {
         x: &mut [f64],
     ) -> Result<(), SlotInitError>;
 
-    /// Its output (Efd, Vs or Tm) at states `x` and signals `s`.
+    /// Its output (Efd, Vs, or a governor's mechanical power Pm: the grid turns it into the
+    /// torque, Pm/ω as PSS/E or Pm as ANDES, [`crate::power::grid::Conventions`]) at states `x`
+    /// and signals `s`.
     fn output(&self, x: &[f64], s: &MachineSignals) -> f64;
 
     /// `dx/dt` of its states.

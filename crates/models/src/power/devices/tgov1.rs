@@ -10,7 +10,7 @@
 //! x1 = u/(1 + sT1),                 held within [VMIN, VMAX] (non-windup lag)
 //! x2: (1 + sT2)/(1 + sT3) of x1     (the lag state x2, dx2/dt = (x1 − x2)/T3)
 //! PMECH = x2 + (T2/T3)·(x1 − x2) − Dt·Δω
-//! Tm = PMECH/ω
+//! output PMECH (the grid applies Tm = PMECH/ω or PMECH, `power::grid::Conventions`)
 //! ```
 //!
 //! Pref enters before the droop gain 1/R, as in PSS/E's diagram: at the steady state of
@@ -22,7 +22,7 @@
 //! Differences from ANDES, which the integrator can measure:
 //! - **power or torque**: PSS/E's governors give the machine PMECH, a power, and its machine
 //!   models take the torque PMECH/ω; ANDES passes the governor's `pout` to the machine's `tm`
-//!   unchanged (power taken as torque). Here the output is Tm = PMECH/ω, PSS/E's. The two differ
+//!   unchanged (power taken as torque). Here the output is PMECH and the grid makes the torque by its `Conventions`: PMECH/ω (PSS/E, the default) or PMECH (ANDES). The two differ
 //!   by the factor ω: at ω = 0.99, by 1 % of PMECH.
 //! - **Dt**: both subtract Dt·Δω after the lead-lag (PSS/E's diagram; ANDES's `pout = LL_y −
 //!   Dt·wd`), so the two agree there; with the torque conversion above the damping torque here is
@@ -166,9 +166,9 @@ impl SlotDevice for Tgov1 {
         Ok(())
     }
 
-    /// Tm = PMECH/ω (pu on the machine base).
+    /// PMECH (pu on the machine base).
     fn output(&self, x: &[f64], s: &MachineSignals) -> f64 {
-        self.pmech(x, s) / s.omega
+        self.pmech(x, s)
     }
 
     fn derivatives(&self, x: &[f64], s: &MachineSignals, dx: &mut [f64]) {
@@ -252,11 +252,11 @@ mod tests {
             for t_next in [0.5, 2.0, 10.0] {
                 run_slot(&g, &mut x, &s, t_next - t, 1e-3);
                 t = t_next;
-                let pm = g.output(&x, &s) * s.omega;
+                let pm = g.output(&x, &s);
                 assert!((pm - want(t)).abs() < 1e-9, "t {t}: {pm} vs {}", want(t));
             }
             run_slot(&g, &mut x, &s, 150.0 - t, 1e-2);
-            let pm = g.output(&x, &s) * s.omega;
+            let pm = g.output(&x, &s);
             assert!((pm - (tm0 - dw / p[0])).abs() < 1e-8, "{pm}");
         }
     }
@@ -278,7 +278,7 @@ mod tests {
         let low = at(0.95); // demand 0.9 + 0.05/0.05 = 1.9 > VMAX = 1.05
         run_slot(&g, &mut x, &low, 40.0, 1e-3);
         assert_eq!(x[0], 1.05);
-        assert!((g.output(&x, &low) * low.omega - 1.05).abs() < 1e-6);
+        assert!((g.output(&x, &low) - 1.05).abs() < 1e-6);
         let mut dx = [0.0; 2];
         g.derivatives(&x, &low, &mut dx);
         assert_eq!(dx[0], 0.0);

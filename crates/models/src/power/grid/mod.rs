@@ -46,9 +46,34 @@ use crate::power::powerflow::{self, Complex64, PowerFlowSolution};
 mod simulate;
 pub use simulate::{GridRun, simulate};
 
+/// Which published definition a model follows where PSS/E's and ANDES's differ (docs/cases.md,
+/// "Where PSS/E and ANDES differ", with the measured difference).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Conventions {
+    /// PSS/E's (the default): the shaft torque is the governor's power over the speed,
+    /// Tm = Pm/ω; EXDC2's regulator limits scale with the terminal voltage (VT·VRMAX, VT·VRMIN).
+    #[default]
+    Psse,
+    /// ANDES 2.0's: Tm = Pm; EXDC2's limits the constants VRMAX, VRMIN.
+    Andes,
+}
+
+impl std::str::FromStr for Conventions {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "psse" => Ok(Self::Psse),
+            "andes" => Ok(Self::Andes),
+            _ => Err(format!("conventions `{s}`: psse or andes")),
+        }
+    }
+}
+
 /// Choices of the grid's dynamic model that a user can change (docs/cases.md).
 #[derive(Debug, Clone, PartialEq)]
 pub struct GridOptions {
+    /// Where PSS/E and ANDES define a model differently, whose definition to follow.
+    pub conventions: Conventions,
     /// Drop the records of models gridfmu lacks (each reported) instead of refusing the case.
     pub drop_unsupported: bool,
     /// Impedance of a 3-phase bus fault (pu, system base); default j1e-4 (ANDES's `Fault` default).
@@ -64,6 +89,7 @@ impl Default for GridOptions {
     fn default() -> Self {
         Self {
             drop_unsupported: false,
+            conventions: Conventions::Psse,
             fault_impedance: Complex64::new(0.0, 1e-4),
             step_s: 1.0 / 240.0,
             angle_limit_rad: std::f64::consts::PI,
@@ -331,7 +357,8 @@ pub fn build(
 
     // Power flow.
     let pf: PowerFlowSolution =
-        powerflow::solve_network(case, &[], &powerflow::PowerFlowOptions::default()).map_err(|e| GridError::PowerFlow(e.to_string()))?;
+        powerflow::solve_network(case, &[], &powerflow::PowerFlowOptions::default())
+            .map_err(|e| GridError::PowerFlow(e.to_string()))?;
     let v0 = pf.voltages();
     let index = case.bus_index();
     let base = case.base_mva;
@@ -418,6 +445,11 @@ pub fn build(
             ),
             None => None,
         };
+        if options.conventions == Conventions::Andes {
+            if let Some(ExciterSlot::Exdc2(e)) = exciter.as_mut() {
+                e.set_vt_limits(false);
+            }
+        }
         if exciter.is_some() && !machine.has_field() {
             let r = s.exciter.expect("present");
             report.dropped.push(format!(
@@ -501,6 +533,7 @@ pub fn build(
             Ok(())
         };
         if let Some(gv) = governor.as_mut() {
+            // Pm0 = Tm0 at ω = 1 under either convention.
             place(gv, ss.tm0, &sig, 3, &mut x0, &mut counts)?;
         }
         if let Some(ps) = stabiliser.as_mut() {

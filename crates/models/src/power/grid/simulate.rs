@@ -3,7 +3,7 @@
 
 use nalgebra::{DMatrix, DVector, Dyn, LU};
 
-use super::{Grid, GridError};
+use super::{Conventions, Grid, GridError};
 use crate::numeric::math;
 use crate::power::devices::slot::{MachineSignals, SlotDevice};
 use crate::power::disturbance::{Disturbance, FaultKind};
@@ -218,7 +218,13 @@ impl<'a> Evaluator<'a> {
             };
             let sl = |slot: usize| u.offsets[slot]..u.offsets[slot] + u.counts[slot];
             let tm = match &u.governor {
-                Some(gv) => gv.output(&x[sl(3)], &s),
+                Some(gv) => {
+                    let pm = gv.output(&x[sl(3)], &s);
+                    match g.options.conventions {
+                        Conventions::Psse => pm / s.omega,
+                        Conventions::Andes => pm,
+                    }
+                }
                 None => u.tm0,
             };
             s.tm = tm;
