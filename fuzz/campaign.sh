@@ -14,7 +14,7 @@
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 HOURS="${1:-1}"
-TARGETS="${FUZZ_TARGETS:-fmi2_calls fmi3_calls fmu_state case_toml design_json model_description fmu_archive}"
+TARGETS="${FUZZ_TARGETS:-fmi2_calls fmi3_calls fmu_state case_toml design_json model_description fmu_archive psse_raw psse_dyr matpower_m}"
 out="$here/target/x86_64-unknown-linux-gnu/release"
 camp="$here/target/campaign"
 mkdir -p "$camp"

@@ -23,7 +23,7 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/.." && pwd)"
 SECONDS_PER_TARGET="${1:-15}"
-ALL_TARGETS="fmi2_calls fmi3_calls fmu_state case_toml design_json model_description fmu_archive"
+ALL_TARGETS="fmi2_calls fmi3_calls fmu_state case_toml design_json model_description fmu_archive psse_raw psse_dyr matpower_m"
 TARGETS="${FUZZ_TARGETS:-$ALL_TARGETS}"
 CARGO_FUZZ_VERSION=0.13.2
 TRIPLE=x86_64-unknown-linux-gnu

@@ -7,7 +7,8 @@
 //!   OK/Warning is finite, FMI 3.0's Terminated-after-error rule; a broken one is a [`Trace`]
 //!   failure, which the target turns into a panic (libFuzzer reports it as a crash).
 //! - [`parse_state`], [`parse_case_text`], [`parse_design_text`], [`read_description`],
-//!   [`open_archive`]: the parsers, as the FMUs and the importer call them.
+//!   [`open_archive`]: the parsers, as the FMUs and the importer call them;
+//!   [`parse_psse_raw`], [`parse_psse_dyr`], [`parse_matpower_m`]: the readers of users' grids.
 //!
 //! The bytes decide everything: libFuzzer's input replays exactly (`cargo fuzz run T FILE`).
 
@@ -959,6 +960,28 @@ pub fn parse_state(data: &[u8]) -> bool {
 pub fn parse_case_text(text: &str) -> bool {
     match gridfmu_models::power::case::parse_case(text, "fuzz") {
         Ok(c) => c.validate().is_ok(),
+        Err(_) => false,
+    }
+}
+
+/// A PSS/E `.raw` text through `power::import::raw::parse` and, if it parses, the network check.
+pub fn parse_psse_raw(text: &str) -> bool {
+    match gridfmu_models::power::import::raw::parse(text, "fuzz.raw") {
+        Ok(c) => c.case.validate_network().is_ok(),
+        Err(_) => false,
+    }
+}
+
+/// A PSS/E `.dyr` text through `power::import::dyr::parse`.
+pub fn parse_psse_dyr(text: &str) -> bool {
+    gridfmu_models::power::import::dyr::parse(text, "fuzz.dyr").is_ok()
+}
+
+/// A MATPOWER `.m` text through `power::import::matpower::parse` and, if it parses, the network
+/// check.
+pub fn parse_matpower_m(text: &str) -> bool {
+    match gridfmu_models::power::import::matpower::parse(text, "fuzz.m") {
+        Ok(c) => c.case.validate_network().is_ok(),
         Err(_) => false,
     }
 }

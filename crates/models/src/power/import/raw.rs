@@ -40,6 +40,10 @@ use super::{
 };
 use crate::power::case::{Branch, Bus, BusType, Generator};
 
+/// The r and x (pu) given to a three-winding transformer's winding whose star impedance is zero
+/// (Z12 + Z23 = Z31 and the like): what ANDES adds to the impedance of every branch.
+pub const ZERO_STAR_IMPEDANCE: f64 = 1e-8;
+
 /// Reads a `.raw` file from disk.
 pub fn read(path: &std::path::Path) -> Result<ImportedCase, ImportError> {
     let (text, file) = read_text(path)?;
@@ -377,6 +381,8 @@ struct ThreeWinding {
     star_v: (f64, f64),
     magnetizing: (f64, f64),
     any_in_service: bool,
+    /// A winding whose star impedance is zero: the star bus starts from its bus's voltage.
+    zero_winding: Option<usize>,
 }
 
 /// Parses the text of a `.raw` file; `file` names it in messages.
@@ -962,6 +968,7 @@ fn transformer(first: Rec<'_>, lines: &mut Lines<'_>, data: &mut Data) -> Result
     }
     let s12 = z.num(2, "SBASE1-2", sbase)?;
     let mut windings = [(0, 0.0, 0.0, 0.0, 0.0, [0.0; 3], false); 3];
+    let mut zero_star = Vec::new();
     let mut nomv1 = 0.0;
     for w in 0..3 {
         let rec = &more[w + 1];
@@ -981,9 +988,18 @@ fn transformer(first: Rec<'_>, lines: &mut Lines<'_>, data: &mut Data) -> Result
         if t <= 0.0 {
             return Err(rec.err(format!("winding ratio {t} is not positive")));
         }
-        let (r, x) = zw[w];
-        if r == 0.0 && x == 0.0 {
-            return Err(first.err(format!("the star impedance of winding {} is zero", w + 1)));
+        let (mut r, mut x) = zw[w];
+        let scale = zs
+            .iter()
+            .map(|z| z.0.abs().max(z.1.abs()))
+            .fold(0.0, f64::max);
+        if r.abs() <= 1e-12 * scale && x.abs() <= 1e-12 * scale {
+            // Z12 + Z23 = Z31 (or the like): the winding's star impedance is zero up to round-off.
+            // ANDES adds 1e-8 pu to the r and x of every branch; the same stand-in here keeps
+            // the Jacobian regular and the solution within 1e-8 of a bus merged with the star point.
+            r = ZERO_STAR_IMPEDANCE;
+            x = ZERO_STAR_IMPEDANCE;
+            zero_star.push(w + 1);
         }
         // STAT: 0 all out, 1 all in, 2 winding 2 out, 3 winding 3 out, 4 winding 1 out.
         let out = match stat {
@@ -1008,6 +1024,13 @@ fn transformer(first: Rec<'_>, lines: &mut Lines<'_>, data: &mut Data) -> Result
         );
     }
     let (g, b) = magnetizing(&first, cm, mag1, mag2, s12, nomv1, base_kv(data, i), sbase)?;
+    let zero_winding = zero_star.first().map(|w| w - 1);
+    for w in zero_star {
+        data.notes.push(format!(
+            "{}:{}: {}: the star impedance of winding {w} is zero; it is given r = x = {ZERO_STAR_IMPEDANCE} pu (ANDES adds that much to every branch)",
+            first.file, first.line, first.name
+        ));
+    }
     data.three_winding.push(ThreeWinding {
         name: first.name.clone(),
         line: first.line,
@@ -1015,6 +1038,7 @@ fn transformer(first: Rec<'_>, lines: &mut Lines<'_>, data: &mut Data) -> Result
         star_v,
         magnetizing: (g, b),
         any_in_service: stat != 0,
+        zero_winding,
     });
     Ok(())
 }
@@ -1228,6 +1252,15 @@ fn assemble(
         })?;
         let w1 = index[&t.windings[0].0];
         let b1 = case.buses[w1].clone();
+        // Started at VMSTAR, ANSTAR; behind a zero star impedance at that winding's bus voltage
+        // (else the first mismatch is the voltage difference times 1e8).
+        let (vm, va) = match t.zero_winding.and_then(|w| t.windings.get(w)) {
+            Some(&(bus, _, _, ratio, angle, _, true)) => {
+                let b = &case.buses[index[&bus]];
+                (b.vm / ratio, b.va_deg - angle)
+            }
+            _ => t.star_v,
+        };
         index.insert(next, case.buses.len());
         case.buses.push(Bus {
             bus: next,
@@ -1237,8 +1270,8 @@ fn assemble(
             gs_mw: 0.0,
             bs_mvar: 0.0,
             area: b1.area,
-            vm: t.star_v.0,
-            va_deg: t.star_v.1,
+            vm,
+            va_deg: va,
             base_kv: 0.0,
             zone: b1.zone,
             vmax: b1.vmax,
