@@ -28,8 +28,13 @@ TOL = 1e-6
 # case: reason. Measured differences are in the reason; the tolerance is not widened.
 XFAIL = {
     "nordic44/N44_BC.raw": (
-        "ANDES's power flow does not converge on this case (27 iterations, default configuration): "
-        "there is no reference to compare with"
+        "ANDES reads this file differently from PSS/E in two ways. (1) Its lines keep the default "
+        "Sn = 100 MVA while SBASE is 1000 MVA, so every line's r and x are multiplied by 10 (b "
+        "divided by 10): its power flow does not converge (50 iterations). (2) It leaves out the "
+        "line-end shunts GI, BI, GJ, BJ (8 non-zero, up to 974 Mvar), which gridfmu adds to the bus "
+        "shunts. Measured: with (1) corrected in ANDES's tables, max |dVm| 1.77e-2 pu, |dVa| "
+        "8.16e-3 rad; with (1) corrected and the end shunts zeroed in a copy of the file, 5.5e-14 pu "
+        "and 2.1e-14 rad"
     ),
 }
 RAW = [

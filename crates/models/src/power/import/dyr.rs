@@ -65,13 +65,11 @@ pub fn parse(text: &str, file: &str) -> Result<DyrFile, ImportError> {
                 format!("more than {MAX_FIELDS} fields without the terminating `/`"),
             ));
         }
-        if ends {
-            if !fields.is_empty() {
-                let f = std::mem::take(&mut fields);
-                match record(f, file, start_line)? {
-                    Parsed::Record(r) => out.records.push(r),
-                    Parsed::Ignored(note) => out.ignored.push(note),
-                }
+        if ends && !fields.is_empty() {
+            let f = std::mem::take(&mut fields);
+            match record(f, file, start_line)? {
+                Parsed::Record(r) => out.records.push(r),
+                Parsed::Ignored(note) => out.ignored.push(note),
             }
         }
     }

@@ -334,17 +334,14 @@ pub fn parse(text: &str, file: &str) -> Result<ImportedCase, ImportError> {
     let a = parse_statements(&toks, file)?;
     let last = text.lines().count().max(1);
     let base_mva = match &a.base_mva {
-        Some((line, v)) => {
-            let b = parse_number(v).filter(|b| *b > 0.0).ok_or_else(|| {
-                ImportError::syntax(
-                    file,
-                    *line,
-                    "mpc.baseMVA",
-                    format!("`{v}` is not a positive number"),
-                )
-            })?;
-            b
-        }
+        Some((line, v)) => parse_number(v).filter(|b| *b > 0.0).ok_or_else(|| {
+            ImportError::syntax(
+                file,
+                *line,
+                "mpc.baseMVA",
+                format!("`{v}` is not a positive number"),
+            )
+        })?,
         None => 100.0,
     };
     let missing = |what: &str| {

@@ -372,12 +372,15 @@ struct Data {
     notes: Vec<String>,
 }
 
+/// One winding of a three-winding transformer: bus, r, x, ratio, angle, rates A, B, C, in service.
+type Winding = (u32, f64, f64, f64, f64, [f64; 3], bool);
+
 /// A three-winding transformer, converted: per winding (bus, r, x, ratio, angle, rate A, B, C,
 /// in service); the star voltage; the magnetizing shunt at the winding-1 bus (MW, Mvar).
 struct ThreeWinding {
     name: String,
     line: usize,
-    windings: [(u32, f64, f64, f64, f64, [f64; 3], bool); 3],
+    windings: [Winding; 3],
     star_v: (f64, f64),
     magnetizing: (f64, f64),
     any_in_service: bool,
@@ -807,8 +810,7 @@ fn impedance(
 fn magnetizing(
     rec: &Rec<'_>,
     cm: i64,
-    mag1: f64,
-    mag2: f64,
+    (mag1, mag2): (f64, f64),
     s12: f64,
     nomv1: f64,
     bus_kv: f64,
@@ -917,7 +919,7 @@ fn transformer(first: Rec<'_>, lines: &mut Lines<'_>, data: &mut Data) -> Result
         if r == 0.0 && x == 0.0 {
             return Err(first.err("R1-2 = X1-2 = 0: a transformer needs an impedance"));
         }
-        let (g, b) = magnetizing(&first, cm, mag1, mag2, s12, nomv1, kvi, sbase)?;
+        let (g, b) = magnetizing(&first, cm, (mag1, mag2), s12, nomv1, kvi, sbase)?;
         data.branches.push(RawBranch {
             branch: Branch {
                 from: i,
@@ -967,7 +969,7 @@ fn transformer(first: Rec<'_>, lines: &mut Lines<'_>, data: &mut Data) -> Result
         return Err(z.err(format!("VMSTAR = {} pu is not positive", star_v.0)));
     }
     let s12 = z.num(2, "SBASE1-2", sbase)?;
-    let mut windings = [(0, 0.0, 0.0, 0.0, 0.0, [0.0; 3], false); 3];
+    let mut windings: [Winding; 3] = [(0, 0.0, 0.0, 0.0, 0.0, [0.0; 3], false); 3];
     let mut zero_star = Vec::new();
     let mut nomv1 = 0.0;
     for w in 0..3 {
@@ -1023,7 +1025,15 @@ fn transformer(first: Rec<'_>, lines: &mut Lines<'_>, data: &mut Data) -> Result
             !out,
         );
     }
-    let (g, b) = magnetizing(&first, cm, mag1, mag2, s12, nomv1, base_kv(data, i), sbase)?;
+    let (g, b) = magnetizing(
+        &first,
+        cm,
+        (mag1, mag2),
+        s12,
+        nomv1,
+        base_kv(data, i),
+        sbase,
+    )?;
     let zero_winding = zero_star.first().map(|w| w - 1);
     for w in zero_star {
         data.notes.push(format!(
