@@ -1508,16 +1508,28 @@ Q\n";
         assert!(star.iter().all(|s| s.1 == 10));
         // X1 = (0.1 + 0.3 − 0.2)/2, X2 = (0.1 + 0.2 − 0.3)/2, X3 = (0.2 + 0.3 − 0.1)/2.
         assert!((star[0].2 - 0.1).abs() < 1e-15);
-        assert!(star[1].2.abs() < 1e-15 || star[1].2 == 0.0);
+        // Winding 2's star impedance is zero (Z12 + Z23 = Z31): ANDES's 1e-8 pu stands in.
+        assert_eq!(star[1].2, ZERO_STAR_IMPEDANCE);
         assert!((star[2].2 - 0.2).abs() < 1e-15);
         assert_eq!((star[1].3, star[2].3), (1.02, 0.98));
-        assert_eq!((case.buses[4].vm, case.buses[4].va_deg), (1.01, -1.5));
+        // The star bus starts at the voltage of bus 3, behind the zero star impedance.
+        assert_eq!(
+            (case.buses[4].vm, case.buses[4].va_deg),
+            (0.98 / 1.02, -3.0)
+        );
         assert_eq!(c.area_names, vec![(1, "AREA ONE".to_string())]);
         assert_eq!(c.zone_names, vec![(1, "ZONE A".to_string())]);
         assert_eq!(c.owner_names, vec![(1, "OWNER X".to_string())]);
         assert!(c.bus_names.contains(&(1, "ONE".to_string())));
         let notes = c.notes.join("\n");
-        for n in ["star bus 10", "BINIT", "IREG", "isolated", "constant power"] {
+        for n in [
+            "star bus 10",
+            "BINIT",
+            "IREG",
+            "isolated",
+            "constant power",
+            "star impedance of winding 2 is zero",
+        ] {
             assert!(notes.contains(n), "{n} missing in {notes}");
         }
     }
