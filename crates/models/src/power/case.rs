@@ -77,6 +77,9 @@
 //! reactance, a generator without machine data, an islanded network, non-finite numbers, a missing or
 //! repeated swing bus, PV buses without a generator, load shares that do not add up to 1, an unknown
 //! motor parameter set and physically impossible machine or motor constants.
+//!
+//! Networks read from PSS/E or MATPOWER files ([`crate::power::import`]) carry no machine data:
+//! [`Case::validate_network`] checks only their network tables (docs/cases.md).
 
 use std::collections::{BTreeMap, HashMap, HashSet, VecDeque};
 use std::path::{Path, PathBuf};
