@@ -40,6 +40,10 @@ use super::{
 };
 use crate::power::case::{Branch, Bus, BusType, Generator};
 
+/// The r and x (pu) given to a three-winding transformer's winding whose star impedance is zero
+/// (Z12 + Z23 = Z31 and the like): what ANDES adds to the impedance of every branch.
+pub const ZERO_STAR_IMPEDANCE: f64 = 1e-8;
+
 /// Reads a `.raw` file from disk.
 pub fn read(path: &std::path::Path) -> Result<ImportedCase, ImportError> {
     let (text, file) = read_text(path)?;
@@ -368,15 +372,20 @@ struct Data {
     notes: Vec<String>,
 }
 
+/// One winding of a three-winding transformer: bus, r, x, ratio, angle, rates A, B, C, in service.
+type Winding = (u32, f64, f64, f64, f64, [f64; 3], bool);
+
 /// A three-winding transformer, converted: per winding (bus, r, x, ratio, angle, rate A, B, C,
 /// in service); the star voltage; the magnetizing shunt at the winding-1 bus (MW, Mvar).
 struct ThreeWinding {
     name: String,
     line: usize,
-    windings: [(u32, f64, f64, f64, f64, [f64; 3], bool); 3],
+    windings: [Winding; 3],
     star_v: (f64, f64),
     magnetizing: (f64, f64),
     any_in_service: bool,
+    /// A winding whose star impedance is zero: the star bus starts from its bus's voltage.
+    zero_winding: Option<usize>,
 }
 
 /// Parses the text of a `.raw` file; `file` names it in messages.
@@ -801,8 +810,7 @@ fn impedance(
 fn magnetizing(
     rec: &Rec<'_>,
     cm: i64,
-    mag1: f64,
-    mag2: f64,
+    (mag1, mag2): (f64, f64),
     s12: f64,
     nomv1: f64,
     bus_kv: f64,
@@ -911,7 +919,7 @@ fn transformer(first: Rec<'_>, lines: &mut Lines<'_>, data: &mut Data) -> Result
         if r == 0.0 && x == 0.0 {
             return Err(first.err("R1-2 = X1-2 = 0: a transformer needs an impedance"));
         }
-        let (g, b) = magnetizing(&first, cm, mag1, mag2, s12, nomv1, kvi, sbase)?;
+        let (g, b) = magnetizing(&first, cm, (mag1, mag2), s12, nomv1, kvi, sbase)?;
         data.branches.push(RawBranch {
             branch: Branch {
                 from: i,
@@ -961,7 +969,8 @@ fn transformer(first: Rec<'_>, lines: &mut Lines<'_>, data: &mut Data) -> Result
         return Err(z.err(format!("VMSTAR = {} pu is not positive", star_v.0)));
     }
     let s12 = z.num(2, "SBASE1-2", sbase)?;
-    let mut windings = [(0, 0.0, 0.0, 0.0, 0.0, [0.0; 3], false); 3];
+    let mut windings: [Winding; 3] = [(0, 0.0, 0.0, 0.0, 0.0, [0.0; 3], false); 3];
+    let mut zero_star = Vec::new();
     let mut nomv1 = 0.0;
     for w in 0..3 {
         let rec = &more[w + 1];
@@ -981,9 +990,18 @@ fn transformer(first: Rec<'_>, lines: &mut Lines<'_>, data: &mut Data) -> Result
         if t <= 0.0 {
             return Err(rec.err(format!("winding ratio {t} is not positive")));
         }
-        let (r, x) = zw[w];
-        if r == 0.0 && x == 0.0 {
-            return Err(first.err(format!("the star impedance of winding {} is zero", w + 1)));
+        let (mut r, mut x) = zw[w];
+        let scale = zs
+            .iter()
+            .map(|z| z.0.abs().max(z.1.abs()))
+            .fold(0.0, f64::max);
+        if r.abs() <= 1e-12 * scale && x.abs() <= 1e-12 * scale {
+            // Z12 + Z23 = Z31 (or the like): the winding's star impedance is zero up to round-off.
+            // ANDES adds 1e-8 pu to the r and x of every branch; the same stand-in here keeps
+            // the Jacobian regular and the solution within 1e-8 of a bus merged with the star point.
+            r = ZERO_STAR_IMPEDANCE;
+            x = ZERO_STAR_IMPEDANCE;
+            zero_star.push(w + 1);
         }
         // STAT: 0 all out, 1 all in, 2 winding 2 out, 3 winding 3 out, 4 winding 1 out.
         let out = match stat {
@@ -1007,7 +1025,22 @@ fn transformer(first: Rec<'_>, lines: &mut Lines<'_>, data: &mut Data) -> Result
             !out,
         );
     }
-    let (g, b) = magnetizing(&first, cm, mag1, mag2, s12, nomv1, base_kv(data, i), sbase)?;
+    let (g, b) = magnetizing(
+        &first,
+        cm,
+        (mag1, mag2),
+        s12,
+        nomv1,
+        base_kv(data, i),
+        sbase,
+    )?;
+    let zero_winding = zero_star.first().map(|w| w - 1);
+    for w in zero_star {
+        data.notes.push(format!(
+            "{}:{}: {}: the star impedance of winding {w} is zero; it is given r = x = {ZERO_STAR_IMPEDANCE} pu (ANDES adds that much to every branch)",
+            first.file, first.line, first.name
+        ));
+    }
     data.three_winding.push(ThreeWinding {
         name: first.name.clone(),
         line: first.line,
@@ -1015,6 +1048,7 @@ fn transformer(first: Rec<'_>, lines: &mut Lines<'_>, data: &mut Data) -> Result
         star_v,
         magnetizing: (g, b),
         any_in_service: stat != 0,
+        zero_winding,
     });
     Ok(())
 }
@@ -1228,6 +1262,15 @@ fn assemble(
         })?;
         let w1 = index[&t.windings[0].0];
         let b1 = case.buses[w1].clone();
+        // Started at VMSTAR, ANSTAR; behind a zero star impedance at that winding's bus voltage
+        // (else the first mismatch is the voltage difference times 1e8).
+        let (vm, va) = match t.zero_winding.and_then(|w| t.windings.get(w)) {
+            Some(&(bus, _, _, ratio, angle, _, true)) => {
+                let b = &case.buses[index[&bus]];
+                (b.vm / ratio, b.va_deg - angle)
+            }
+            _ => t.star_v,
+        };
         index.insert(next, case.buses.len());
         case.buses.push(Bus {
             bus: next,
@@ -1237,8 +1280,8 @@ fn assemble(
             gs_mw: 0.0,
             bs_mvar: 0.0,
             area: b1.area,
-            vm: t.star_v.0,
-            va_deg: t.star_v.1,
+            vm,
+            va_deg: va,
             base_kv: 0.0,
             zone: b1.zone,
             vmax: b1.vmax,
@@ -1465,16 +1508,28 @@ Q\n";
         assert!(star.iter().all(|s| s.1 == 10));
         // X1 = (0.1 + 0.3 − 0.2)/2, X2 = (0.1 + 0.2 − 0.3)/2, X3 = (0.2 + 0.3 − 0.1)/2.
         assert!((star[0].2 - 0.1).abs() < 1e-15);
-        assert!(star[1].2.abs() < 1e-15 || star[1].2 == 0.0);
+        // Winding 2's star impedance is zero (Z12 + Z23 = Z31): ANDES's 1e-8 pu stands in.
+        assert_eq!(star[1].2, ZERO_STAR_IMPEDANCE);
         assert!((star[2].2 - 0.2).abs() < 1e-15);
         assert_eq!((star[1].3, star[2].3), (1.02, 0.98));
-        assert_eq!((case.buses[4].vm, case.buses[4].va_deg), (1.01, -1.5));
+        // The star bus starts at the voltage of bus 3, behind the zero star impedance.
+        assert_eq!(
+            (case.buses[4].vm, case.buses[4].va_deg),
+            (0.98 / 1.02, -3.0)
+        );
         assert_eq!(c.area_names, vec![(1, "AREA ONE".to_string())]);
         assert_eq!(c.zone_names, vec![(1, "ZONE A".to_string())]);
         assert_eq!(c.owner_names, vec![(1, "OWNER X".to_string())]);
         assert!(c.bus_names.contains(&(1, "ONE".to_string())));
         let notes = c.notes.join("\n");
-        for n in ["star bus 10", "BINIT", "IREG", "isolated", "constant power"] {
+        for n in [
+            "star bus 10",
+            "BINIT",
+            "IREG",
+            "isolated",
+            "constant power",
+            "star impedance of winding 2 is zero",
+        ] {
             assert!(notes.contains(n), "{n} missing in {notes}");
         }
     }
