@@ -1,0 +1,146 @@
+"""Trajectories of imported grids (`gridfmu simulate --case FILE.raw --dyr FILE.dyr`) against
+ANDES's on the same files.
+
+The cases are ANDES's own, read from the installed package (never copied: ANDES is GPL), with
+ANDES's `Toggle` event records left out (gridfmu ignores them with a note; here they are removed
+from a copy handed to ANDES). Disturbance: a 3-phase bus fault, impedance j1e-4 pu, from 1.0 to
+1.1 s; 10 s; ANDES's implicit trapezoidal method at a 1/240-s step, gridfmu's RK4 at the same
+step, both recording every step.
+
+Stated tolerances (issue 25): every machine's rotor angle relative to the first machine within
+0.01 rad of ANDES's at every output instant; terminal voltages within 0.005 pu at every instant
+but the two discontinuities (t = 1.0 and 1.1 s exactly, where the two tools record opposite
+sides of the jump). Run with `--conventions andes` (where the published definitions of PSS/E and
+ANDES differ, ANDES's: the torque is the governor's power; EXDC2's limits constant). The default,
+PSS/E's conventions, is measured against ANDES too and printed, not asserted (docs/cases.md).
+
+Run: GRIDFMU_BIN=target/release/gridfmu python -m pytest validation/test_import_dynamics.py -s
+"""
+
+import csv
+import os
+import re
+import subprocess
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+andes = pytest.importorskip("andes")
+
+CASES = Path(andes.__file__).parent / "cases"
+STEP = 1.0 / 240.0
+ANGLE_TOL = 0.01  # rad
+VOLTAGE_TOL = 0.005  # pu
+# (raw, dyr, faulted bus)
+RUNS = [
+    ("kundur/kundur.raw", "kundur/kundur_full.dyr", 7),
+    ("kundur/kundur.raw", "kundur/kundur_gencls.dyr", 8),
+    ("ieee14/ieee14.raw", "ieee14/ieee14.dyr", 9),
+    ("npcc/npcc.raw", "npcc/npcc_full.dyr", 10),
+]
+RESULTS = []
+
+
+def gridfmu_bin():
+    b = os.environ.get("GRIDFMU_BIN")
+    if not b:
+        pytest.skip("GRIDFMU_BIN is not set")
+    return b
+
+
+def without_toggles(dyr: Path, folder: Path) -> Path:
+    text = dyr.read_text()
+    records = re.split(r"(?<=/)", text)
+    out = folder / dyr.name
+    out.write_text("".join(r for r in records if "toggle" not in r.lower()))
+    return out
+
+
+def andes_run(raw: Path, dyr: Path, bus: int):
+    andes.config_logger(stream_level=40)
+    ss = andes.load(str(raw), addfile=str(dyr), setup=False, no_output=True, default_config=True)
+    ss.add("Fault", dict(bus=bus, tf=1.0, tc=1.1, xf=1e-4, rf=0.0))
+    ss.setup()
+    assert ss.PFlow.run(), "ANDES power flow"
+    ss.TDS.config.tf = 10.0
+    ss.TDS.config.tstep = STEP
+    ss.TDS.config.no_tqdm = 1
+    ss.TDS.run()
+    t = np.array(ss.dae.ts.t)
+    buses = list(ss.Bus.idx.v)
+    v = ss.dae.ts.y[:, ss.Bus.v.a]
+    out = {}
+    machines = [(getattr(ss, n), k) for n in ("GENROU", "GENCLS") for k in range(getattr(ss, n).n)]
+    per_bus = {}
+    for m, k in machines:
+        per_bus[m.bus.v[k]] = per_bus.get(m.bus.v[k], 0) + 1
+    for m, k in machines:
+        b = m.bus.v[k]
+        # gridfmu's names: G<bus>, or G<bus>_<id> where a bus has more than one machine.
+        sid = m.subidx.v[k]
+        sid = str(int(sid)) if isinstance(sid, (int, float)) and float(sid).is_integer() else str(sid).strip()
+        name = f"G{b}" if per_bus[b] == 1 else f"G{b}_{sid}"
+        out[f"{name}.delta"] = ss.dae.ts.x[:, m.delta.a][:, k]
+        out[f"{name}.Vt"] = v[:, buses.index(b)]
+    return t, out
+
+
+def gridfmu_run(raw: Path, dyr: Path, bus: int, conventions: str, folder: Path):
+    scenario = folder / "fault.toml"
+    scenario.write_text(
+        f'name = "bus{bus}-3ph"\ndefault_stop = 10.0\n[[disturbances]]\nkind = "bus_fault"\n'
+        f'bus = {bus}\nfault = "three_phase"\nat = 1.0\nclear_at = 1.1\n'
+    )
+    out = folder / f"{conventions}.csv"
+    subprocess.run(
+        [gridfmu_bin(), "simulate", "--case", str(raw), "--dyr", str(dyr), "--scenario",
+         str(scenario), "--step", repr(STEP), "--conventions", conventions, "--out", str(out)],
+        check=True, capture_output=True, text=True,
+    )
+    rows = list(csv.DictReader(out.open()))
+    t = np.array([float(r["time"]) for r in rows])
+    return t, {k: np.array([float(r[k]) for r in rows]) for k in rows[0] if k != "time"}
+
+
+def differences(ta, a, tg, g):
+    gens = sorted({k.split(".")[0] for k in a}, key=lambda s: [int(p) for p in re.findall(r"\d+", s)])
+    ref = gens[0]
+    assert set(f"{x}.delta" for x in gens) <= set(g), "gridfmu names every machine G<bus>"
+    keep = np.ones_like(tg, bool)
+    for ev in (1.0, 1.1):
+        keep &= np.abs(tg - ev) > 1e-6
+    da = np.interp(tg, ta, a[f"{ref}.delta"])
+    worst_angle, worst_v = 0.0, 0.0
+    for x in gens:
+        rel_a = np.interp(tg, ta, a[f"{x}.delta"]) - da
+        rel_g = g[f"{x}.delta"] - g[f"{ref}.delta"]
+        worst_angle = max(worst_angle, float(np.abs(rel_a - rel_g).max()))
+        dv = np.abs(np.interp(tg, ta, a[f"{x}.Vt"]) - g[f"{x}.Vt"])[keep]
+        worst_v = max(worst_v, float(dv.max()))
+    return len(gens), worst_angle, worst_v
+
+
+@pytest.mark.parametrize("raw,dyr,bus", RUNS, ids=[f"{r[1]}@{r[2]}" for r in RUNS])
+def test_trajectories_agree_with_andes(raw, dyr, bus):
+    with tempfile.TemporaryDirectory() as d:
+        folder = Path(d)
+        dyr_copy = without_toggles(CASES / dyr, folder)
+        ta, a = andes_run(CASES / raw, dyr_copy, bus)
+        assert ta[-1] >= 10.0 - 1e-9, "ANDES ran to 10 s"
+        # gridfmu reads the original file (its Toggle records are ignored with a note).
+        tg, g = gridfmu_run(CASES / raw, CASES / dyr, bus, "andes", folder)
+        n, angle, volt = differences(ta, a, tg, g)
+        _, angle_p, volt_p = differences(ta, a, tg, gridfmu_run(CASES / raw, CASES / dyr, bus, "psse", folder)[1])
+    RESULTS.append((dyr, bus, n, angle, volt, angle_p, volt_p))
+    assert tg[-1] == pytest.approx(10.0)
+    assert angle <= ANGLE_TOL, f"max |Δδ_rel| {angle:.3e} rad"
+    assert volt <= VOLTAGE_TOL, f"max |ΔVt| {volt:.3e} pu"
+
+
+def teardown_module(module):
+    print("\n\ngridfmu simulate against ANDES 2.0 (3-phase bus fault 1.0-1.1 s, j1e-4 pu, 1/240 s, 10 s)")
+    print(f"{'case':<28} {'bus':>4} {'machines':>8} {'andes: |Δδ| rad':>16} {'|ΔVt| pu':>9} {'psse: |Δδ| rad':>15} {'|ΔVt| pu':>9}")
+    for dyr, bus, n, a, v, ap, vp in RESULTS:
+        print(f"{dyr:<28} {bus:>4} {n:>8} {a:16.2e} {v:9.2e} {ap:15.2e} {vp:9.2e}")
