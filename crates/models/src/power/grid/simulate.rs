@@ -184,7 +184,13 @@ impl<'a> Evaluator<'a> {
         Ok(Self { grid, lu, n_bus })
     }
 
-    fn eval(&self, x: &[f64], dx: &mut [f64], snap: Option<&mut Snapshot>) -> Result<(), ()> {
+    fn eval(
+        &self,
+        x: &[f64],
+        dx: &mut [f64],
+        inputs: &[UnitInputs],
+        snap: Option<&mut Snapshot>,
+    ) -> Result<(), ()> {
         let g = self.grid;
         let mut inj = DVector::from_element(self.n_bus, Complex64::new(0.0, 0.0));
         let mut sources = Vec::with_capacity(g.units.len());
@@ -200,7 +206,8 @@ impl<'a> Evaluator<'a> {
             return Err(());
         }
         let mut rows = Vec::new();
-        for (u, e) in g.units.iter().zip(&sources) {
+        for (n, (u, e)) in g.units.iter().zip(&sources).enumerate() {
+            let input = inputs.get(n).copied().unwrap_or_default();
             let vk = v[u.bus_index];
             let z = u.machine.source_impedance();
             let i = (e - vk) / z; // machine base
@@ -228,15 +235,17 @@ impl<'a> Evaluator<'a> {
                 None => u.tm0,
             };
             s.tm = tm;
-            let vs = match &u.stabiliser {
-                Some(ps) => ps.output(&x[sl(2)], &s),
-                None => 0.0,
-            };
+            let vs = input.vs
+                + match &u.stabiliser {
+                    Some(ps) => ps.output(&x[sl(2)], &s),
+                    None => 0.0,
+                };
             s.vs = vs;
-            let efd = match &u.exciter {
-                Some(ex) => ex.output(&x[sl(1)], &s),
-                None => u.efd0,
-            };
+            let efd = input.d_efd
+                + match &u.exciter {
+                    Some(ex) => ex.output(&x[sl(1)], &s),
+                    None => u.efd0,
+                };
             if let Some(gv) = &u.governor {
                 gv.derivatives(&x[sl(3)], &s, &mut dx[sl(3)]);
             }
@@ -260,8 +269,270 @@ impl<'a> Evaluator<'a> {
     }
 }
 
+/// External signals a host adds at each generator (an FMU's inputs), held over a step.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct UnitInputs {
+    /// Added to the stabiliser's output at the exciter's summing junction (pu).
+    pub vs: f64,
+    /// Added to the exciter's output Efd (pu).
+    pub d_efd: f64,
+}
+
+/// A grid being integrated: the state, the instant, the network in force and the disturbances
+/// still to come. [`simulate`] drives one to a stop time; the plant FMU of an imported case
+/// drives one step by step.
+pub struct GridStepper<'a> {
+    grid: &'a Grid,
+    events: Vec<(f64, Change)>,
+    next_event: usize,
+    topo: Topology,
+    ev: Evaluator<'a>,
+    x: Vec<f64>,
+    t: f64,
+    ended: Option<String>,
+    k: [Vec<f64>; 5],
+}
+
+/// The stepper's state between steps (an FMU state), restorable with [`GridStepper::restore`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepperState {
+    /// Instant (s).
+    pub t: f64,
+    /// States.
+    pub x: Vec<f64>,
+    /// Disturbance actions already applied.
+    pub next_event: usize,
+}
+
+impl<'a> GridStepper<'a> {
+    /// A stepper at t = 0 at the grid's initial state, with the disturbances' actions at t = 0
+    /// applied.
+    pub fn new(grid: &'a Grid, disturbances: &[Disturbance]) -> Result<Self, GridError> {
+        let events = schedule(grid, disturbances)?;
+        let topo = Topology {
+            shunts: Vec::new(),
+            tripped: Vec::new(),
+            load_scale: vec![1.0; grid.bus_numbers.len()],
+        };
+        let ev = Evaluator::new(grid, &topo, 0.0)?;
+        let n = grid.x0.len();
+        let mut s = Self {
+            grid,
+            events,
+            next_event: 0,
+            topo,
+            ev,
+            x: grid.x0.clone(),
+            t: 0.0,
+            ended: None,
+            k: std::array::from_fn(|_| vec![0.0; n]),
+        };
+        s.apply_events_up_to(0.0)?;
+        Ok(s)
+    }
+
+    /// The current instant (s).
+    pub fn time(&self) -> f64 {
+        self.t
+    }
+
+    /// The current states.
+    pub fn states(&self) -> &[f64] {
+        &self.x
+    }
+
+    /// Why the run cannot go on (loss of synchronism, states no longer finite), if so.
+    pub fn ended(&self) -> Option<&str> {
+        self.ended.as_deref()
+    }
+
+    /// The output names (see [`GridRun::names`]).
+    pub fn output_names(&self, bus_voltages: bool) -> Vec<String> {
+        let mut names = Vec::new();
+        for u in &self.grid.units {
+            for q in ["delta", "omega", "Vt", "Pe", "Qe", "Efd", "Tm", "Vs"] {
+                names.push(format!("{}.{q}", u.name));
+            }
+        }
+        if bus_voltages {
+            for b in &self.grid.bus_numbers {
+                names.push(format!("V{b}"));
+            }
+        }
+        names
+    }
+
+    /// The outputs at the current instant, in the order of [`GridStepper::output_names`].
+    pub fn outputs(
+        &mut self,
+        inputs: &[UnitInputs],
+        bus_voltages: bool,
+    ) -> Result<Vec<f64>, GridError> {
+        let mut snap = Snapshot {
+            v: Vec::new(),
+            per_unit: Vec::new(),
+        };
+        let mut scratch = std::mem::take(&mut self.k[4]);
+        let r = self.ev.eval(&self.x, &mut scratch, inputs, Some(&mut snap));
+        self.k[4] = scratch;
+        r.map_err(|_| GridError::Network { t: self.t })?;
+        let mut row: Vec<f64> = snap
+            .per_unit
+            .iter()
+            .flat_map(|r| r.iter().copied())
+            .collect();
+        if bus_voltages {
+            row.extend(snap.v.iter().map(math::abs));
+        }
+        Ok(row)
+    }
+
+    fn apply_events_up_to(&mut self, t: f64) -> Result<bool, GridError> {
+        let eps = 1e-9 * self.grid.options.step_s;
+        let yf = Complex64::new(1.0, 0.0) / self.grid.options.fault_impedance;
+        let mut changed = false;
+        while self.next_event < self.events.len() && self.events[self.next_event].0 <= t + eps {
+            match self.events[self.next_event].1 {
+                Change::Shunt { id, bus, on: true } => self.topo.shunts.push((id, bus, yf)),
+                Change::Shunt { id, on: false, .. } => self.topo.shunts.retain(|s| s.0 != id),
+                Change::Trip { branch } => self.topo.tripped.push(branch),
+                Change::Load { bus, factor } => self.topo.load_scale[bus] *= factor,
+            }
+            self.next_event += 1;
+            changed = true;
+        }
+        if changed {
+            self.ev = Evaluator::new(self.grid, &self.topo, t)?;
+        }
+        Ok(changed)
+    }
+
+    fn rebuild_topology(&mut self) -> Result<(), GridError> {
+        self.topo = Topology {
+            shunts: Vec::new(),
+            tripped: Vec::new(),
+            load_scale: vec![1.0; self.grid.bus_numbers.len()],
+        };
+        let upto = self.next_event;
+        self.next_event = 0;
+        let yf = Complex64::new(1.0, 0.0) / self.grid.options.fault_impedance;
+        while self.next_event < upto {
+            match self.events[self.next_event].1 {
+                Change::Shunt { id, bus, on: true } => self.topo.shunts.push((id, bus, yf)),
+                Change::Shunt { id, on: false, .. } => self.topo.shunts.retain(|s| s.0 != id),
+                Change::Trip { branch } => self.topo.tripped.push(branch),
+                Change::Load { bus, factor } => self.topo.load_scale[bus] *= factor,
+            }
+            self.next_event += 1;
+        }
+        self.ev = Evaluator::new(self.grid, &self.topo, self.t)?;
+        Ok(())
+    }
+
+    /// The state between steps.
+    pub fn save(&self) -> StepperState {
+        StepperState {
+            t: self.t,
+            x: self.x.clone(),
+            next_event: self.next_event,
+        }
+    }
+
+    /// Back to a saved state.
+    pub fn restore(&mut self, s: &StepperState) -> Result<(), GridError> {
+        if s.x.len() != self.x.len() || s.next_event > self.events.len() || !s.t.is_finite() {
+            return Err(GridError::Option("a state of another grid".into()));
+        }
+        self.t = s.t;
+        self.x.clone_from(&s.x);
+        self.next_event = s.next_event;
+        self.ended = None;
+        self.rebuild_topology()
+    }
+
+    /// One integrator step of at most the grid's step, shortened to land on `limit` and on the
+    /// next disturbance; the disturbances at the new instant are applied. Returns whether the
+    /// network changed.
+    pub fn step(&mut self, limit: f64, inputs: &[UnitInputs]) -> Result<bool, GridError> {
+        let h0 = self.grid.options.step_s;
+        let eps = 1e-9 * h0;
+        let t = self.t;
+        let mut target = (t + h0).min(limit);
+        if self.next_event < self.events.len() && self.events[self.next_event].0 < target - eps {
+            target = self.events[self.next_event].0;
+        }
+        let h = target - t;
+        if h <= 0.0 {
+            return Ok(false);
+        }
+        let n = self.x.len();
+        let [k1, k2, k3, k4, tmp] = &mut self.k;
+        let fail = |_| GridError::Network { t };
+        let x = &mut self.x;
+        self.ev.eval(x, k1, inputs, None).map_err(fail)?;
+        for j in 0..n {
+            tmp[j] = x[j] + 0.5 * h * k1[j];
+        }
+        self.ev.eval(tmp, k2, inputs, None).map_err(fail)?;
+        for j in 0..n {
+            tmp[j] = x[j] + 0.5 * h * k2[j];
+        }
+        self.ev.eval(tmp, k3, inputs, None).map_err(fail)?;
+        for j in 0..n {
+            tmp[j] = x[j] + h * k3[j];
+        }
+        self.ev.eval(tmp, k4, inputs, None).map_err(fail)?;
+        for j in 0..n {
+            x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+        }
+        for u in &self.grid.units {
+            let sl = |slot: usize| u.offsets[slot]..u.offsets[slot] + u.counts[slot];
+            if let Some(d) = &u.exciter {
+                d.enforce_limits(&mut x[sl(1)]);
+            }
+            if let Some(d) = &u.stabiliser {
+                d.enforce_limits(&mut x[sl(2)]);
+            }
+            if let Some(d) = &u.governor {
+                d.enforce_limits(&mut x[sl(3)]);
+            }
+        }
+        self.t = if (target - limit).abs() <= eps {
+            limit
+        } else {
+            target
+        };
+        let changed = self.apply_events_up_to(self.t)?;
+        if self.x.iter().any(|v| !v.is_finite()) {
+            self.ended = Some(format!(
+                "the states are no longer finite at t = {:.4} s",
+                self.t
+            ));
+        } else if self.grid.units.len() > 1 {
+            let (lo, hi) = self
+                .grid
+                .units
+                .iter()
+                .map(|u| self.x[u.offsets[0]])
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), d| {
+                    (a.min(d), b.max(d))
+                });
+            if hi - lo > self.grid.options.angle_limit_rad {
+                self.ended = Some(format!(
+                    "loss of synchronism at t = {:.4} s: rotor angles {:.1}° apart (limit {:.1}°)",
+                    self.t,
+                    (hi - lo).to_degrees(),
+                    self.grid.options.angle_limit_rad.to_degrees()
+                ));
+            }
+        }
+        Ok(changed)
+    }
+}
+
 /// Runs the grid from its initial state to `stop_s` through `disturbances`, recording every
-/// `record_every` integrator steps (1: every step) and, with `bus_voltages`, every bus's |V|.
+/// `record_every` integrator steps (1: every step), at every disturbance and at the end, and,
+/// with `bus_voltages`, every bus's |V|.
 pub fn simulate(
     grid: &Grid,
     disturbances: &[Disturbance],
@@ -275,146 +546,26 @@ pub fn simulate(
         )));
     }
     let record_every = record_every.max(1);
-    let events = schedule(grid, disturbances)?;
-    let yf = Complex64::new(1.0, 0.0) / grid.options.fault_impedance;
-    let n_bus = grid.bus_numbers.len();
-    let mut topo = Topology {
-        shunts: Vec::new(),
-        tripped: Vec::new(),
-        load_scale: vec![1.0; n_bus],
-    };
-    let mut names = Vec::new();
-    for u in &grid.units {
-        for q in ["delta", "omega", "Vt", "Pe", "Qe", "Efd", "Tm", "Vs"] {
-            names.push(format!("{}.{q}", u.name));
-        }
-    }
-    if bus_voltages {
-        for b in &grid.bus_numbers {
-            names.push(format!("V{b}"));
-        }
-    }
+    let inputs = vec![UnitInputs::default(); grid.units.len()];
+    let mut st = GridStepper::new(grid, disturbances)?;
     let mut run = GridRun {
-        time: Vec::new(),
-        names,
-        rows: Vec::new(),
+        time: vec![0.0],
+        names: st.output_names(bus_voltages),
+        rows: vec![st.outputs(&inputs, bus_voltages)?],
         ended_early: None,
     };
-    let n = grid.x0.len();
-    let mut x = grid.x0.clone();
-    let (mut k1, mut k2, mut k3, mut k4) = (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-    let mut tmp = vec![0.0; n];
-    let mut t = 0.0f64;
-    let mut next_event = 0usize;
-    let apply = |topo: &mut Topology, ch: Change| match ch {
-        Change::Shunt { id, bus, on: true } => topo.shunts.push((id, bus, yf)),
-        Change::Shunt { id, on: false, .. } => topo.shunts.retain(|s| s.0 != id),
-        Change::Trip { branch } => topo.tripped.push(branch),
-        Change::Load { bus, factor } => topo.load_scale[bus] *= factor,
-    };
-    while next_event < events.len() && events[next_event].0 <= 0.0 {
-        apply(&mut topo, events[next_event].1);
-        next_event += 1;
-    }
-    let mut ev = Evaluator::new(grid, &topo, t)?;
-    let record = |ev: &Evaluator,
-                  x: &[f64],
-                  t: f64,
-                  run: &mut GridRun,
-                  scratch: &mut [f64]|
-     -> Result<(), GridError> {
-        let mut snap = Snapshot {
-            v: Vec::new(),
-            per_unit: Vec::new(),
-        };
-        ev.eval(x, scratch, Some(&mut snap))
-            .map_err(|_| GridError::Network { t })?;
-        let mut row: Vec<f64> = snap
-            .per_unit
-            .iter()
-            .flat_map(|r| r.iter().copied())
-            .collect();
-        if bus_voltages {
-            row.extend(snap.v.iter().map(math::abs));
-        }
-        run.time.push(t);
-        run.rows.push(row);
-        Ok(())
-    };
-    record(&ev, &x, t, &mut run, &mut tmp)?;
-    let h0 = grid.options.step_s;
+    let eps = 1e-9 * grid.options.step_s;
     let mut steps = 0usize;
-    let eps = 1e-9 * h0;
-    while t < stop_s - eps {
-        let mut target = (t + h0).min(stop_s);
-        if next_event < events.len() && events[next_event].0 < target - eps {
-            target = events[next_event].0;
-        }
-        let h = target - t;
-        let fail = |t: f64| GridError::Network { t };
-        ev.eval(&x, &mut k1, None).map_err(|_| fail(t))?;
-        for j in 0..n {
-            tmp[j] = x[j] + 0.5 * h * k1[j];
-        }
-        ev.eval(&tmp, &mut k2, None).map_err(|_| fail(t))?;
-        for j in 0..n {
-            tmp[j] = x[j] + 0.5 * h * k2[j];
-        }
-        ev.eval(&tmp, &mut k3, None).map_err(|_| fail(t))?;
-        for j in 0..n {
-            tmp[j] = x[j] + h * k3[j];
-        }
-        ev.eval(&tmp, &mut k4, None).map_err(|_| fail(t))?;
-        for j in 0..n {
-            x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
-        }
-        for u in &grid.units {
-            let sl = |slot: usize| u.offsets[slot]..u.offsets[slot] + u.counts[slot];
-            if let Some(d) = &u.exciter {
-                d.enforce_limits(&mut x[sl(1)]);
-            }
-            if let Some(d) = &u.stabiliser {
-                d.enforce_limits(&mut x[sl(2)]);
-            }
-            if let Some(d) = &u.governor {
-                d.enforce_limits(&mut x[sl(3)]);
-            }
-        }
-        t = if (target - stop_s).abs() <= eps {
-            stop_s
-        } else {
-            target
-        };
+    while st.time() < stop_s - eps {
+        let changed = st.step(stop_s, &inputs)?;
         steps += 1;
-        let mut changed = false;
-        while next_event < events.len() && events[next_event].0 <= t + eps {
-            apply(&mut topo, events[next_event].1);
-            next_event += 1;
-            changed = true;
+        let t = st.time();
+        if changed || steps % record_every == 0 || t >= stop_s - eps || st.ended().is_some() {
+            run.time.push(t);
+            run.rows.push(st.outputs(&inputs, bus_voltages)?);
         }
-        if changed {
-            ev = Evaluator::new(grid, &topo, t)?;
-        }
-        if x.iter().any(|v| !v.is_finite()) {
-            run.ended_early = Some(format!("the states are no longer finite at t = {t:.4} s"));
-            break;
-        }
-        if changed || steps % record_every == 0 || t >= stop_s - eps {
-            record(&ev, &x, t, &mut run, &mut tmp)?;
-        }
-        let deltas = grid.units.iter().map(|u| x[u.offsets[0]]);
-        let (lo, hi) = deltas.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), d| {
-            (a.min(d), b.max(d))
-        });
-        if grid.units.len() > 1 && hi - lo > grid.options.angle_limit_rad {
-            run.ended_early = Some(format!(
-                "loss of synchronism at t = {t:.4} s: rotor angles {:.1}° apart (limit {:.1}°)",
-                (hi - lo).to_degrees(),
-                grid.options.angle_limit_rad.to_degrees()
-            ));
-            if run.time.last() != Some(&t) {
-                record(&ev, &x, t, &mut run, &mut tmp)?;
-            }
+        if let Some(reason) = st.ended() {
+            run.ended_early = Some(reason.to_string());
             break;
         }
     }
