@@ -18,6 +18,7 @@ Run: GRIDFMU_BIN=target/release/gridfmu python -m pytest validation/test_import_
 """
 
 import csv
+import math
 import os
 import re
 import subprocess
@@ -144,3 +145,44 @@ def teardown_module(module):
     print(f"{'case':<28} {'bus':>4} {'machines':>8} {'andes: |Δδ| rad':>16} {'|ΔVt| pu':>9} {'psse: |Δδ| rad':>15} {'|ΔVt| pu':>9}")
     for dyr, bus, n, a, v, ap, vp in RESULTS:
         print(f"{dyr:<28} {bus:>4} {n:>8} {a:16.2e} {v:9.2e} {ap:15.2e} {vp:9.2e}")
+
+
+def andes_spread(raw: Path, dyr: Path, bus: int, clear_at: float, tf: float) -> float:
+    """Largest rotor-angle spread (rad) over ANDES's run of a bus fault from 1.0 s to `clear_at`."""
+    andes.config_logger(stream_level=40)
+    ss = andes.load(str(raw), addfile=str(dyr), setup=False, no_output=True, default_config=True)
+    ss.add("Fault", dict(bus=bus, tf=1.0, tc=clear_at, xf=1e-4, rf=0.0))
+    ss.setup()
+    assert ss.PFlow.run()
+    ss.TDS.config.tf = tf
+    ss.TDS.config.tstep = STEP
+    ss.TDS.config.no_tqdm = 1
+    ss.TDS.run()
+    d = ss.dae.ts.x[:, ss.GENROU.delta.a]
+    return float((d.max(axis=1) - d.min(axis=1)).max())
+
+
+def test_cct_of_a_bus_fault_brackets_andes_verdicts():
+    """`gridfmu cct` on kundur (bus 7), ANDES's conventions: ANDES rides through the largest
+    clearing time gridfmu found stable (angle spread below π, gridfmu's criterion). At the
+    smallest gridfmu found unstable, 5 ms later, ANDES still rides through (measured 173°): its
+    boundary lies later, by the amount docs/cases.md gives; printed, not asserted."""
+    with tempfile.TemporaryDirectory() as d:
+        folder = Path(d)
+        raw, dyr = CASES / "kundur/kundur.raw", CASES / "kundur/kundur_full.dyr"
+        subprocess.run(
+            [gridfmu_bin(), "cct", "--case", str(raw), "--dyr", str(dyr), "--lines", "none",
+             "--buses", "7", "--conventions", "andes", "--window", "5", "--out", str(folder)],
+            check=True, capture_output=True, text=True,
+        )
+        row = next(csv.DictReader((folder / "cct.csv").open()))
+        assert row["bound"] == "ok", row
+        lower, upper = float(row["lower_s"]), float(row["upper_s"])
+        assert upper - lower == pytest.approx(0.005)
+        dyr_copy = without_toggles(dyr, folder)
+        stable = andes_spread(raw, dyr_copy, 7, 1.0 + lower, 1.0 + lower + 5.0)
+        unstable = andes_spread(raw, dyr_copy, 7, 1.0 + upper, 1.0 + upper + 5.0)
+    print(f"\nkundur bus 7: gridfmu CCT in [{lower:.3f}, {upper:.3f}) s; ANDES angle spread "
+          f"{math.degrees(stable):.1f}° at {lower:.3f} s, {math.degrees(unstable):.1f}° at {upper:.3f} s")
+    assert stable < math.pi, f"ANDES loses synchronism at gridfmu's stable {lower} s"
+    assert stable < unstable, "a longer fault swings further"

@@ -49,6 +49,15 @@ pub struct CctArgs {
     /// configurations of a case start around the results of the earlier ones on the same line).
     #[arg(long)]
     pub cold: bool,
+    /// PSS/E dynamic data of an imported case (`--case FILE.raw` or `FILE.m`).
+    #[arg(long, value_name = "FILE.dyr")]
+    pub dyr: Option<PathBuf>,
+    /// Imported cases: run without the `.dyr` records of models gridfmu lacks (each reported).
+    #[arg(long)]
+    pub drop_unsupported: bool,
+    /// Imported cases: psse (default) or andes definitions where they differ (docs/cases.md).
+    #[arg(long, default_value = "psse")]
+    pub conventions: gridfmu::power::grid::Conventions,
 }
 
 fn parse_bracket(s: &str) -> anyhow::Result<(f64, f64)> {
@@ -65,6 +74,14 @@ pub fn run(a: &CctArgs) -> anyhow::Result<()> {
     let started = Instant::now();
     super::output_folder("--out", &a.out)?;
     let bracket = parse_bracket(&a.bracket)?;
+    if gridfmu::power::import::is_network_file(&a.case) {
+        return run_imported(a, bracket, started);
+    }
+    if a.dyr.is_some() || a.drop_unsupported {
+        anyhow::bail!(
+            "--dyr and --drop-unsupported are for imported cases (--case FILE.raw or FILE.m)"
+        );
+    }
     let mut configs = Vec::new();
     for c in &a.configs {
         let c: Configuration = c
@@ -114,6 +131,65 @@ pub fn run(a: &CctArgs) -> anyhow::Result<()> {
         out.jobs,
         csv.display(),
         png.display()
+    );
+    Ok(())
+}
+
+/// `gridfmu cct` on an imported case: its own lines and buses, the case as its `.dyr` gives it.
+fn run_imported(a: &CctArgs, bracket: (f64, f64), started: Instant) -> anyhow::Result<()> {
+    use gridfmu::studies::grid_cct::{self, GridCctRequest};
+    // `--configs` left at its (39-bus) default, or `case`: the case as its .dyr gives it.
+    let configs: Vec<&str> = a.configs.iter().map(|c| c.trim()).collect();
+    if configs != ["case"] && configs != ["vc", "baseline", "designed"] {
+        anyhow::bail!("--configs: an imported case runs as its .dyr gives it (--configs case)");
+    }
+    if a.design.is_some() {
+        anyhow::bail!("--design is for the 39-bus configurations, not for imported cases");
+    }
+    let options = gridfmu::power::grid::GridOptions {
+        drop_unsupported: a.drop_unsupported,
+        conventions: a.conventions,
+        ..Default::default()
+    };
+    let grid = super::grid::load(&a.case, a.dyr.as_deref(), &options)?;
+    let req = GridCctRequest {
+        window: a.window,
+        bracket,
+        tolerance: a.tolerance,
+        lines: a.lines.clone(),
+        buses: a.buses.clone(),
+    };
+    let bar = ProgressBar::no_length();
+    bar.set_style(
+        ProgressStyle::with_template("{spinner} {pos} fault sites done, {elapsed} elapsed")
+            .unwrap_or_else(|_| ProgressStyle::default_spinner()),
+    );
+    let rows = grid_cct::run(&grid, &req, &|| bar.inc(1))?;
+    bar.finish_and_clear();
+    let csv = a.out.join("cct.csv");
+    std::fs::write(&csv, grid_cct::csv_text(&rows))
+        .with_context(|| format!("writing {}", csv.display()))?;
+    println!("| fault site | clearing | CCT (s) | runs |");
+    println!("|---|---|---|---|");
+    for r in &rows {
+        let clearing = match r.site.clearing() {
+            gridfmu::power::disturbance::Clearing::TripLine => "trip line",
+            gridfmu::power::disturbance::Clearing::RemoveFault => "remove fault",
+        };
+        println!(
+            "| {} | {clearing} | {} | {} |",
+            r.site.label(),
+            show(&r.result, bracket, a.tolerance),
+            r.result.runs
+        );
+    }
+    println!(
+        "{} fault sites of {}, {} simulations, wall time {:.1} s -> {}",
+        rows.len(),
+        a.case,
+        rows.iter().map(|r| r.result.runs).sum::<usize>(),
+        started.elapsed().as_secs_f64(),
+        csv.display()
     );
     Ok(())
 }

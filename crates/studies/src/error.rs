@@ -30,6 +30,15 @@ pub enum StudyError {
     /// A scenario that does not exist or does not apply.
     #[error("scenario: {0}")]
     Scenario(#[from] DisturbanceError),
+    /// An imported grid cannot be built or run.
+    #[error("{what}: {source}")]
+    Grid {
+        /// What was being done.
+        what: String,
+        /// The grid's error.
+        #[source]
+        source: gridfmu_models::power::grid::GridError,
+    },
     /// A plant that cannot be built or run.
     #[error("{what}: {source}")]
     Plant {

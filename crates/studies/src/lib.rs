@@ -10,6 +10,7 @@ pub mod cross_check;
 pub mod designs;
 pub mod error;
 pub mod experiments;
+pub mod grid_cct;
 pub mod pairs;
 pub mod reproduce;
 pub mod robustness;

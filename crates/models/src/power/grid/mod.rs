@@ -581,19 +581,51 @@ pub fn build(
 }
 
 impl Grid {
-    /// The network admittance matrix with every load and machine source admittance, and the
-    /// extra shunts given (faults), without the branches listed as tripped.
+    /// The network admittance matrix with every load and machine source admittance, the extra
+    /// shunts given (faults; node indices), without the branches listed as tripped, and with a
+    /// fault node `n_bus + j` along the branch of each `splits[j]` = (branch, fraction from its
+    /// from bus) in place of that branch.
     pub fn admittance(
         &self,
         shunts: &[(usize, Complex64)],
         tripped: &[usize],
         load_scale: &[f64],
+        splits: &[(usize, f64)],
     ) -> DMatrix<Complex64> {
         let mut case = self.case.clone();
         for &b in tripped {
             case.branches[b].status = 0;
         }
-        let mut y = powerflow::ybus(&case);
+        for &(b, _) in splits {
+            case.branches[b].status = 0;
+        }
+        let n = case.buses.len();
+        let mut y =
+            DMatrix::from_element(n + splits.len(), n + splits.len(), Complex64::new(0.0, 0.0));
+        y.view_mut((0, 0), (n, n))
+            .copy_from(&powerflow::ybus(&case));
+        let index = case.bus_index();
+        for (j, &(b, f)) in splits.iter().enumerate() {
+            let br = &self.case.branches[b];
+            if tripped.contains(&b) {
+                continue;
+            }
+            let m = n + j;
+            let (from, to) = (index[&br.from], index[&br.to]);
+            for (a, c, share) in [(from, m, f), (m, to, 1.0 - f)] {
+                let [yff, yft, ytf, ytt] = powerflow::branch_admittances(
+                    br.r * share,
+                    br.x * share,
+                    br.b * share,
+                    0.0,
+                    0.0,
+                );
+                y[(a, a)] += yff;
+                y[(a, c)] += yft;
+                y[(c, a)] += ytf;
+                y[(c, c)] += ytt;
+            }
+        }
         for (k, yl) in self.load_admittance.iter().enumerate() {
             y[(k, k)] += yl * load_scale.get(k).copied().unwrap_or(1.0);
         }
@@ -711,6 +743,62 @@ mod tests {
         let i = run.time.iter().position(|&t| t > 0.52).unwrap();
         let vt = run.column("G39.Vt").unwrap();
         assert!(vt[i] < vt[0] - 0.05);
+    }
+
+    #[test]
+    fn a_fault_near_a_line_end_is_the_bus_fault_and_a_line_fault_can_trip_its_line() {
+        use crate::power::disturbance::Clearing;
+        let (ic, dyr) = ne39_imported();
+        let (grid, _) = build(&ic, &dyr, &GridOptions::default()).unwrap();
+        let bus = Disturbance::BusFault {
+            bus: 16,
+            fault: FaultKind::ThreePhase,
+            at: 0.5,
+            clear_at: 0.6,
+        };
+        let line = |fraction: f64, clearing: Clearing| Disturbance::LineFault {
+            from: 16,
+            to: 17,
+            fraction,
+            fault: FaultKind::ThreePhase,
+            at: 0.5,
+            clear_at: 0.6,
+            clearing,
+        };
+        let a = simulate(&grid, &[bus], 2.0, 1, false).unwrap();
+        let b = simulate(&grid, &[line(1e-6, Clearing::RemoveFault)], 2.0, 1, false).unwrap();
+        let (da, db) = (
+            a.column("G34.delta").unwrap(),
+            b.column("G34.delta").unwrap(),
+        );
+        let worst = da
+            .iter()
+            .zip(&db)
+            .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+        assert!(worst < 1e-5, "{worst}");
+        // Mid-line, then the line tripped: a different post-fault network.
+        let c = simulate(&grid, &[line(0.5, Clearing::TripLine)], 2.0, 1, false).unwrap();
+        let d = simulate(&grid, &[line(0.5, Clearing::RemoveFault)], 2.0, 1, false).unwrap();
+        let (dc, dd) = (
+            c.column("G34.delta").unwrap(),
+            d.column("G34.delta").unwrap(),
+        );
+        assert!((dc[dc.len() - 1] - dd[dd.len() - 1]).abs() > 1e-4);
+        let bad = Disturbance::LineFault {
+            from: 16,
+            to: 17,
+            fraction: 1.0,
+            fault: FaultKind::ThreePhase,
+            at: 0.5,
+            clear_at: 0.6,
+            clearing: Clearing::TripLine,
+        };
+        assert!(
+            simulate(&grid, &[bad], 1.0, 1, false)
+                .unwrap_err()
+                .to_string()
+                .contains("fraction 1")
+        );
     }
 
     #[test]

@@ -6,7 +6,7 @@ use nalgebra::{DMatrix, DVector, Dyn, LU};
 use super::{Conventions, Grid, GridError};
 use crate::numeric::math;
 use crate::power::devices::slot::{MachineSignals, SlotDevice};
-use crate::power::disturbance::{Disturbance, FaultKind};
+use crate::power::disturbance::{Clearing, Disturbance, FaultKind};
 use crate::power::powerflow::Complex64;
 
 /// A run: one row of outputs per instant.
@@ -35,13 +35,31 @@ impl GridRun {
 /// A network change at an instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Change {
-    Shunt { id: usize, bus: usize, on: bool },
-    Trip { branch: usize },
-    Load { bus: usize, factor: f64 },
+    Shunt {
+        id: usize,
+        bus: usize,
+        on: bool,
+    },
+    /// A fault node along `branch` at `fraction` from its from bus (its shunt with it).
+    Split {
+        id: usize,
+        branch: usize,
+        fraction: f64,
+        on: bool,
+    },
+    Trip {
+        branch: usize,
+    },
+    Load {
+        bus: usize,
+        factor: f64,
+    },
 }
 
 struct Topology {
     shunts: Vec<(usize, usize, Complex64)>,
+    /// (disturbance, branch, fraction) of each fault node along a line, in order: node n_bus + j.
+    splits: Vec<(usize, usize, f64)>,
     tripped: Vec<usize>,
     load_scale: Vec<f64>,
 }
@@ -146,13 +164,81 @@ fn schedule(grid: &Grid, disturbances: &[Disturbance]) -> Result<Vec<(f64, Chang
                     },
                 ));
             }
-            Disturbance::LineFault { .. } => {
-                return Err(GridError::Disturbance {
-                    index,
-                    message: "faults along a line are not yet run on imported grids: use a bus \
-                              fault at one end and a line trip"
-                        .into(),
-                });
+            Disturbance::LineFault {
+                from,
+                to,
+                fraction,
+                fault,
+                at,
+                clear_at,
+                clearing,
+            } => {
+                if fault != FaultKind::ThreePhase {
+                    return Err(GridError::Disturbance {
+                        index,
+                        message: "an imported grid has no sequence networks: only 3-phase faults"
+                            .into(),
+                    });
+                }
+                if !(fraction > 0.0 && fraction < 1.0) {
+                    return Err(GridError::Disturbance {
+                        index,
+                        message: format!("fraction {fraction}: must be strictly between 0 and 1"),
+                    });
+                }
+                let (t0, t1) = (time(index, at)?, time(index, clear_at)?);
+                if t1 <= t0 {
+                    return Err(GridError::Disturbance {
+                        index,
+                        message: format!("cleared at {t1} s, not after the fault at {t0} s"),
+                    });
+                }
+                let branch = grid
+                    .case
+                    .branches
+                    .iter()
+                    .position(|br| {
+                        br.in_service()
+                            && ((br.from == from && br.to == to)
+                                || (br.from == to && br.to == from))
+                    })
+                    .ok_or(GridError::Disturbance {
+                        index,
+                        message: format!("no branch in service between buses {from} and {to}"),
+                    })?;
+                if grid.case.branches[branch].is_transformer() {
+                    return Err(GridError::Disturbance {
+                        index,
+                        message: format!("{from}-{to} is a transformer: fault a bus at one end"),
+                    });
+                }
+                // Along the branch as the table has it.
+                let f = if grid.case.branches[branch].from == from {
+                    fraction
+                } else {
+                    1.0 - fraction
+                };
+                out.push((
+                    t0,
+                    Change::Split {
+                        id: index,
+                        branch,
+                        fraction: f,
+                        on: true,
+                    },
+                ));
+                out.push((
+                    t1,
+                    Change::Split {
+                        id: index,
+                        branch,
+                        fraction: f,
+                        on: false,
+                    },
+                ));
+                if clearing == Clearing::TripLine {
+                    out.push((t1, Change::Trip { branch }));
+                }
             }
         }
     }
@@ -163,7 +249,8 @@ fn schedule(grid: &Grid, disturbances: &[Disturbance]) -> Result<Vec<(f64, Chang
 struct Evaluator<'a> {
     grid: &'a Grid,
     lu: LU<Complex64, Dyn, Dyn>,
-    n_bus: usize,
+    /// Buses, then the fault nodes along lines.
+    n_nodes: usize,
 }
 
 /// What one evaluation gives besides dx/dt.
@@ -174,14 +261,20 @@ struct Snapshot {
 
 impl<'a> Evaluator<'a> {
     fn new(grid: &'a Grid, topo: &Topology, t: f64) -> Result<Self, GridError> {
-        let shunts: Vec<(usize, Complex64)> = topo.shunts.iter().map(|&(_, k, y)| (k, y)).collect();
-        let y: DMatrix<Complex64> = grid.admittance(&shunts, &topo.tripped, &topo.load_scale);
-        let n_bus = y.nrows();
+        let n = grid.bus_numbers.len();
+        let yf = Complex64::new(1.0, 0.0) / grid.options.fault_impedance;
+        let mut shunts: Vec<(usize, Complex64)> =
+            topo.shunts.iter().map(|&(_, k, y)| (k, y)).collect();
+        shunts.extend((0..topo.splits.len()).map(|j| (n + j, yf)));
+        let splits: Vec<(usize, f64)> = topo.splits.iter().map(|&(_, b, f)| (b, f)).collect();
+        let y: DMatrix<Complex64> =
+            grid.admittance(&shunts, &topo.tripped, &topo.load_scale, &splits);
+        let n_nodes = y.nrows();
         let lu = y.lu();
         if !lu.is_invertible() {
             return Err(GridError::Network { t });
         }
-        Ok(Self { grid, lu, n_bus })
+        Ok(Self { grid, lu, n_nodes })
     }
 
     fn eval(
@@ -192,7 +285,7 @@ impl<'a> Evaluator<'a> {
         snap: Option<&mut Snapshot>,
     ) -> Result<(), ()> {
         let g = self.grid;
-        let mut inj = DVector::from_element(self.n_bus, Complex64::new(0.0, 0.0));
+        let mut inj = DVector::from_element(self.n_nodes, Complex64::new(0.0, 0.0));
         let mut sources = Vec::with_capacity(g.units.len());
         for u in &g.units {
             let xm = &x[u.offsets[0]..u.offsets[0] + u.counts[0]];
@@ -262,7 +355,7 @@ impl<'a> Evaluator<'a> {
             }
         }
         if let Some(sn) = snap {
-            sn.v = v.iter().copied().collect();
+            sn.v = v.iter().take(g.bus_numbers.len()).copied().collect();
             sn.per_unit = rows;
         }
         Ok(())
@@ -311,6 +404,7 @@ impl<'a> GridStepper<'a> {
         let events = schedule(grid, disturbances)?;
         let topo = Topology {
             shunts: Vec::new(),
+            splits: Vec::new(),
             tripped: Vec::new(),
             load_scale: vec![1.0; grid.bus_numbers.len()],
         };
@@ -396,6 +490,13 @@ impl<'a> GridStepper<'a> {
                 Change::Shunt { id, bus, on: true } => self.topo.shunts.push((id, bus, yf)),
                 Change::Shunt { id, on: false, .. } => self.topo.shunts.retain(|s| s.0 != id),
                 Change::Trip { branch } => self.topo.tripped.push(branch),
+                Change::Split {
+                    id,
+                    branch,
+                    fraction,
+                    on: true,
+                } => self.topo.splits.push((id, branch, fraction)),
+                Change::Split { id, on: false, .. } => self.topo.splits.retain(|s| s.0 != id),
                 Change::Load { bus, factor } => self.topo.load_scale[bus] *= factor,
             }
             self.next_event += 1;
@@ -410,6 +511,7 @@ impl<'a> GridStepper<'a> {
     fn rebuild_topology(&mut self) -> Result<(), GridError> {
         self.topo = Topology {
             shunts: Vec::new(),
+            splits: Vec::new(),
             tripped: Vec::new(),
             load_scale: vec![1.0; self.grid.bus_numbers.len()],
         };
@@ -421,6 +523,13 @@ impl<'a> GridStepper<'a> {
                 Change::Shunt { id, bus, on: true } => self.topo.shunts.push((id, bus, yf)),
                 Change::Shunt { id, on: false, .. } => self.topo.shunts.retain(|s| s.0 != id),
                 Change::Trip { branch } => self.topo.tripped.push(branch),
+                Change::Split {
+                    id,
+                    branch,
+                    fraction,
+                    on: true,
+                } => self.topo.splits.push((id, branch, fraction)),
+                Change::Split { id, on: false, .. } => self.topo.splits.retain(|s| s.0 != id),
                 Change::Load { bus, factor } => self.topo.load_scale[bus] *= factor,
             }
             self.next_event += 1;
