@@ -59,6 +59,24 @@ pub fn integrator_nonwindup_dx(x: f64, u: f64, k: f64, lo: f64, hi: f64) -> f64 
     }
 }
 
+/// PI controller `KP + KI/s` with non-windup limits (IEEE Std 421.5 Annex E): its output
+/// `clamp(x + KP·u, lo, hi)`, `x` the integrator's state.
+pub fn pi_nonwindup_out(x: f64, u: f64, kp: f64, lo: f64, hi: f64) -> f64 {
+    (x + kp * u).clamp(lo.min(hi), hi.max(lo))
+}
+
+/// PI controller with non-windup limits: dx/dt = KI·u, zero while the unlimited output
+/// x + KP·u is at or beyond a limit and the input drives it further.
+pub fn pi_nonwindup_dx(x: f64, u: f64, kp: f64, ki: f64, lo: f64, hi: f64) -> f64 {
+    let v = x + kp * u;
+    let dx = ki * u;
+    if (v >= hi && dx > 0.0) || (v <= lo && dx < 0.0) {
+        0.0
+    } else {
+        dx
+    }
+}
+
 /// Lag with non-windup limits that move with a signal (PSS/E's VT·VRMAX of EXDC2 and EXST1): as
 /// [`lag_nonwindup_dx`] inside the limits, and where a limit has moved past the state (VT fell)
 /// the state returns to it at the block's own rate, `(limit − x)/T`, or faster if the input
@@ -187,6 +205,10 @@ mod tests {
         assert_eq!(lag_nonwindup_dx(1.0, 5.0, 1.0, 0.1, -1.0, 1.0), 0.0);
         assert!(lag_nonwindup_dx(1.0, -5.0, 1.0, 0.1, -1.0, 1.0) < 0.0);
         assert_eq!(integrator_nonwindup_dx(-2.0, -1.0, 3.0, -2.0, 2.0), 0.0);
+        assert_eq!(pi_nonwindup_out(0.8, 1.0, 0.5, -1.0, 1.0), 1.0);
+        assert_eq!(pi_nonwindup_dx(0.8, 1.0, 0.5, 2.0, -1.0, 1.0), 0.0);
+        assert_eq!(pi_nonwindup_dx(0.8, -1.0, 0.5, 2.0, -1.0, 1.0), -2.0);
+        assert_eq!(pi_nonwindup_dx(0.2, 0.1, 0.5, 2.0, -1.0, 1.0), 0.2);
     }
 
     #[test]

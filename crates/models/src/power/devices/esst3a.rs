@@ -158,6 +158,13 @@ impl Esst3aParams {
     }
 }
 
+/// The compound power source of the ST3A and ST4B exciters, VE = |KPC·V + j(KI + KPC·XL)·I|
+/// with KPC = KP·e^{jθP}, from the terminal phasors of the signals.
+pub(crate) fn compound_source_ve(kpc: Complex64, ki: f64, xl: f64, s: &MachineSignals) -> f64 {
+    let j = Complex64::new(0.0, 1.0);
+    math::abs(kpc * s.v + j * (ki + kpc * xl) * s.i)
+}
+
 /// The ESST3A exciter: its parameters and, after `initialise`, its Vref.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Esst3a {
@@ -191,9 +198,7 @@ impl Esst3a {
 
     /// The power source VE = |KP·e^{jθP}·V + j(KI + KP·e^{jθP}·XL)·I| at the signals.
     pub fn ve(&self, s: &MachineSignals) -> f64 {
-        let p = &self.params;
-        let j = Complex64::new(0.0, 1.0);
-        math::abs(self.kpc * s.v + j * (p.ki + self.kpc * p.xl) * s.i)
+        compound_source_ve(self.kpc, self.params.ki, self.params.xl, s)
     }
 
     /// VB = min(VE·FEX(KC·IFD/VE), VBMAX) at the signals (0 when VE is 0).

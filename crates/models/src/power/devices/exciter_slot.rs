@@ -2,12 +2,16 @@
 //! from a `.dyr` record's model name and parameters ([`ExciterSlot::from_dyr`]) and delegates
 //! [`SlotDevice`] to its variant. The models, each in its own file, are
 //! [`exdc2`](super::exdc2), [`ieeex1`](super::ieeex1), [`ieeet1`](super::ieeet1),
-//! [`exst1`](super::exst1), [`esst3a`](super::esst3a) and [`sexs`](super::sexs).
+//! [`exst1`](super::exst1), [`esst3a`](super::esst3a), [`sexs`](super::sexs),
+//! [`esdc1a`](super::esdc1a), [`esdc2a`](super::esdc2a) and [`esst4b`](super::esst4b).
 //!
 //! Also here: the parameter checks the models' `from_dyr` share (their messages name the model,
 //! the parameter and its value).
 
+use super::esdc1a::Esdc1a;
+use super::esdc2a::Esdc2a;
 use super::esst3a::Esst3a;
+use super::esst4b::Esst4b;
 use super::exdc2::Exdc2;
 use super::exst1::Exst1;
 use super::ieeet1::Ieeet1;
@@ -30,12 +34,19 @@ pub enum ExciterSlot {
     Ieeex1(Ieeex1),
     /// IEEE 1968 type 1 (PSS/E IEEET1).
     Ieeet1(Ieeet1),
+    /// IEEE Std 421.5-2005 type DC1A (PSS/E ESDC1A).
+    Esdc1a(Esdc1a),
+    /// IEEE Std 421.5-2005 type DC2A (PSS/E ESDC2A).
+    Esdc2a(Esdc2a),
+    /// IEEE Std 421.5-2005 type ST4B (PSS/E ESST4B).
+    Esst4b(Esst4b),
 }
 
 impl ExciterSlot {
     /// The PSS/E model names gridfmu has, as a `.dyr` file spells them.
-    pub const SUPPORTED: &'static [&'static str] =
-        &["EXDC2", "EXST1", "ESST3A", "SEXS", "IEEEX1", "IEEET1"];
+    pub const SUPPORTED: &'static [&'static str] = &[
+        "EXDC2", "EXST1", "ESST3A", "SEXS", "IEEEX1", "IEEET1", "ESDC1A", "ESDC2A", "ESST4B",
+    ];
 
     /// The exciter of a `.dyr` record: `None` if `model` (case and surrounding blanks ignored) is
     /// not an exciter gridfmu has, else the device or why its parameters are wrong.
@@ -48,6 +59,9 @@ impl ExciterSlot {
             "SEXS" => Sexs::from_dyr(params).map(Self::Sexs),
             "IEEEX1" => Ieeex1::from_dyr(params).map(Self::Ieeex1),
             "IEEET1" => Ieeet1::from_dyr(params).map(Self::Ieeet1),
+            "ESDC1A" => Esdc1a::from_dyr(params).map(Self::Esdc1a),
+            "ESDC2A" => Esdc2a::from_dyr(params).map(Self::Esdc2a),
+            "ESST4B" => Esst4b::from_dyr(params).map(Self::Esst4b),
             _ => return None,
         })
     }
@@ -60,6 +74,9 @@ impl ExciterSlot {
             Self::Sexs(d) => d,
             Self::Ieeex1(d) => d,
             Self::Ieeet1(d) => d,
+            Self::Esdc1a(d) => d,
+            Self::Esdc2a(d) => d,
+            Self::Esst4b(d) => d,
         }
     }
 
@@ -71,6 +88,9 @@ impl ExciterSlot {
             Self::Sexs(d) => d,
             Self::Ieeex1(d) => d,
             Self::Ieeet1(d) => d,
+            Self::Esdc1a(d) => d,
+            Self::Esdc2a(d) => d,
+            Self::Esst4b(d) => d,
         }
     }
 
@@ -83,6 +103,9 @@ impl ExciterSlot {
             Self::Sexs(d) => d.vref(),
             Self::Ieeex1(d) => d.vref(),
             Self::Ieeet1(d) => d.vref(),
+            Self::Esdc1a(d) => d.vref(),
+            Self::Esdc2a(d) => d.vref(),
+            Self::Esst4b(d) => d.vref(),
         }
     }
 
@@ -95,6 +118,9 @@ impl ExciterSlot {
             Self::Sexs(d) => d.set_vref(vref),
             Self::Ieeex1(d) => d.set_vref(vref),
             Self::Ieeet1(d) => d.set_vref(vref),
+            Self::Esdc1a(d) => d.set_vref(vref),
+            Self::Esdc2a(d) => d.set_vref(vref),
+            Self::Esst4b(d) => d.set_vref(vref),
         }
     }
 }

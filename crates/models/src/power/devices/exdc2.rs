@@ -94,8 +94,18 @@ const NAMES: [&str; 16] = [
 impl Exdc2Params {
     /// The parameters of a `.dyr` record (the values after the model name and ID).
     pub fn from_dyr(p: &[f64]) -> Result<Self, ParamError> {
-        slot::expect_params("EXDC2", p, 16, 16)?;
-        check_finite("EXDC2", &NAMES, p)?;
+        Self::read("EXDC2", p, true)
+    }
+
+    /// The 16 values of a DC exciter record of `model` (EXDC2, ESDC1A and ESDC2A share it), the
+    /// values checked for the core with `vt_limits`.
+    pub(crate) fn read(
+        model: &'static str,
+        p: &[f64],
+        vt_limits: bool,
+    ) -> Result<Self, ParamError> {
+        slot::expect_params(model, p, 16, 16)?;
+        check_finite(model, &NAMES, p)?;
         let params = Self {
             tr: p[0],
             ka: p[1],
@@ -114,13 +124,18 @@ impl Exdc2Params {
             e2: p[14],
             se2: p[15],
         };
-        params.core()?;
+        params.core(model, vt_limits)?;
         Ok(params)
     }
 
-    fn core(&self) -> Result<DcExciter, ParamError> {
+    /// The DC exciter core of these values for `model`.
+    pub(crate) fn core(
+        &self,
+        model: &'static str,
+        vt_limits: bool,
+    ) -> Result<DcExciter, ParamError> {
         DcExciter::new(
-            "EXDC2",
+            model,
             DcData {
                 tr: self.tr,
                 ka: self.ka,
@@ -136,7 +151,7 @@ impl Exdc2Params {
                 tf_name: "TF1",
                 sat: [self.e1, self.se1, self.e2, self.se2],
             },
-            true,
+            vt_limits,
         )
     }
 }
@@ -159,7 +174,7 @@ impl Exdc2 {
     /// The exciter of a `.dyr` record.
     pub fn from_dyr(p: &[f64]) -> Result<Self, ParamError> {
         let params = Exdc2Params::from_dyr(p)?;
-        let core = params.core()?;
+        let core = params.core("EXDC2", true)?;
         Ok(Self { params, core })
     }
 

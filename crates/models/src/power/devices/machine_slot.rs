@@ -3,11 +3,12 @@
 
 use crate::power::devices::gencls::{Gencls, GenclsParams};
 use crate::power::devices::genrou::{Genrou, GenrouParams};
+use crate::power::devices::gensal::{Gensal, GensalParams};
 use crate::power::devices::slot::{ParamError, SlotInitError};
 use crate::power::powerflow::Complex64;
 
 /// Machine models gridfmu runs.
-pub const SUPPORTED: &[&str] = &["GENCLS", "GENROU"];
+pub const SUPPORTED: &[&str] = &["GENCLS", "GENROU", "GENSAL"];
 
 /// A machine in a generator's machine slot.
 #[derive(Debug, Clone, PartialEq)]
@@ -16,6 +17,8 @@ pub enum MachineSlot {
     Gencls(Gencls),
     /// Round rotor.
     Genrou(Genrou),
+    /// Salient pole.
+    Gensal(Gensal),
 }
 
 /// What a machine needs at t = 0 from its controllers.
@@ -44,6 +47,8 @@ impl MachineSlot {
             }
             "GENROU" => GenrouParams::from_dyr(params)
                 .map(|p| Self::Genrou(Genrou::new(p, z_source.re, f_hz))),
+            "GENSAL" => GensalParams::from_dyr(params)
+                .map(|p| Self::Gensal(Gensal::new(p, z_source.re, f_hz))),
             _ => return None,
         })
     }
@@ -53,6 +58,7 @@ impl MachineSlot {
         match self {
             Self::Gencls(_) => "GENCLS",
             Self::Genrou(_) => "GENROU",
+            Self::Gensal(_) => "GENSAL",
         }
     }
 
@@ -61,6 +67,7 @@ impl MachineSlot {
         match self {
             Self::Gencls(m) => m.state_names(),
             Self::Genrou(m) => m.state_names(),
+            Self::Gensal(m) => m.state_names(),
         }
     }
 
@@ -69,6 +76,7 @@ impl MachineSlot {
         match self {
             Self::Gencls(m) => m.z,
             Self::Genrou(m) => m.source_impedance(),
+            Self::Gensal(m) => m.source_impedance(),
         }
     }
 
@@ -77,6 +85,7 @@ impl MachineSlot {
         match self {
             Self::Gencls(m) => m.source_voltage(x),
             Self::Genrou(m) => m.source_voltage(x),
+            Self::Gensal(m) => m.source_voltage(x),
         }
     }
 
@@ -85,6 +94,7 @@ impl MachineSlot {
         match self {
             Self::Gencls(_) => 0.0,
             Self::Genrou(m) => m.xadifd(x, i),
+            Self::Gensal(m) => m.xadifd(x, i),
         }
     }
 
@@ -93,6 +103,7 @@ impl MachineSlot {
         match self {
             Self::Gencls(m) => m.torque(x, i),
             Self::Genrou(m) => m.torque(x, i),
+            Self::Gensal(m) => m.torque(x, i),
         }
     }
 
@@ -101,12 +112,13 @@ impl MachineSlot {
         match self {
             Self::Gencls(m) => m.derivatives(x, i, tm, dx),
             Self::Genrou(m) => m.derivatives(x, i, efd, tm, dx),
+            Self::Gensal(m) => m.derivatives(x, i, efd, tm, dx),
         }
     }
 
     /// Whether the model has a field winding (an exciter slot means something).
     pub fn has_field(&self) -> bool {
-        matches!(self, Self::Genrou(_))
+        matches!(self, Self::Genrou(_) | Self::Gensal(_))
     }
 
     /// Steady state at terminal voltage `v` and current `i` (network frame, machine base).
@@ -121,6 +133,9 @@ impl MachineSlot {
                     .map(|(x0, tm0)| MachineSteadyState { x0, efd0: 0.0, tm0 })
             }
             Self::Genrou(m) => m
+                .steady_state(v, i)
+                .map(|(x0, efd0, tm0)| MachineSteadyState { x0, efd0, tm0 }),
+            Self::Gensal(m) => m
                 .steady_state(v, i)
                 .map(|(x0, efd0, tm0)| MachineSteadyState { x0, efd0, tm0 }),
         }

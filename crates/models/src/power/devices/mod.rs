@@ -11,7 +11,7 @@
 //! - [`ieeest`]: the IEEE Std 421.5 IEEEST stabiliser;
 //! - [`linear_vc`]: a linear voltage controller (a designed controller inside the plant);
 //! - [`supervised_vc`]: the supervised voltage controller of `enhanced`, a sampled device;
-//! - [`genrou`], [`gencls`]: the PSS/E machine models of imported grids, in [`machine_slot`];
+//! - [`genrou`], [`gensal`], [`gencls`]: the PSS/E machine models of imported grids, in [`machine_slot`];
 //! - [`slot`]: the shape of a device in a generator's role slot of an imported grid, and
 //!   [`blocks`]: the transfer-function blocks such devices are drawn from;
 //! - slot governors of `.dyr` records, machine base: [`tgov1`] (PSS/E TGOV1), [`ieeeg1`]
@@ -30,12 +30,16 @@ use nalgebra::DMatrix;
 
 pub mod blocks;
 pub mod esac1a;
+pub mod esdc1a;
+pub mod esdc2a;
 pub mod esst3a;
+pub mod esst4b;
 pub mod exciter_slot;
 pub mod exdc2;
 pub mod exst1;
 pub mod gencls;
 pub mod genrou;
+pub mod gensal;
 pub mod governor;
 pub mod governor_slot;
 pub mod hygov;
