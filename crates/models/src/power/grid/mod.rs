@@ -618,6 +618,20 @@ mod tests {
     /// The 39-bus network tables with its ten generators as an imported case (MBASE 1000 MVA,
     /// ZSORCE j0.25), and `.dyr` text giving each a GENROU (every third a GENCLS).
     fn ne39_imported() -> (ImportedCase, DyrFile) {
+        ne39_with(|k, bus| {
+            if k % 3 == 2 {
+                format!("{bus} 'GENCLS' 1 4.0 0.0 /\n")
+            } else {
+                format!(
+                    "{bus} 'GENROU' 1 6.5 0.06 0.2 0.05 4.0 0.0 1.8 1.75 0.6 0.8 0.25 0.15 0.09 0.38 /\n"
+                )
+            }
+        })
+    }
+
+    /// The 39-bus network as [`ne39_imported`] builds it, with the `.dyr` records
+    /// `records(k, bus)` gives its k-th generator.
+    fn ne39_with(records: impl Fn(usize, u32) -> String) -> (ImportedCase, DyrFile) {
         let case = load_case("ne39-pai").unwrap();
         let at = Location {
             file: "t.raw".into(),
@@ -637,14 +651,7 @@ mod tests {
             .collect();
         let mut text = String::new();
         for (k, g) in case.generators.iter().enumerate() {
-            if k % 3 == 2 {
-                text += &format!("{} 'GENCLS' 1 4.0 0.0 /\n", g.bus);
-            } else {
-                text += &format!(
-                    "{} 'GENROU' 1 6.5 0.06 0.2 0.05 4.0 0.0 1.8 1.75 0.6 0.8 0.25 0.15 0.09 0.38 /\n",
-                    g.bus
-                );
-            }
+            text += &records(k, g.bus);
         }
         let dyr = dyr::parse(&text, "t.dyr").unwrap();
         (
@@ -766,5 +773,130 @@ mod tests {
                 .contains("s.dyr:1: GENCLS at bus 7 id '1': no generator"),
             "{e}"
         );
+    }
+
+    /// GENSAL of a hydro unit (X''d = 0.25, the case's ZSORCE).
+    const GENSAL: &str = "'GENSAL' 1 5.0 0.05 0.1 3.0 0.0 1.0 0.6 0.3 0.25 0.15 0.1 0.3";
+    const GENROU: &str =
+        "'GENROU' 1 6.5 0.06 0.2 0.05 4.0 0.0 1.8 1.75 0.6 0.8 0.25 0.15 0.09 0.38";
+    /// Typical DC1A, DC2A and ST4B records (the exciters' unit tests' data).
+    const ESDC1A: &str =
+        "'ESDC1A' 1 0.0 46.0 0.06 0.0 0.0 1.0 -0.9 0.0 0.46 0.1 1.0 0.0 3.1 0.33 2.3 0.1";
+    const ESDC2A: &str =
+        "'ESDC2A' 1 0.02 300.0 0.01 0.0 0.0 4.95 -4.9 1.0 1.33 0.1 0.675 0.0 3.05 0.279 2.29 0.117";
+    const ESST4B: &str =
+        "'ESST4B' 1 0.02 3.15 3.15 1.0 -0.87 0.02 1.0 0.0 1.0 -0.87 0.0 6.5 0.0 8.41 0.08 0.0 0.0";
+
+    /// The 39-bus network with `model` in the slots of every other generator (a machine: in
+    /// place of GENROU; an exciter: on GENROU machines and, every other one, GENSAL), the other
+    /// machines GENROU.
+    fn ne39_featuring(model: &str) -> (ImportedCase, DyrFile) {
+        let model = model.to_string();
+        ne39_with(move |k, bus| {
+            let featured = k % 2 == 0;
+            // GENSAL in the featured slots, or (with an exciter featured) under every other one.
+            let machine = if (model == "GENSAL" && featured) || (model != "GENSAL" && k % 4 == 2) {
+                GENSAL
+            } else {
+                GENROU
+            };
+            let mut text = format!("{bus} {machine} /\n");
+            let exciter = match model.as_str() {
+                "ESDC1A" => Some(ESDC1A),
+                "ESDC2A" => Some(ESDC2A),
+                "ESST4B" => Some(ESST4B),
+                _ => None,
+            };
+            if let (Some(e), true) = (exciter, featured) {
+                text += &format!("{bus} {e} /\n");
+            }
+            text
+        })
+    }
+
+    #[test]
+    fn each_new_model_starts_at_rest_and_recovers_from_a_bus_fault() {
+        for model in ["GENSAL", "ESDC1A", "ESDC2A", "ESST4B"] {
+            let (ic, dyr) = ne39_featuring(model);
+            let (grid, report) = build(&ic, &dyr, &GridOptions::default()).unwrap();
+            assert!(report.dropped.is_empty(), "{model}: {:?}", report.dropped);
+            let featured = grid
+                .units
+                .iter()
+                .filter(|u| {
+                    u.machine.model() == model
+                        || u.exciter.as_ref().is_some_and(|e| e.model() == model)
+                })
+                .count();
+            assert_eq!(featured, 5, "{model}");
+            // At rest for 2 s.
+            let run = simulate(&grid, &[], 2.0, 24, true).unwrap();
+            assert!(run.ended_early.is_none(), "{model}");
+            for (k, b) in grid.bus_numbers.iter().enumerate() {
+                let v = run.column(&format!("V{b}")).unwrap();
+                assert!(
+                    (v[0] - math::abs(grid.v0[k])).abs() < 1e-9,
+                    "{model} bus {b}"
+                );
+                assert!(
+                    (v[v.len() - 1] - v[0]).abs() < 1e-8,
+                    "{model}: bus {b} drifts"
+                );
+            }
+            for u in &grid.units {
+                for c in ["delta", "Efd"] {
+                    let d = run.column(&format!("{}.{c}", u.name)).unwrap();
+                    assert!(
+                        (d[d.len() - 1] - d[0]).abs() < 1e-8,
+                        "{model}: {}.{c} drifts by {}",
+                        u.name,
+                        d[d.len() - 1] - d[0]
+                    );
+                }
+            }
+            // A 50-ms fault at bus 16: the machines swing and recover.
+            let fault = Disturbance::BusFault {
+                bus: 16,
+                fault: FaultKind::ThreePhase,
+                at: 0.5,
+                clear_at: 0.55,
+            };
+            let run = simulate(&grid, &[fault], 5.0, 1, false).unwrap();
+            assert!(run.ended_early.is_none(), "{model}: {:?}", run.ended_early);
+            let n = run.time.len();
+            let tail = run.time.iter().position(|&t| t > 4.0).unwrap();
+            for u in &grid.units {
+                let w = run.column(&format!("{}.omega", u.name)).unwrap();
+                let peak = w.iter().fold(0.0f64, |m, v| m.max((v - 1.0).abs()));
+                assert!(peak < 0.02, "{model}: {} ω peak {peak}", u.name);
+                let vt = run.column(&format!("{}.Vt", u.name)).unwrap();
+                for &v in &vt[tail..n] {
+                    assert!(
+                        (v - vt[0]).abs() < 0.05,
+                        "{model}: {} Vt {v} vs {}",
+                        u.name,
+                        vt[0]
+                    );
+                }
+            }
+            // The featured exciters acted: field forcing during the fault.
+            if model != "GENSAL" {
+                let i = run.time.iter().position(|&t| t > 0.54).unwrap();
+                let u = grid
+                    .units
+                    .iter()
+                    .find(|u| u.exciter.is_some() && u.bus == 39)
+                    .or_else(|| grid.units.iter().find(|u| u.exciter.is_some()))
+                    .unwrap();
+                let efd = run.column(&format!("{}.Efd", u.name)).unwrap();
+                assert!(
+                    efd[i] > efd[0] + 1e-3,
+                    "{model}: {} Efd {} vs {}",
+                    u.name,
+                    efd[i],
+                    efd[0]
+                );
+            }
+        }
     }
 }
