@@ -40,6 +40,13 @@ RUNS = [
     ("ieee14/ieee14.raw", "ieee14/ieee14.dyr", 9),
     ("npcc/npcc.raw", "npcc/npcc_full.dyr", 10),
 ]
+# ANDES's kundur_full.dyr with its EXDC2 records replaced (model, replacement record values or
+# None to keep EXDC2's 16 values under the new name): ESDC2A reads EXDC2's record; ESST4B a
+# typical ST4B record with an integral inner loop (KIM > 0, where ANDES's and PSS/E's
+# initialisations coincide, docs/cases.md). ESDC1A is not compared: ANDES 2.0.0 does not
+# initialise it on this case (an IndexError in its limit adjustment, andes/core/discrete.py).
+ST4B = "0.02 3.15 3.15 5.0 -0.87 0.02 1.0 2.0 1.0 -0.87 1.0 6.5 0.0 8.41 0.08 0.0 0.0"
+DERIVED = [("ESDC2A", None), ("ESST4B", ST4B)]
 RESULTS = []
 
 
@@ -137,6 +144,71 @@ def test_trajectories_agree_with_andes(raw, dyr, bus):
     assert tg[-1] == pytest.approx(10.0)
     assert angle <= ANGLE_TOL, f"max |Δδ_rel| {angle:.3e} rad"
     assert volt <= VOLTAGE_TOL, f"max |ΔVt| {volt:.3e} pu"
+
+
+def with_exciter(dyr: Path, model: str, values, folder: Path) -> Path:
+    text = dyr.read_text()
+
+    def swap(m):
+        body = m.group(1) if values is None else f" {values} "
+        return f"'{model}' 1 {body}/"
+
+    out = folder / f"kundur_{model.lower()}.dyr"
+    out.write_text(re.sub(r"'EXDC2 ?'\s+1\s+([^/]*)/", swap, text))
+    return out
+
+
+@pytest.mark.parametrize("model,values", DERIVED, ids=[d[0] for d in DERIVED])
+def test_new_exciters_agree_with_andes_on_kundur(model, values):
+    raw, bus = CASES / "kundur/kundur.raw", 7
+    with tempfile.TemporaryDirectory() as d:
+        folder = Path(d)
+        dyr = with_exciter(without_toggles(CASES / "kundur/kundur_full.dyr", folder), model, values, folder)
+        assert dyr.read_text().count(f"'{model}'") == 4
+        ta, a = andes_run(raw, dyr, bus)
+        assert ta[-1] >= 10.0 - 1e-9, "ANDES ran to 10 s"
+        tg, g = gridfmu_run(raw, dyr, bus, "andes", folder)
+        n, angle, volt = differences(ta, a, tg, g)
+        _, angle_p, volt_p = differences(ta, a, tg, gridfmu_run(raw, dyr, bus, "psse", folder)[1])
+    RESULTS.append((f"kundur_full, {model}", bus, n, angle, volt, angle_p, volt_p))
+    assert angle <= ANGLE_TOL, f"max |Δδ_rel| {angle:.3e} rad"
+    assert volt <= VOLTAGE_TOL, f"max |ΔVt| {volt:.3e} pu"
+
+
+def with_gensal(dyr: Path, folder: Path) -> Path:
+    """kundur_full.dyr with each GENROU record as the GENSAL of the same data (T'q0, X'q
+    dropped; kundur's machines are unsaturated)."""
+
+    def swap(m):
+        v = m.group(1).split()
+        keep = [v[0], v[1], v[3], v[4], v[5], v[6], v[7], v[8], v[10], v[11], v[12], v[13]]
+        return "'GENSAL' 1 " + " ".join(keep) + " /"
+
+    out = folder / "kundur_gensal.dyr"
+    out.write_text(re.sub(r"'GENROU'\s+1\s+([^/]*)/", swap, dyr.read_text()))
+    return out
+
+
+def test_gensal_against_andes_reading_it_as_genrou():
+    """Measured, not asserted: ANDES has no GENSAL and runs the record as a GENROU with
+    X'q = X'd, T'q0 = T'd0 (a q-axis transient circuit GENSAL has not); gridfmu runs PSS/E's
+    GENSAL. The same unsaturated steady state; the difference is the q-axis dynamics."""
+    raw, bus = CASES / "kundur/kundur.raw", 7
+    with tempfile.TemporaryDirectory() as d:
+        folder = Path(d)
+        dyr = with_gensal(without_toggles(CASES / "kundur/kundur_full.dyr", folder), folder)
+        assert dyr.read_text().count("'GENSAL'") == 4
+        ta, a = andes_run(raw, dyr, bus)
+        tg, g = gridfmu_run(raw, dyr, bus, "andes", folder)
+        n, angle, volt = differences(ta, a, tg, g)
+        _, angle_p, volt_p = differences(ta, a, tg, gridfmu_run(raw, dyr, bus, "psse", folder)[1])
+    RESULTS.append(("kundur_full, GENSAL (not a tie)", bus, n, angle, volt, angle_p, volt_p))
+    assert tg[-1] == pytest.approx(10.0)
+    # At rest before the fault: the same steady state.
+    before = tg < 1.0 - 1e-6
+    for x in g:
+        if x.endswith(".Vt"):
+            assert np.abs(np.interp(tg[before], ta, a[x]) - g[x][before]).max() < 1e-4, x
 
 
 def teardown_module(module):
