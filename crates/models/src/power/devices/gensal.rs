@@ -106,13 +106,13 @@ impl GensalParams {
         if !(self.xd.is_finite()
             && self.xq.is_finite()
             && self.xd >= self.xd_prime
-            && self.xd_prime > self.xd_second
+            && self.xd_prime >= self.xd_second
             && self.xq >= self.xd_second
             && self.xd_second > self.xl
             && self.xl >= 0.0)
         {
             return bad(format!(
-                "GENSAL reactances must satisfy Xd ≥ X'd > X''d > Xl ≥ 0 and Xq ≥ X''d: \
+                "GENSAL reactances must satisfy Xd ≥ X'd ≥ X''d > Xl ≥ 0 and Xq ≥ X''d: \
                  Xd {} X'd {} X''d {} Xl {} Xq {}",
                 self.xd, self.xd_prime, self.xd_second, self.xl, self.xq
             ));
@@ -386,8 +386,10 @@ mod tests {
         r[6] = 0.1; // Xq below X''d
         assert!(GensalParams::from_dyr(&r).is_err());
         let mut r = HYDRO;
-        r[7] = 0.2; // X'd = X''d
+        r[7] = 0.19; // X'd below X''d
         assert!(GensalParams::from_dyr(&r).is_err());
+        r[7] = 0.2; // X'd = X''d: no sub-transient d-axis effect, accepted
+        assert!(GensalParams::from_dyr(&r).is_ok());
         let mut r = HYDRO;
         r[10] = f64::NAN;
         assert!(GensalParams::from_dyr(&r).is_err());
