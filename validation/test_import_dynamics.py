@@ -14,6 +14,10 @@ sides of the jump). Run with `--conventions andes` (where the published definiti
 ANDES differ, ANDES's: the torque is the governor's power; EXDC2's limits constant). The default,
 PSS/E's conventions, is measured against ANDES too and printed, not asserted (docs/cases.md).
 
+Models none of ANDES's cases has are run on kundur_full.dyr with its records rewritten (EXDC2 as
+ESDC2A, an ST4B record as ESST4B: asserted as above; GENROU as GENSAL: measured, not asserted,
+since ANDES runs GENSAL records as GENROU).
+
 Run: GRIDFMU_BIN=target/release/gridfmu python -m pytest validation/test_import_dynamics.py -s
 """
 

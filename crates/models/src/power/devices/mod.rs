@@ -11,7 +11,8 @@
 //! - [`ieeest`]: the IEEE Std 421.5 IEEEST stabiliser;
 //! - [`linear_vc`]: a linear voltage controller (a designed controller inside the plant);
 //! - [`supervised_vc`]: the supervised voltage controller of `enhanced`, a sampled device;
-//! - [`genrou`], [`gensal`], [`gencls`]: the PSS/E machine models of imported grids, in [`machine_slot`];
+//! - [`genrou`], [`gensal`], [`gencls`]: the PSS/E machine models of imported grids, in
+//!   [`machine_slot`];
 //! - [`slot`]: the shape of a device in a generator's role slot of an imported grid, and
 //!   [`blocks`]: the transfer-function blocks such devices are drawn from;
 //! - slot governors of `.dyr` records, machine base: [`tgov1`] (PSS/E TGOV1), [`ieeeg1`]
@@ -20,8 +21,9 @@
 //! - slot stabilisers of `.dyr` records: [`ieeest_dyr`] (PSS/E IEEEST over [`ieeest`]'s
 //!   equations), [`st2cut`] (PSS/E ST2CUT), gathered in [`stabiliser_slot`].
 //! - the PSS/E exciters as slot devices: [`exdc2`] (IEEE DC2), [`ieeex1`] (IEEE DC1),
-//!   [`ieeet1`] (IEEE 1968 type 1), [`exst1`] (IEEE ST1), [`esst3a`] (IEEE ST3A), [`sexs`]
-//!   (simplified), and [`exciter_slot`]: the one enum over them, built from a `.dyr` record.
+//!   [`ieeet1`] (IEEE 1968 type 1), [`esdc1a`] (IEEE DC1A), [`esdc2a`] (IEEE DC2A), [`exst1`]
+//!   (IEEE ST1), [`esst3a`] (IEEE ST3A), [`esst4b`] (IEEE ST4B), [`sexs`] (simplified), and
+//!   [`exciter_slot`]: the one enum over them, built from a `.dyr` record.
 //!
 //! Every device with states implements [`Device`]; the plant places them in its state vector
 //! (`power::plant::initialisation`). Static loads have no state and no [`Device`] impl.
