@@ -246,8 +246,8 @@ mod tests {
                         - (t1 - t2) / (t1 - t3) * math::exp(-t / t1)
                         - (t3 - t2) / (t3 - t1) * math::exp(-t / t3))
             };
-            // At the step the lags have not moved: Tm = Pm0/ω.
-            assert!((g.output(&x, &s) - tm0 / (1.0 + dw)).abs() < 1e-12);
+            // At the step the lags have not moved: PMECH = Pm0.
+            assert!((g.output(&x, &s) - tm0).abs() < 1e-12);
             let mut t = 0.0;
             for t_next in [0.5, 2.0, 10.0] {
                 run_slot(&g, &mut x, &s, t_next - t, 1e-3);
@@ -267,7 +267,7 @@ mod tests {
         p[6] = 0.5;
         let (g, x) = started(&p, 0.6);
         let s = at(1.02);
-        assert!((g.output(&x, &s) - (0.6 - 0.5 * 0.02) / 1.02).abs() < 1e-12);
+        assert!((g.output(&x, &s) - (0.6 - 0.5 * 0.02)).abs() < 1e-12);
     }
 
     /// A large under-speed drives the valve onto VMAX, where it stays; when the speed returns
