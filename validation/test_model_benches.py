@@ -140,8 +140,13 @@ MEASURED = {
     ("EXST1", "fault"): ({"Efd": 6.45e-2}, STEP_ERROR),
     ("IEEEST", "fault"): ({"Efd": 6.01e-2}, STEP_ERROR + " (of its exciter, EXST1)"),
     ("ST2CUT", "trip"): ({"Efd": 7.12e-2}, STEP_ERROR + " (ST2CUT's output at LSMAX, EXST1)"),
-    ("ST2CUT", "fault"): ({"Efd": 1.72e-1}, STEP_ERROR + " (of its exciter, EXST1)"),
+    # Here gridfmu's RK4 is step-limited too: Vs swings from LSMAX to LSMIN within one step
+    # just after the clearing, and cutting gridfmu's step to 1/2400 s moves its Efd by 6.5e-2.
+    ("ST2CUT", "fault"): ({"Efd": 1.72e-1}, STEP_ERROR + " (of EXST1), and gridfmu's: Vs "
+                          "swings from LSMAX to LSMIN within one step after the clearing"),
 }
+# The runs where gridfmu's own step error at 1/240 s is beyond the tolerance too (measured).
+GRIDFMU_STEP_LIMITED = {("ST2CUT", "fault")}
 XFAIL = {k: "measured " + ", ".join(f"max |Δ{s}| {v:.2e}" for s, v in m.items()) + ": " + why
          for k, (m, why) in MEASURED.items()}
 # (model, run) -> the signals beyond their tolerance at 1/240 s.
@@ -280,8 +285,9 @@ def sampled(tg, ta, a):
 def test_the_xfails_are_andes_step_error(model, run):
     """Where a bench is beyond a tolerance at 1/240 s: cutting the step to 1/2400 s moves ANDES's
     own solution by more than the tolerance in every signal that failed, gridfmu's by less than
-    it (so at 1/240 s the reference does not resolve the comparison); the difference between
-    gridfmu at 1/240 s and ANDES at 1/2400 s is measured and printed."""
+    it (so at 1/240 s the reference does not resolve the comparison) except in the runs of
+    GRIDFMU_STEP_LIMITED, where gridfmu's moves by more too; the difference between gridfmu at
+    1/240 s and ANDES at 1/2400 s is measured and printed."""
     signals = BENCHES[model][2]
     with tempfile.TemporaryDirectory() as d:
         folder = Path(d)
@@ -299,7 +305,10 @@ def test_the_xfails_are_andes_step_error(model, run):
     STEP_RESULTS.append((model, run, failed, andes_moves, gridfmu_moves, fine, tol))
     for s in failed:
         assert andes_moves[s] > tol[s], f"{s}: ANDES moves by {andes_moves[s]:.3e} only"
-        assert gridfmu_moves[s] < tol[s], f"{s}: gridfmu moves by {gridfmu_moves[s]:.3e}"
+        if (model, run) in GRIDFMU_STEP_LIMITED:
+            assert gridfmu_moves[s] > tol[s], f"{s}: gridfmu moves by {gridfmu_moves[s]:.3e} only"
+        else:
+            assert gridfmu_moves[s] < tol[s], f"{s}: gridfmu moves by {gridfmu_moves[s]:.3e}"
 
 
 def teardown_module(module):
