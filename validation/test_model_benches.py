@@ -20,9 +20,12 @@ opposite sides of a jump): the rotor angle relative to the infinite bus's machin
 the terminal voltage (0.005 pu) and, where the model under test drives them, Efd (an exciter or
 a stabiliser; ANDES's machine input `vf`), Tm (a governor; ANDES's machine input `tm`, the
 governor's `pout` under ANDES's convention) and Vs (a stabiliser; ANDES's `vsout`), each within
-1 % of its initial value or 0.01 pu, whichever is larger. A documented difference between the
-two tools' definitions that moves a run beyond a tolerance is an `xfail(strict=True)` with the
-measured value and the reason. `-s` prints the table of the measured differences.
+1 % of its initial value or 0.01 pu, whichever is larger. A run beyond a tolerance is an
+`xfail(strict=True)` with the measured value and the reason (MEASURED): in every such run a limit
+acts and ANDES at 1/240 s is not resolved to the tolerance there, which
+`test_the_xfails_are_andes_step_error` measures (EXDC2 adds ANDES's EFD·ω, a documented
+definition difference; ST2CUT's fault run is step-limited in gridfmu too). `-s` prints the
+tables of the measured differences (docs/cases.md, "One-machine benches against ANDES").
 
 Run: GRIDFMU_BIN=target/release/gridfmu python -m pytest validation/test_model_benches.py -s
 """
