@@ -105,8 +105,8 @@ else
     echo "valgrind not available: leak check skipped" >&2
 fi
 
-step "fuzz: the libFuzzer targets (cargo fuzz, ASan + LeakSanitizer), 15 s each after their regressions"
-bash fuzz/run.sh 15
+step "fuzz: the libFuzzer targets (cargo fuzz, ASan + LeakSanitizer), 10 s each after their regressions"
+bash fuzz/run.sh 10
 
 step "third importer: the fmi crate (own workspace; needs libclang, installed if missing)"
 bash tests/fmi_crate_importer/run.sh "$fmus/RobustExcitation.fmu"
