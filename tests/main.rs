@@ -22,6 +22,7 @@ mod fmi_third_party;
 mod fmu_baseline;
 mod fmu_designed_pair;
 mod fmu_enhanced;
+mod fmu_grid_plant;
 mod fmu_hardening;
 mod fmu_plant;
 mod fmu_pulse_modes;

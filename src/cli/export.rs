@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use anyhow::Context;
 use gridfmu::fmi::instance::FmiVersion;
-use gridfmu::fmus;
+use gridfmu::fmus::{self, FmuConfig};
 use gridfmu::power::disturbance::Scenario;
 use gridfmu::power::plant::config::Configuration;
 use gridfmu::studies::error::load_case;
@@ -35,15 +35,30 @@ pub struct ExportArgs {
     /// Design settings (TOML) when the design is computed.
     #[arg(long)]
     pub settings: Option<PathBuf>,
-    /// Case of NewEngland39.fmu and of Ieee421Baseline.fmu's operating point: a built-in name (ne39-paper, ne39-paper-a, ne39-paper-cgmes, ne39-pai) or a case file.
+    /// Case of NewEngland39.fmu and of Ieee421Baseline.fmu's operating point: a built-in name (ne39-paper, ne39-paper-a, ne39-paper-cgmes, ne39-pai) or a case file;
+    /// or an imported case (FILE.raw or FILE.m, with --dyr): then only its plant FMU,
+    /// GridPlant.fmu, is written (docs/cases.md, "The plant FMU of an imported case").
     #[arg(long, default_value = "ne39-paper")]
     pub case: String,
+    /// PSS/E dynamic data of an imported case (`--case FILE.raw` or `FILE.m`).
+    #[arg(long, value_name = "FILE.dyr")]
+    pub dyr: Option<PathBuf>,
+    /// Imported cases: build the grid without the `.dyr` records of models gridfmu lacks.
+    #[arg(long)]
+    pub drop_unsupported: bool,
+    /// Imported cases: psse (default) or andes conventions (docs/cases.md).
+    #[arg(long, default_value = "psse")]
+    pub conventions: gridfmu::power::grid::Conventions,
+    /// Imported cases: the start value of the FMU's `integratorStep` (s; default 1/240).
+    #[arg(long)]
+    pub integrator_step: Option<f64>,
     /// Configuration whose excitation modes become the plant's start values (none, avr, manual,
     /// baseline, case; baseline-fmu: the plant side of Ieee421Baseline.fmu; vc, designed, design-b, enhanced: the plant side, G4 `external_vc` and G2's PSS outside,
     /// so that RobustExcitation.fmu connects to it); every mode stays a parameter of the FMU.
     #[arg(long, default_value = "designed")]
     pub plant_config: Configuration,
-    /// Scenario whose disturbances become the start values of the plant's event slots.
+    /// Scenario whose disturbances become the start values of the plant's event slots (a name,
+    /// or for an imported case also a scenario file, as `gridfmu simulate --scenario` takes).
     #[arg(long, default_value = "flat")]
     pub scenario: String,
     /// A built library to package: FILE for this platform (default: libgridfmu_models.so next
@@ -90,6 +105,16 @@ pub enum FmiArg {
 
 /// Run `gridfmu export`.
 pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
+    if gridfmu::power::import::is_network_file(&args.case) {
+        return run_grid(args);
+    }
+    if args.dyr.is_some() || args.drop_unsupported || args.integrator_step.is_some() {
+        anyhow::bail!(
+            "--dyr, --drop-unsupported and --integrator-step are for imported cases (--case \
+             FILE.raw or FILE.m); case `{}` is a gridfmu case file",
+            args.case
+        );
+    }
     // Every input is read and checked, and the design is ready, before the first file is written.
     let lib = super::binaries(&args.library, args.platforms.as_deref())?;
     let case = load_case(&args.case)?;
@@ -211,6 +236,127 @@ pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
         println!("wrote {} (FMI 3.0; {platforms})", c.display());
     }
     Ok(())
+}
+
+/// `gridfmu export --case FILE.raw|FILE.m --dyr FILE.dyr`: GridPlant.fmu in the FMI versions
+/// asked (FMI 3.0 in OUT/fmi3/), for the platforms asked.
+fn run_grid(args: &ExportArgs) -> anyhow::Result<()> {
+    use gridfmu::fmus::grid_plant::{self, GridFmuConfig};
+    use gridfmu::power::grid::Conventions;
+    use gridfmu::power::import;
+    let Some(dyr) = &args.dyr else {
+        anyhow::bail!(
+            "an imported case needs its dynamic data: --dyr FILE.dyr (the machines, exciters, \
+             stabilisers and governors of its generators)"
+        );
+    };
+    if args.design.is_some() || args.cross_check || args.settings.is_some() {
+        anyhow::bail!(
+            "--design, --settings and --cross-check are for the 39-bus FMUs; an imported case \
+             exports its plant FMU only"
+        );
+    }
+    let lib = super::binaries(&args.library, args.platforms.as_deref())?;
+    let scenario = super::simulate::load_scenario(&args.scenario)?;
+    let name_of = |p: &std::path::Path| {
+        p.file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_else(|| p.display().to_string())
+    };
+    let case_path = std::path::Path::new(&args.case);
+    let (network_text, _) = import::read_text(case_path)?;
+    let (dyr_text, _) = import::read_text(dyr)?;
+    let mut cfg = GridFmuConfig::new(&name_of(case_path), &network_text, &name_of(dyr), &dyr_text);
+    cfg.conventions = match args.conventions {
+        Conventions::Psse => "psse",
+        Conventions::Andes => "andes",
+    }
+    .into();
+    cfg.drop_unsupported = args.drop_unsupported;
+    if let Some(h) = args.integrator_step {
+        if !(h.is_finite() && h > 0.0 && h <= 0.1) {
+            anyhow::bail!("--integrator-step {h} s: must be in (0, 0.1] s");
+        }
+        cfg.integrator_step = h;
+    }
+    cfg.scenario = scenario;
+    // Built here once for the report and the errors (naming file, line and record) before any
+    // file is written; the FMU builds it again at instantiation.
+    let (g, report) = cfg
+        .build()
+        .map_err(anyhow::Error::msg)
+        .with_context(|| format!("--case {} --dyr {}", args.case, dyr.display()))?;
+    for line in &report {
+        println!("{line}");
+    }
+    super::output_folder("--out", &args.out)?;
+    let platforms = lib
+        .platforms()
+        .map(|p| p.to_string())
+        .collect::<Vec<_>>()
+        .join(", ");
+    let readme = grid_readme(&cfg, &g);
+    let config = FmuConfig::GridPlant {
+        plant: Box::new(cfg),
+    };
+    let what = format!(
+        "{} generators, {} buses, {} states",
+        g.units.len(),
+        g.bus_numbers.len(),
+        g.x0.len()
+    );
+    for (arg, version, dir, tag) in [
+        (FmiArg::Fmi2, FmiVersion::Fmi2, args.out.clone(), "FMI 2.0"),
+        (
+            FmiArg::Fmi3,
+            FmiVersion::Fmi3,
+            args.out.join("fmi3"),
+            "FMI 3.0",
+        ),
+    ] {
+        if args.fmi.contains(&arg) {
+            let p = fmus::export_as(version, &config, &lib, &dir, &readme).with_context(|| {
+                format!("writing {}.fmu ({what})", grid_plant::MODEL_IDENTIFIER)
+            })?;
+            println!("wrote {} ({tag}; {what}; {platforms})", p.display());
+        }
+    }
+    Ok(())
+}
+
+/// README carried inside GridPlant.fmu.
+fn grid_readme(
+    cfg: &gridfmu::fmus::grid_plant::GridFmuConfig,
+    g: &gridfmu::power::grid::Grid,
+) -> String {
+    let names: Vec<&str> = g.units.iter().map(|u| u.name.as_str()).collect();
+    format!(
+        "GridPlant.fmu (gridfmu {ver})\n\n\
+         The plant of the imported case {net} with {dyr} ({conv} conventions{drop}): {n} generators \
+         ({names}), {buses} buses, {states} states, integrated inside fmi2DoStep by fourth-order \
+         Runge-Kutta (internal step `integratorStep`, default {h} s). Its modelDescription.xml is \
+         generated from the case by `gridfmu export`; the FMU carries the text of both files in \
+         resources/gridfmu.json and builds the grid at fmi2Instantiate.\n\n\
+         Inputs per generator G.Vs, G.dEfd (0 at the operating point). Outputs per generator delta \
+         (rad), omega, Vt, Pe, Qe (pu, system base), Efd, Tm (pu, machine base), VsTotal (simulate's Vs); per bus V<bus>; \
+         lossOfSynchronism. Disturbances: {slots} event slots event[k].kind/time/bus/from/to/\
+         fraction/clearTime (kind: 0 none, 1 bus 3-phase fault, 5 line trip, 6 load step).\n",
+        ver = env!("CARGO_PKG_VERSION"),
+        net = cfg.network_file,
+        dyr = cfg.dyr_file,
+        conv = cfg.conventions,
+        drop = if cfg.drop_unsupported {
+            ", unsupported records dropped"
+        } else {
+            ""
+        },
+        n = g.units.len(),
+        names = names.join(", "),
+        buses = g.bus_numbers.len(),
+        states = g.x0.len(),
+        h = cfg.integrator_step,
+        slots = gridfmu::fmus::grid_plant::EVENT_SLOTS,
+    )
 }
 
 /// Arguments of `gridfmu model-descriptions`.

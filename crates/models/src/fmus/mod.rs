@@ -5,6 +5,7 @@
 //!
 //! [`Model`]: gridfmu_fmi::model::Model
 
+pub mod grid_plant;
 pub mod ieee421_baseline;
 pub mod new_england39;
 pub mod robust_excitation;
@@ -54,6 +55,12 @@ pub enum FmuConfig {
         /// Its constants and operating point.
         baseline: Box<ieee421_baseline::BaselineConfig>,
     },
+    /// The plant of an imported case, from the text of its files (the network and the `.dyr`),
+    /// the options and the default events.
+    GridPlant {
+        /// The files and options.
+        plant: Box<grid_plant::GridFmuConfig>,
+    },
 }
 
 impl FmuConfig {
@@ -63,6 +70,7 @@ impl FmuConfig {
             Self::RobustExcitation { design } => robust_excitation::bundle(design),
             Self::NewEngland39 { plant } => new_england39::bundle(plant),
             Self::Ieee421Baseline { baseline } => ieee421_baseline::bundle(baseline),
+            Self::GridPlant { plant } => grid_plant::bundle(plant),
         }
     }
 }

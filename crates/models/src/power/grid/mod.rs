@@ -44,7 +44,7 @@ use crate::power::import::{ImportedCase, Location};
 use crate::power::powerflow::{self, Complex64, PowerFlowSolution};
 
 mod simulate;
-pub use simulate::{GridRun, GridStepper, StepperState, UnitInputs, simulate};
+pub use simulate::{GridRef, GridRun, GridStepper, StepperState, UnitInputs, simulate};
 
 /// Which published definition a model follows where PSS/E's and ANDES's differ (docs/cases.md,
 /// "Where PSS/E and ANDES differ", with the measured difference).

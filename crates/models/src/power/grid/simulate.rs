@@ -1,6 +1,8 @@
 //! Time-domain simulation of an imported grid: RK4 at a fixed step, the network solved at every
 //! evaluation, disturbances at their instants.
 
+use std::sync::Arc;
+
 use nalgebra::{DMatrix, DVector, Dyn, LU};
 
 use super::{Conventions, Grid, GridError};
@@ -160,8 +162,7 @@ fn schedule(grid: &Grid, disturbances: &[Disturbance]) -> Result<Vec<(f64, Chang
     Ok(out)
 }
 
-struct Evaluator<'a> {
-    grid: &'a Grid,
+struct Evaluator {
     lu: LU<Complex64, Dyn, Dyn>,
     n_bus: usize,
 }
@@ -172,8 +173,8 @@ struct Snapshot {
     per_unit: Vec<[f64; 8]>,
 }
 
-impl<'a> Evaluator<'a> {
-    fn new(grid: &'a Grid, topo: &Topology, t: f64) -> Result<Self, GridError> {
+impl Evaluator {
+    fn new(grid: &Grid, topo: &Topology, t: f64) -> Result<Self, GridError> {
         let shunts: Vec<(usize, Complex64)> = topo.shunts.iter().map(|&(_, k, y)| (k, y)).collect();
         let y: DMatrix<Complex64> = grid.admittance(&shunts, &topo.tripped, &topo.load_scale);
         let n_bus = y.nrows();
@@ -181,17 +182,17 @@ impl<'a> Evaluator<'a> {
         if !lu.is_invertible() {
             return Err(GridError::Network { t });
         }
-        Ok(Self { grid, lu, n_bus })
+        Ok(Self { lu, n_bus })
     }
 
     fn eval(
         &self,
+        g: &Grid,
         x: &[f64],
         dx: &mut [f64],
         inputs: &[UnitInputs],
         snap: Option<&mut Snapshot>,
     ) -> Result<(), ()> {
-        let g = self.grid;
         let mut inj = DVector::from_element(self.n_bus, Complex64::new(0.0, 0.0));
         let mut sources = Vec::with_capacity(g.units.len());
         for u in &g.units {
@@ -278,15 +279,47 @@ pub struct UnitInputs {
     pub d_efd: f64,
 }
 
+/// The grid a [`GridStepper`] integrates: borrowed (as [`simulate`] does) or shared (an owner
+/// that keeps the stepper beside its grid, as the plant FMU of an imported case does).
+#[derive(Debug, Clone)]
+pub enum GridRef<'a> {
+    /// Borrowed for the stepper's lifetime.
+    Borrowed(&'a Grid),
+    /// Shared ownership.
+    Shared(Arc<Grid>),
+}
+
+impl std::ops::Deref for GridRef<'_> {
+    type Target = Grid;
+    fn deref(&self) -> &Grid {
+        match self {
+            Self::Borrowed(g) => g,
+            Self::Shared(g) => g,
+        }
+    }
+}
+
+impl<'a> From<&'a Grid> for GridRef<'a> {
+    fn from(g: &'a Grid) -> Self {
+        Self::Borrowed(g)
+    }
+}
+
+impl From<Arc<Grid>> for GridRef<'static> {
+    fn from(g: Arc<Grid>) -> Self {
+        Self::Shared(g)
+    }
+}
+
 /// A grid being integrated: the state, the instant, the network in force and the disturbances
 /// still to come. [`simulate`] drives one to a stop time; the plant FMU of an imported case
-/// drives one step by step.
+/// drives one step by step (a `GridStepper<'static>` over an `Arc<Grid>`).
 pub struct GridStepper<'a> {
-    grid: &'a Grid,
+    grid: GridRef<'a>,
     events: Vec<(f64, Change)>,
     next_event: usize,
     topo: Topology,
-    ev: Evaluator<'a>,
+    ev: Evaluator,
     x: Vec<f64>,
     t: f64,
     ended: Option<String>,
@@ -307,28 +340,38 @@ pub struct StepperState {
 impl<'a> GridStepper<'a> {
     /// A stepper at t = 0 at the grid's initial state, with the disturbances' actions at t = 0
     /// applied.
-    pub fn new(grid: &'a Grid, disturbances: &[Disturbance]) -> Result<Self, GridError> {
-        let events = schedule(grid, disturbances)?;
+    pub fn new(
+        grid: impl Into<GridRef<'a>>,
+        disturbances: &[Disturbance],
+    ) -> Result<Self, GridError> {
+        let grid: GridRef<'a> = grid.into();
+        let events = schedule(&grid, disturbances)?;
         let topo = Topology {
             shunts: Vec::new(),
             tripped: Vec::new(),
             load_scale: vec![1.0; grid.bus_numbers.len()],
         };
-        let ev = Evaluator::new(grid, &topo, 0.0)?;
+        let ev = Evaluator::new(&grid, &topo, 0.0)?;
         let n = grid.x0.len();
+        let x = grid.x0.clone();
         let mut s = Self {
             grid,
             events,
             next_event: 0,
             topo,
             ev,
-            x: grid.x0.clone(),
+            x,
             t: 0.0,
             ended: None,
             k: std::array::from_fn(|_| vec![0.0; n]),
         };
         s.apply_events_up_to(0.0)?;
         Ok(s)
+    }
+
+    /// The grid integrated.
+    pub fn grid(&self) -> &Grid {
+        &self.grid
     }
 
     /// The current instant (s).
@@ -373,7 +416,9 @@ impl<'a> GridStepper<'a> {
             per_unit: Vec::new(),
         };
         let mut scratch = std::mem::take(&mut self.k[4]);
-        let r = self.ev.eval(&self.x, &mut scratch, inputs, Some(&mut snap));
+        let r = self
+            .ev
+            .eval(&self.grid, &self.x, &mut scratch, inputs, Some(&mut snap));
         self.k[4] = scratch;
         r.map_err(|_| GridError::Network { t: self.t })?;
         let mut row: Vec<f64> = snap
@@ -402,7 +447,7 @@ impl<'a> GridStepper<'a> {
             changed = true;
         }
         if changed {
-            self.ev = Evaluator::new(self.grid, &self.topo, t)?;
+            self.ev = Evaluator::new(&self.grid, &self.topo, t)?;
         }
         Ok(changed)
     }
@@ -425,7 +470,7 @@ impl<'a> GridStepper<'a> {
             }
             self.next_event += 1;
         }
-        self.ev = Evaluator::new(self.grid, &self.topo, self.t)?;
+        self.ev = Evaluator::new(&self.grid, &self.topo, self.t)?;
         Ok(())
     }
 
@@ -469,19 +514,20 @@ impl<'a> GridStepper<'a> {
         let [k1, k2, k3, k4, tmp] = &mut self.k;
         let fail = |_| GridError::Network { t };
         let x = &mut self.x;
-        self.ev.eval(x, k1, inputs, None).map_err(fail)?;
+        let g: &Grid = &self.grid;
+        self.ev.eval(g, x, k1, inputs, None).map_err(fail)?;
         for j in 0..n {
             tmp[j] = x[j] + 0.5 * h * k1[j];
         }
-        self.ev.eval(tmp, k2, inputs, None).map_err(fail)?;
+        self.ev.eval(g, tmp, k2, inputs, None).map_err(fail)?;
         for j in 0..n {
             tmp[j] = x[j] + 0.5 * h * k2[j];
         }
-        self.ev.eval(tmp, k3, inputs, None).map_err(fail)?;
+        self.ev.eval(g, tmp, k3, inputs, None).map_err(fail)?;
         for j in 0..n {
             tmp[j] = x[j] + h * k3[j];
         }
-        self.ev.eval(tmp, k4, inputs, None).map_err(fail)?;
+        self.ev.eval(g, tmp, k4, inputs, None).map_err(fail)?;
         for j in 0..n {
             x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
         }

@@ -184,8 +184,21 @@ pub fn read_network(path: &std::path::Path) -> Result<ImportedCase, ImportError>
     }
 }
 
-/// Reads a file as text (invalid UTF-8 replaced), for the readers.
-fn read_text(path: &std::path::Path) -> Result<(String, String), ImportError> {
+/// Parses the text of a network file named `file` by its extension, as [`read_network`] reads
+/// it from disk (the plant FMU of an imported case carries the text, not the file).
+pub fn parse_network(text: &str, file: &str) -> Result<ImportedCase, ImportError> {
+    match network_kind(std::path::Path::new(file)) {
+        Some(NetworkKind::Raw) => raw::parse(text, file),
+        Some(NetworkKind::Matpower) => matpower::parse(text, file),
+        None => Err(ImportError::Io {
+            file: file.to_string(),
+            message: "not a network file (expected the extension .raw or .m)".to_string(),
+        }),
+    }
+}
+
+/// Reads a file as text (invalid UTF-8 replaced), for the readers: the text and the file as named.
+pub fn read_text(path: &std::path::Path) -> Result<(String, String), ImportError> {
     let file = path.display().to_string();
     let bytes = std::fs::read(path).map_err(|e| ImportError::Io {
         file: file.clone(),
