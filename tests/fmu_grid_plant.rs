@@ -373,6 +373,6 @@ fn bad_text_is_an_instantiation_error_naming_file_line_and_record() {
     i.setup_experiment(0.0, None).unwrap();
     i.set_by_name("event[1].kind", 2.0).unwrap();
     i.enter_initialization_mode().unwrap();
-    let e = i.exit_initialization_mode().err().expect("kind 2 refused");
+    let e = i.exit_initialization_mode().expect_err("kind 2 refused");
     assert!(e.to_string().contains("no sequence networks"), "{e}");
 }
