@@ -284,6 +284,11 @@ def sampled(tg, ta, a):
     return {k: np.interp(tg, ta, v) for k, v in a.items()}
 
 
+@pytest.mark.skipif(
+    not os.environ.get("GRIDFMU_ANDES_STEP_STUDY"),
+    reason="a study of ANDES's own step error (about 2 min): set GRIDFMU_ANDES_STEP_STUDY=1; "
+    "CI runs the benches and their strict xfails, not this",
+)
 @pytest.mark.parametrize("model,run", [pytest.param(m, r, id=f"{m}-{r}") for m, r in XFAIL])
 def test_the_xfails_are_andes_step_error(model, run):
     """Where a bench is beyond a tolerance at 1/240 s: cutting the step to 1/2400 s moves ANDES's
