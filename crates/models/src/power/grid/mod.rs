@@ -520,30 +520,51 @@ pub fn build(
                          slot: usize,
                          x0: &mut Vec<f64>,
                          counts: &mut [usize; 4]|
-         -> Result<(), GridError> {
+         -> Result<Option<String>, GridError> {
             let n = dev.state_count();
             let mut xs = vec![0.0; n];
-            dev.initialise(out0, sig, &mut xs)
-                .map_err(|e| init_err(e.to_string()))?;
+            if let Err(e) = dev.initialise(out0, sig, &mut xs) {
+                // With --drop-unsupported a controller that cannot hold its machine's operating
+                // point is dropped (reported) and its output held; otherwise the case is refused.
+                if options.drop_unsupported {
+                    return Ok(Some(format!(
+                        "{name}: {} dropped (it cannot hold the power-flow operating point: {e}); its output is held at its initial value",
+                        dev.model()
+                    )));
+                }
+                return Err(init_err(e.to_string()));
+            }
             for s in dev.state_names() {
                 state_names.push(format!("{name}.{}.{s}", dev.model()));
             }
             x0.extend_from_slice(&xs);
             counts[slot] = n;
-            Ok(())
+            Ok(None)
         };
+        let mut dropped_here = Vec::new();
         if let Some(gv) = governor.as_mut() {
             // Pm0 = Tm0 at ω = 1 under either convention.
-            place(gv, ss.tm0, &sig, 3, &mut x0, &mut counts)?;
+            if let Some(why) = place(gv, ss.tm0, &sig, 3, &mut x0, &mut counts)? {
+                dropped_here.push(why);
+                governor = None;
+            }
         }
         if let Some(ps) = stabiliser.as_mut() {
-            place(ps, 0.0, &sig, 2, &mut x0, &mut counts)?;
-            let xs = &x0[x0.len() - counts[2]..];
-            sig.vs = ps.output(xs, &sig);
+            if let Some(why) = place(ps, 0.0, &sig, 2, &mut x0, &mut counts)? {
+                dropped_here.push(why);
+                stabiliser = None;
+            } else {
+                let xs = &x0[x0.len() - counts[2]..];
+                sig.vs = ps.output(xs, &sig);
+            }
         }
         if let Some(ex) = exciter.as_mut() {
-            place(ex, ss.efd0, &sig, 1, &mut x0, &mut counts)?;
+            if let Some(why) = place(ex, ss.efd0, &sig, 1, &mut x0, &mut counts)? {
+                dropped_here.push(why);
+                exciter = None;
+            }
         }
+        report.dropped.extend(dropped_here);
         // State order: machine, governor, stabiliser, exciter (the order placed).
         let mut offsets = [0; 4];
         offsets[0] = offset0;
@@ -806,6 +827,35 @@ mod tests {
                 .to_string()
                 .contains("fraction 1")
         );
+    }
+
+    #[test]
+    fn a_controller_that_cannot_hold_its_operating_point_refuses_the_case_or_is_dropped() {
+        let (ic, mut dyr) = ne39_imported();
+        // G at bus 31 (572.9 MW on 1000 MVA): a valve limit of 0.3 pu cannot hold it.
+        let gov = dyr::parse("31 'TGOV1' 1 0.05 0.49 0.3 0.0 2.1 7.0 0.0 /\n", "g.dyr").unwrap();
+        dyr.records.extend(gov.records);
+        let e = build(&ic, &dyr, &GridOptions::default()).unwrap_err();
+        assert!(
+            e.to_string().starts_with("initialisation of G31: TGOV1"),
+            "{e}"
+        );
+        let opt = GridOptions {
+            drop_unsupported: true,
+            ..GridOptions::default()
+        };
+        let (grid, report) = build(&ic, &dyr, &opt).unwrap();
+        assert_eq!(report.dropped.len(), 1);
+        assert!(
+            report.dropped[0].starts_with("G31: TGOV1 dropped"),
+            "{}",
+            report.dropped[0]
+        );
+        let g31 = grid.units.iter().find(|u| u.name == "G31").unwrap();
+        assert!(g31.governor.is_none());
+        let run = simulate(&grid, &[], 1.0, 240, false).unwrap();
+        let d = run.column("G31.delta").unwrap();
+        assert!((d[d.len() - 1] - d[0]).abs() < 1e-8);
     }
 
     #[test]
