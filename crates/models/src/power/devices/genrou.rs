@@ -97,11 +97,11 @@ impl GenrouParams {
             && self.xd_prime >= self.xd_second
             && self.xq >= self.xq_prime
             && self.xq_prime >= self.xd_second
-            && self.xd_second > self.xl
+            && self.xd_second >= self.xl
             && self.xl >= 0.0)
         {
             return bad(format!(
-                "GENROU reactances must satisfy Xd ≥ X'd ≥ X''d > Xl ≥ 0 and Xq ≥ X'q ≥ X''d: \
+                "GENROU reactances must satisfy Xd ≥ X'd ≥ X''d ≥ Xl ≥ 0 and Xq ≥ X'q ≥ X''d: \
                  Xd {} X'd {} X''d {} Xl {} Xq {} X'q {}",
                 self.xd, self.xd_prime, self.xd_second, self.xl, self.xq, self.xq_prime
             ));

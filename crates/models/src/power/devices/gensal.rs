@@ -108,11 +108,12 @@ impl GensalParams {
             && self.xd >= self.xd_prime
             && self.xd_prime >= self.xd_second
             && self.xq >= self.xd_second
-            && self.xd_second > self.xl
+            && self.xd_second >= self.xl
+            && self.xd_prime > self.xl
             && self.xl >= 0.0)
         {
             return bad(format!(
-                "GENSAL reactances must satisfy Xd ≥ X'd ≥ X''d > Xl ≥ 0 and Xq ≥ X''d: \
+                "GENSAL reactances must satisfy Xd ≥ X'd ≥ X''d ≥ Xl ≥ 0, X'd > Xl and Xq ≥ X''d: \
                  Xd {} X'd {} X''d {} Xl {} Xq {}",
                 self.xd, self.xd_prime, self.xd_second, self.xl, self.xq
             ));
