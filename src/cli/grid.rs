@@ -49,6 +49,12 @@ pub fn simulate(a: &SimulateArgs, step: f64) -> anyhow::Result<super::Outcome> {
     if a.design.is_some() {
         bail!("--design is for the 39-bus configurations, not for imported cases");
     }
+    if !(a.angle_limit.is_finite() && a.angle_limit > 0.0) {
+        bail!(
+            "--angle-limit {}: must be a positive number of degrees",
+            a.angle_limit
+        );
+    }
     // The integrator step: the longest divisor of the sampling step not above 1/240 s, or the
     // one given (then the sampling step must be a multiple of it).
     let (h, every) = match a.integrator_step {
@@ -70,6 +76,7 @@ pub fn simulate(a: &SimulateArgs, step: f64) -> anyhow::Result<super::Outcome> {
         drop_unsupported: a.drop_unsupported,
         conventions: a.conventions,
         step_s: h,
+        angle_limit_rad: a.angle_limit.to_radians(),
         ..GridOptions::default()
     };
     let g = load(&a.case, a.dyr.as_deref(), &options)?;

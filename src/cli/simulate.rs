@@ -58,6 +58,11 @@ pub struct SimulateArgs {
     /// (default) or andes (docs/cases.md).
     #[arg(long, default_value = "psse")]
     pub conventions: gridfmu::power::grid::Conventions,
+    /// Imported cases: loss of synchronism when two rotor angles are more than this apart (deg;
+    /// default 180, ANDES's criterion; a large grid whose power flow already spreads its rotor
+    /// angles further needs more).
+    #[arg(long, default_value_t = 180.0)]
+    pub angle_limit: f64,
     /// Imported cases: also write every bus's voltage magnitude (`V<bus>`).
     #[arg(long)]
     pub bus_voltages: bool,
@@ -101,9 +106,9 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<super::Outcome> {
     if gridfmu::power::import::is_network_file(&a.case) {
         return super::grid::simulate(a, step);
     }
-    if a.dyr.is_some() || a.drop_unsupported || a.bus_voltages {
+    if a.dyr.is_some() || a.drop_unsupported || a.bus_voltages || a.angle_limit != 180.0 {
         bail!(
-            "--dyr, --drop-unsupported and --bus-voltages are for imported cases (--case FILE.raw \
+            "--dyr, --drop-unsupported, --bus-voltages and --angle-limit are for imported cases (--case FILE.raw \
              or FILE.m); case `{}` is a gridfmu case file",
             a.case
         );
