@@ -484,3 +484,43 @@ fn cosim_writes_the_same_csv_for_fmi3_fmus_as_for_fmi2_ones() {
         "{err}"
     );
 }
+
+#[test]
+fn modes_of_an_imported_case_run_from_its_files() {
+    let dir = common::temp_dir("cli-grid-modes");
+    let (raw, dyr) = (dir.join("three.raw"), dir.join("three.dyr"));
+    std::fs::write(&raw, common::THREE_BUS_RAW).unwrap();
+    std::fs::write(&dyr, common::THREE_BUS_DYR).unwrap();
+    let (raw, dyr) = (raw.to_str().unwrap(), dyr.to_str().unwrap());
+    let (ok, stdout, err) = run(&["modes", "--case", raw, "--dyr", dyr, "--json", "--all"]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&stdout).expect("JSON on stdout alone");
+    // Two GENROU (6 states each), EXDC2 (5), TGOV1 (2): every eigenvalue listed.
+    assert_eq!(v["states"], 26);
+    let modes = v["modes"].as_array().unwrap();
+    assert_eq!(modes.len(), 26);
+    // One structural zero (the common angle); every other mode stable; one electromechanical
+    // mode, between the two machines, at the frequency of a swing (0.5 to 3 Hz).
+    let re: Vec<f64> = modes.iter().map(|m| m["re"].as_f64().unwrap()).collect();
+    assert_eq!(re.iter().filter(|r| r.abs() < 1e-6).count(), 1, "{re:?}");
+    assert!(re.iter().all(|&r| r < 1e-6), "{re:?}");
+    let swing: Vec<&serde_json::Value> = modes
+        .iter()
+        .filter(|m| {
+            let lead = m["participation"][0]["state"].as_str().unwrap();
+            m["im"].as_f64().unwrap() > 1.0
+                && (lead.ends_with(".delta") || lead.ends_with(".omega"))
+        })
+        .collect();
+    assert_eq!(swing.len(), 1, "{swing:?}");
+    let f = swing[0]["freq_hz"].as_f64().unwrap();
+    assert!((0.5..3.0).contains(&f), "{f} Hz");
+    assert!(v["held_at_limits"].as_array().unwrap().is_empty());
+    // The text form; the 39-bus options are refused for an imported case.
+    let (ok, stdout, err) = run(&["modes", "--case", raw, "--dyr", dyr]);
+    assert!(ok && stdout.contains("26 states"), "{stdout}{err}");
+    let (ok, _, err) = run(&["modes", "--case", raw, "--dyr", dyr, "--config", "avr"]);
+    assert!(!ok && err.contains("as its .dyr gives it"), "{err}");
+    let (ok, _, err) = run(&["modes", "--case", raw]);
+    assert!(!ok && err.contains("--dyr FILE.dyr"), "{err}");
+}

@@ -21,52 +21,7 @@ use gridfmu::power::disturbance::{Disturbance, FaultKind};
 use gridfmu::power::grid::{self, GridOptions};
 use gridfmu::power::import;
 
-const RAW: &str = "\
-0, 100.0, 33, 0, 1, 60.0 / three buses for GridPlant.fmu
-THREE-BUS TEST CASE
-TWO GENROU MACHINES
-1,'GEN1', 20.0, 3, 1, 1, 1, 1.03, 0.0
-2,'LOAD', 20.0, 1, 1, 1, 1, 1.0, 0.0
-3,'GEN3', 20.0, 2, 1, 1, 1, 1.01, 0.0
-0 / END OF BUS DATA
-2,'1 ',1, 1, 1, 200.0, 30.0, 0.0, 0.0, 0.0, 0.0, 1
-0 / END OF LOAD DATA
-0 / END OF FIXED SHUNT DATA
-1,'1 ', 80.0, 0.0, 999, -999, 1.03, 0, 100.0, 0.0, 0.25, 0, 0, 1.0, 1, 100.0, 300, 0
-3,'1 ', 70.0, 0.0, 999, -999, 1.01, 0, 100.0, 0.0, 0.25, 0, 0, 1.0, 1, 100.0, 300, 0
-0 / END OF GENERATOR DATA
-1, 2,'1 ', 0.01, 0.1, 0.02, 100, 0, 0, 0, 0, 0, 0, 1
-2, 3,'1 ', 0.01, 0.1, 0.02, 100, 0, 0, 0, 0, 0, 0, 1
-1, 3,'1 ', 0.02, 0.2, 0.04, 100, 0, 0, 0, 0, 0, 0, 1
-0 / END OF BRANCH DATA
-0 / END OF TRANSFORMER DATA
-0 / END OF AREA DATA
-0 / END OF TWO-TERMINAL DC DATA
-0 / END OF VSC DC LINE DATA
-0 / END OF IMPEDANCE CORRECTION DATA
-0 / END OF MULTI-TERMINAL DC DATA
-0 / END OF MULTI-SECTION LINE DATA
-0 / END OF ZONE DATA
-0 / END OF INTER-AREA TRANSFER DATA
-0 / END OF OWNER DATA
-0 / END OF FACTS DEVICE DATA
-0 / END OF SWITCHED SHUNT DATA
-0 / END OF GNE DEVICE DATA
-0 / END OF INDUCTION MACHINE DATA
-Q
-";
-
-// The load (200 MW) is one where the power flow's last Newton iteration lands far below its
-// 1e-8 pu tolerance: at 150 MW its residual (~1e-10 pu) makes the rotor angles drift by 1.5e-8
-// rad in 2 s, a property of the initialisation, not of the FMU.
-const DYR: &str = "\
-1 'GENROU' 1 8.0 0.03 0.4 0.05 6.5 0.0 1.8 1.7 0.3 0.55 0.25 0.06 0.0 0.0 /
-1 'EXDC2' 1 0.02 20.0 0.02 1.0 1.0 5.2 -4.16 1.0 0.83 0.0754 1.246 0.0 0.0 0.0 1.0 1.0 /
-1 'TGOV1' 1 0.05 0.49 33.0 0.4 2.1 7.0 0.0 /
-3 'GENROU' 1 8.0 0.03 0.4 0.05 5.0 0.0 1.8 1.7 0.3 0.55 0.25 0.06 0.0 0.0 /
-3 'EXDC2' 1 0.02 20.0 0.02 1.0 1.0 5.2 -4.16 1.0 0.83 0.0754 1.246 0.0 0.0 0.0 1.0 1.0 /
-3 'TGOV1' 1 0.05 0.49 33.0 0.4 2.1 7.0 0.0 /
-";
+use common::{THREE_BUS_DYR as DYR, THREE_BUS_RAW as RAW};
 
 /// Communication step: 6 integrator steps of 1/240 s.
 const H: f64 = 0.025;

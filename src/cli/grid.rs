@@ -25,14 +25,15 @@ pub fn load(
     let imported = import::read_network(std::path::Path::new(case))?;
     let dyn_data = import::dyr::read(dyr)?;
     let (g, report) = grid::build(&imported, &dyn_data, options)?;
+    // On stderr: stdout may carry a report (`modes --json`).
     for n in &report.notes {
-        println!("note: {n}");
+        eprintln!("note: {n}");
     }
     for n in &report.netted {
-        println!("netted: {n}");
+        eprintln!("netted: {n}");
     }
     for d in &report.dropped {
-        println!("dropped: {d}");
+        eprintln!("dropped: {d}");
     }
     Ok(g)
 }

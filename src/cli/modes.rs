@@ -7,7 +7,7 @@ use std::path::PathBuf;
 
 use anyhow::Context;
 use gridfmu::power::case::load_case;
-use gridfmu::power::modal::{self, CriticalMode, ModalOptions, ModalReport, Mode};
+use gridfmu::power::modal::{self, CriticalMode, GridModalReport, ModalOptions, ModalReport, Mode};
 use gridfmu::power::plant::config::Configuration;
 
 /// Arguments of `gridfmu modes`.
@@ -35,10 +35,27 @@ pub struct ModesArgs {
     /// List both members of every complex-conjugate pair (default: once, im > 0).
     #[arg(long)]
     pub all: bool,
+    /// PSS/E dynamic data of an imported case (`--case FILE.raw` or `FILE.m`).
+    #[arg(long, value_name = "FILE.dyr")]
+    pub dyr: Option<PathBuf>,
+    /// Imported cases: run without the `.dyr` records of models gridfmu lacks (each reported).
+    #[arg(long)]
+    pub drop_unsupported: bool,
+    /// Imported cases: psse (default) or andes definitions where they differ (docs/cases.md).
+    #[arg(long, default_value = "psse")]
+    pub conventions: gridfmu::power::grid::Conventions,
 }
 
 /// Run `gridfmu modes`.
 pub fn run(a: &ModesArgs) -> anyhow::Result<()> {
+    if gridfmu::power::import::is_network_file(&a.case) {
+        return run_imported(a);
+    }
+    if a.dyr.is_some() || a.drop_unsupported {
+        anyhow::bail!(
+            "--dyr and --drop-unsupported are for imported cases (--case FILE.raw or FILE.m)"
+        );
+    }
     let case = load_case(&a.case).with_context(|| format!("loading case `{}`", a.case))?;
     let options = ModalOptions {
         top: a.top.max(1),
@@ -61,6 +78,107 @@ pub fn run(a: &ModesArgs) -> anyhow::Result<()> {
         print!("{}", text(&report));
     }
     Ok(())
+}
+
+/// `gridfmu modes` on an imported case: every mode at its power-flow operating point, the case as
+/// its `.dyr` gives it.
+fn run_imported(a: &ModesArgs) -> anyhow::Result<()> {
+    if !matches!(a.config, Configuration::None | Configuration::AsCase) {
+        anyhow::bail!(
+            "--config {}: an imported case runs as its .dyr gives it (--config case)",
+            a.config
+        );
+    }
+    if a.design.is_some() {
+        anyhow::bail!("--design is for the 39-bus configurations, not for imported cases");
+    }
+    let options = gridfmu::power::grid::GridOptions {
+        drop_unsupported: a.drop_unsupported,
+        conventions: a.conventions,
+        ..Default::default()
+    };
+    let grid = super::grid::load(&a.case, a.dyr.as_deref(), &options)?;
+    let modal_options = ModalOptions {
+        top: a.top.max(1),
+        conjugates: a.all,
+        ..ModalOptions::default()
+    };
+    let report = modal::analyse_grid(&grid, &modal_options)
+        .with_context(|| format!("modal analysis of `{}`", a.case))?;
+    let json = serde_json::to_string_pretty(&report)?;
+    if let Some(p) = &a.out {
+        std::fs::write(p, format!("{json}\n"))
+            .with_context(|| format!("writing {}", p.display()))?;
+    }
+    if a.json {
+        println!("{json}");
+    } else {
+        print!("{}", grid_text(&report));
+    }
+    Ok(())
+}
+
+/// The text form of an imported grid's report.
+fn grid_text(r: &GridModalReport) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "{} (as its .dyr gives it): {} states, {} modes; finite-difference Jacobian (eps {:e}) vs eps×10: max |ΔJ| {:.2e}, relative to ‖J‖_F {:.2e}",
+        r.case,
+        r.states,
+        r.modes.len(),
+        r.jacobian_error.eps,
+        r.jacobian_error.max_abs_difference,
+        r.jacobian_error.relative
+    );
+    if !r.held_at_limits.is_empty() {
+        let _ = writeln!(
+            out,
+            "at a limit at the operating point (linearised on the free side, as ANDES): {}",
+            r.held_at_limits.join(", ")
+        );
+    }
+    mode_table(&mut out, &r.modes, &r.state_names, r.zero_tolerance);
+    out
+}
+
+fn mode_table(out: &mut String, modes: &[Mode], names: &[String], zero_tolerance: f64) {
+    let _ = writeln!(
+        out,
+        "{:>4}  {:>11}  {:>11}  {:>8}  {:>8}  participation (normalised)",
+        "#", "re (1/s)", "im (rad/s)", "f (Hz)", "ζ"
+    );
+    for (k, m) in modes.iter().enumerate() {
+        // The zero pair is near-defective: its participation factors mean nothing, so it is
+        // labelled from its right eigenvector, which is listed instead.
+        let described = if m.magnitude() < zero_tolerance {
+            let shape: Vec<String> = m
+                .shape(names, 4)
+                .iter()
+                .map(|p| format!("{} {:.2}", p.state, p.factor))
+                .collect();
+            format!(
+                "[≈ 0{}; right eigenvector: {}]",
+                if m.is_common_angle_shift(names) {
+                    ", structural: every rotor angle shifted together"
+                } else {
+                    ""
+                },
+                shape.join(", ")
+            )
+        } else {
+            participants(m)
+        };
+        let _ = writeln!(
+            out,
+            "{:>4}  {:>11.5}  {:>11.5}  {:>8.4}  {:>8.4}  {described}",
+            k + 1,
+            m.re,
+            m.im,
+            m.freq_hz,
+            m.damping
+        );
+    }
 }
 
 fn participants(m: &Mode) -> String {
@@ -138,42 +256,12 @@ pub fn text(r: &ModalReport) -> String {
         r.jacobian_error.max_abs_difference,
         r.jacobian_error.relative
     );
-    let _ = writeln!(
-        out,
-        "{:>4}  {:>11}  {:>11}  {:>8}  {:>8}  participation (normalised)",
-        "#", "re (1/s)", "im (rad/s)", "f (Hz)", "ζ"
+    mode_table(
+        &mut out,
+        &r.modes,
+        &r.state_names,
+        r.paper_comparison.zero_tolerance,
     );
-    for (k, m) in r.modes.iter().enumerate() {
-        // The zero pair is near-defective: its participation factors mean nothing, so it is
-        // labelled from its right eigenvector, which is listed instead.
-        let described = if m.magnitude() < r.paper_comparison.zero_tolerance {
-            let shape: Vec<String> = m
-                .shape(&r.state_names, 4)
-                .iter()
-                .map(|p| format!("{} {:.2}", p.state, p.factor))
-                .collect();
-            format!(
-                "[≈ 0{}; right eigenvector: {}]",
-                if m.is_common_angle_shift(&r.state_names) {
-                    ", structural: every rotor angle shifted together"
-                } else {
-                    ""
-                },
-                shape.join(", ")
-            )
-        } else {
-            participants(m)
-        };
-        let _ = writeln!(
-            out,
-            "{:>4}  {:>11.5}  {:>11.5}  {:>8.4}  {:>8.4}  {described}",
-            k + 1,
-            m.re,
-            m.im,
-            m.freq_hz,
-            m.damping
-        );
-    }
     let pc = &r.paper_comparison;
     let _ = writeln!(
         out,

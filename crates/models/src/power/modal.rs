@@ -48,6 +48,7 @@ use serde::Serialize;
 use thiserror::Error;
 
 use super::case::{Case, CaseError};
+use super::grid::{Grid, GridError};
 use super::plant::config::{Configuration, StudyGenerators};
 use super::plant::{Plant, PlantConfig, PlantError};
 
@@ -77,6 +78,15 @@ pub enum ModalError {
     /// The plant could not be built or linearised.
     #[error(transparent)]
     Plant(#[from] PlantError),
+    /// An imported grid could not be linearised (boxed: it is large).
+    #[error(transparent)]
+    Grid(Box<GridError>),
+}
+
+impl From<GridError> for ModalError {
+    fn from(e: GridError) -> Self {
+        Self::Grid(Box::new(e))
+    }
 }
 
 /// One participant of a mode.
@@ -681,6 +691,49 @@ pub fn analyse_plant(plant: &mut Plant, options: &ModalOptions) -> Result<ModalR
         jacobian_error,
         modes,
         paper_comparison,
+        state_names: names,
+    })
+}
+
+/// The modal analysis of an imported grid (what `gridfmu modes --case FILE.raw --dyr FILE.dyr`
+/// prints): every mode of its state matrix at the power-flow operating point.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GridModalReport {
+    /// The case's name.
+    pub case: String,
+    /// Number of states.
+    pub states: usize,
+    /// The Jacobian's accuracy estimate (central differences at eps against 10·eps).
+    pub jacobian_error: JacobianError,
+    /// Every mode, least stable first.
+    pub modes: Vec<Mode>,
+    /// Eigenvalues with |λ| below this are the structural zeros (labelled by their right
+    /// eigenvector, not their participation).
+    pub zero_tolerance: f64,
+    /// Controller states at a non-windup limit at the operating point (linearised on the free
+    /// side: the limit counts as inactive, [`super::grid::state_matrix`]).
+    pub held_at_limits: Vec<String>,
+    /// The state names, in the order of the eigenvectors' entries.
+    pub state_names: Vec<String>,
+}
+
+/// Linearise an imported grid at its operating point ([`super::grid::state_matrix`]) and analyse it.
+pub fn analyse_grid(grid: &Grid, options: &ModalOptions) -> Result<GridModalReport, ModalError> {
+    let a = super::grid::state_matrix(grid, options.eps)?;
+    let b = super::grid::state_matrix(grid, 10.0 * options.eps)?;
+    let jacobian_error = jacobian_error_between(&a, &b, options.eps);
+    let names = grid.state_names.clone();
+    let modes = modes_impl(&a, &names, options.top, options.conjugates)?;
+    Ok(GridModalReport {
+        case: grid.case.name.clone(),
+        states: names.len(),
+        jacobian_error,
+        modes,
+        zero_tolerance: options.zero_tolerance,
+        held_at_limits: super::grid::states_at_limits(grid, options.eps)
+            .into_iter()
+            .map(|(i, _)| names[i].clone())
+            .collect(),
         state_names: names,
     })
 }

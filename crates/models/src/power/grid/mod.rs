@@ -44,7 +44,10 @@ use crate::power::import::{ImportedCase, Location};
 use crate::power::powerflow::{self, Complex64, PowerFlowSolution};
 
 mod simulate;
-pub use simulate::{GridRef, GridRun, GridStepper, StepperState, UnitInputs, simulate};
+pub use simulate::{
+    GridRef, GridRun, GridStepper, StepperState, UnitInputs, simulate, state_matrix,
+    states_at_limits,
+};
 
 /// Which published definition a model follows where PSS/E's and ANDES's differ (docs/cases.md,
 /// "Where PSS/E and ANDES differ", with the measured difference).
@@ -1036,5 +1039,70 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn the_state_matrix_predicts_a_small_deviation_as_the_simulation_runs_it() {
+        // GENROU and GENSAL machines with ESST4B exciters: a kick of 1e-5 pu on one machine's
+        // speed, run 0.5 s by the integrator, against exp(A·t)·δx.
+        let (ic, dyr) = ne39_featuring("ESST4B");
+        let (grid, _) = build(&ic, &dyr, &GridOptions::default()).unwrap();
+        let a = state_matrix(&grid, 1e-6).unwrap();
+        let n = grid.x0.len();
+        let w = grid.units[3].offsets[0] + 1;
+        assert_eq!(grid.state_names[w], format!("{}.omega", grid.units[3].name));
+        let mut dx0 = nalgebra::DVector::zeros(n);
+        dx0[w] = 1e-5;
+        let mut st = GridStepper::new(&grid, &[]).unwrap();
+        let mut x = grid.x0.clone();
+        x[w] += 1e-5;
+        st.restore(&StepperState {
+            t: 0.0,
+            x,
+            next_event: 0,
+        })
+        .unwrap();
+        let inputs = vec![UnitInputs::default(); grid.units.len()];
+        while st.time() < 0.5 - 1e-12 {
+            st.step(0.5, &inputs).unwrap();
+        }
+        let predicted = (a * 0.5).exp() * dx0;
+        let ran = nalgebra::DVector::from_iterator(
+            n,
+            st.states().iter().zip(&grid.x0).map(|(x, x0)| x - x0),
+        );
+        let err = (&ran - &predicted).amax() / predicted.amax();
+        // Resolution: the nonlinearity at a 1e-5 kick (of its order) and RK4's error.
+        assert!(err < 1e-3, "relative difference {err:e}");
+        // The kick did move the other machines (the prediction is not just the kick).
+        assert!(predicted.amax() > 1e-6);
+    }
+
+    #[test]
+    fn a_valve_at_its_lower_limit_is_found_and_linearised_on_the_free_side() {
+        let with_tgov1 = |vmin: f64| {
+            ne39_with(move |k, bus| {
+                let mut s = format!("{bus} {GENROU} /\n");
+                if k == 0 {
+                    s += &format!("{bus} 'TGOV1' 1 0.05 0.05 1.05 {vmin:.17e} 1.0 2.1 0.0 /\n");
+                }
+                s
+            })
+        };
+        let (ic, dyr) = with_tgov1(0.0);
+        let (free, _) = build(&ic, &dyr, &GridOptions::default()).unwrap();
+        assert!(states_at_limits(&free, 1e-6).is_empty());
+        let tm0 = free.units[0].tm0;
+        let (ic, dyr) = with_tgov1(tm0);
+        let (held, _) = build(&ic, &dyr, &GridOptions::default()).unwrap();
+        let valve = held.units[0].offsets[3];
+        assert_eq!(states_at_limits(&held, 1e-6), vec![(valve, 1.0)]);
+        // At the operating point the limit is inactive: the same matrix as with the limit away.
+        let (a, b) = (
+            state_matrix(&free, 1e-6).unwrap(),
+            state_matrix(&held, 1e-6).unwrap(),
+        );
+        let diff = (&a - &b).amax() / a.amax();
+        assert!(diff < 1e-5, "relative difference {diff:e}");
     }
 }

@@ -726,3 +726,103 @@ pub fn simulate(
     }
     Ok(run)
 }
+
+/// The states of the grid's controllers that sit at one of their non-windup limits at the
+/// initial operating point (within `eps`·max(1, |x|), the perturbation of [`state_matrix`]):
+/// their indices in the state vector, each with the direction that leaves the limit (+1 at a
+/// lower limit, −1 at an upper one).
+pub fn states_at_limits(grid: &Grid, eps: f64) -> Vec<(usize, f64)> {
+    let mut out = Vec::new();
+    for u in &grid.units {
+        let devices: [(usize, Option<&dyn SlotDevice>); 3] = [
+            (1, u.exciter.as_ref().map(|d| d as &dyn SlotDevice)),
+            (2, u.stabiliser.as_ref().map(|d| d as &dyn SlotDevice)),
+            (3, u.governor.as_ref().map(|d| d as &dyn SlotDevice)),
+        ];
+        for (slot, d) in devices {
+            let Some(d) = d else { continue };
+            let range = u.offsets[slot]..u.offsets[slot] + u.counts[slot];
+            let x0 = &grid.x0[range.clone()];
+            for k in 0..x0.len() {
+                let h = eps * x0[k].abs().max(1.0);
+                let held = |dx: f64| {
+                    let mut x = x0.to_vec();
+                    x[k] += dx;
+                    d.enforce_limits(&mut x);
+                    x[k] != x0[k] + dx
+                };
+                match (held(-h), held(h)) {
+                    (true, false) => out.push((range.start + k, 1.0)),
+                    (false, true) => out.push((range.start + k, -1.0)),
+                    _ => {}
+                }
+            }
+        }
+    }
+    out
+}
+
+/// The grid's state matrix at its initial operating point (the power flow's), A = ∂f/∂x with the
+/// network solved at each evaluation as the integrator sees it: central differences, state j
+/// moved by ±`eps`·max(1, |x_j|). At a controller state sitting at one of its non-windup limits
+/// ([`states_at_limits`]) the equations have a kink (held on one side, free on the other), which
+/// a central difference would average: the limit counts as inactive at the operating point, as
+/// ANDES's eigenvalue analysis has it (docs/cases.md, "Modes against ANDES"). So that state's
+/// column is the one-sided difference towards the inside of the limits, and in its row each
+/// entry whose two one-sided differences differ by more than 10⁻³ relative takes the larger in
+/// magnitude (the held side's is zero).
+pub fn state_matrix(grid: &Grid, eps: f64) -> Result<DMatrix<f64>, GridError> {
+    if !(eps.is_finite() && eps > 0.0) {
+        return Err(GridError::Option(format!(
+            "the relative perturbation must be positive, not {eps}"
+        )));
+    }
+    let topo = Topology {
+        shunts: Vec::new(),
+        splits: Vec::new(),
+        tripped: Vec::new(),
+        load_scale: vec![1.0; grid.bus_numbers.len()],
+    };
+    let ev = Evaluator::new(grid, &topo, 0.0)?;
+    let inputs = vec![UnitInputs::default(); grid.units.len()];
+    let n = grid.x0.len();
+    let mut a = DMatrix::zeros(n, n);
+    let mut x = grid.x0.clone();
+    let (mut fp, mut fm, mut f0) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let fail = |_| GridError::Network { t: 0.0 };
+    ev.eval(grid, &x, &mut f0, &inputs, None).map_err(fail)?;
+    let at_limits = states_at_limits(grid, eps);
+    for j in 0..n {
+        let h = eps * grid.x0[j].abs().max(1.0);
+        x[j] = grid.x0[j] + h;
+        ev.eval(grid, &x, &mut fp, &inputs, None).map_err(fail)?;
+        x[j] = grid.x0[j] - h;
+        ev.eval(grid, &x, &mut fm, &inputs, None).map_err(fail)?;
+        x[j] = grid.x0[j];
+        match at_limits.iter().find(|&&(k, _)| k == j) {
+            Some(&(_, side)) if side > 0.0 => {
+                for i in 0..n {
+                    a[(i, j)] = (fp[i] - f0[i]) / h;
+                }
+                continue;
+            }
+            Some(_) => {
+                for i in 0..n {
+                    a[(i, j)] = (f0[i] - fm[i]) / h;
+                }
+                continue;
+            }
+            None => {}
+        }
+        for i in 0..n {
+            a[(i, j)] = (fp[i] - fm[i]) / (2.0 * h);
+        }
+        for &(i, _) in &at_limits {
+            let (up, down) = ((fp[i] - f0[i]) / h, (f0[i] - fm[i]) / h);
+            if (up - down).abs() > 1e-3 * up.abs().max(down.abs()) {
+                a[(i, j)] = if up.abs() > down.abs() { up } else { down };
+            }
+        }
+    }
+    Ok(a)
+}
