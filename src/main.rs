@@ -68,6 +68,7 @@ fn main() {
     match r {
         Ok(cli::Outcome::Completed) => {}
         Ok(cli::Outcome::EndedEarly) => std::process::exit(cli::EXIT_ENDED_EARLY),
+        Err(e) if cli::is_broken_pipe(&e) => std::process::exit(141),
         Err(e) => {
             eprintln!("error: {}", cli::error_report(&e));
             std::process::exit(1);

@@ -524,3 +524,20 @@ fn modes_of_an_imported_case_run_from_its_files() {
     let (ok, _, err) = run(&["modes", "--case", raw]);
     assert!(!ok && err.contains("--dyr FILE.dyr"), "{err}");
 }
+
+#[test]
+fn a_closed_pipe_ends_a_command_quietly() {
+    // `gridfmu modes --json | head -0`: the reader is gone before the first line is written.
+    let mut child = gridfmu()
+        .args(["modes", "--all", "--json"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("runs");
+    drop(child.stdout.take());
+    let o = child.wait_with_output().expect("ends");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+    assert_eq!(o.status.code(), Some(141), "{err}");
+    assert!(err.is_empty(), "{err}");
+}

@@ -118,10 +118,10 @@ pub fn run(a: &CctArgs) -> anyhow::Result<()> {
     cct::write_csv(&csv, &out)?;
     let png = a.out.join("cct.png");
     plot(&png, &out, bracket).with_context(|| format!("drawing {}", png.display()))?;
-    print_summary(&out, bracket, a.tolerance);
+    print_summary(&out, bracket, a.tolerance)?;
     let wall = started.elapsed().as_secs_f64();
     let stats = &out.stats;
-    println!(
+    outln!(
         "{} fault sites × configurations, {} simulations ({} of them lost synchronism during the shared fault-on run), {:.0} s of plant time integrated, {:.1} ms wall per simulation and thread, {} threads, wall time {wall:.1} s -> {}, {}",
         out.tasks.len(),
         stats.runs,
@@ -169,21 +169,21 @@ fn run_imported(a: &CctArgs, bracket: (f64, f64), started: Instant) -> anyhow::R
     let csv = a.out.join("cct.csv");
     std::fs::write(&csv, grid_cct::csv_text(&rows))
         .with_context(|| format!("writing {}", csv.display()))?;
-    println!("| fault site | clearing | CCT (s) | runs |");
-    println!("|---|---|---|---|");
+    outln!("| fault site | clearing | CCT (s) | runs |");
+    outln!("|---|---|---|---|");
     for r in &rows {
         let clearing = match r.site.clearing() {
             gridfmu::power::disturbance::Clearing::TripLine => "trip line",
             gridfmu::power::disturbance::Clearing::RemoveFault => "remove fault",
         };
-        println!(
+        outln!(
             "| {} | {clearing} | {} | {} |",
             r.site.label(),
             show(&r.result, bracket, a.tolerance),
             r.result.runs
         );
     }
-    println!(
+    outln!(
         "{} fault sites of {}, {} simulations, wall time {:.1} s -> {}",
         rows.len(),
         a.case,
@@ -206,12 +206,12 @@ fn show(r: &CctResult, bracket: (f64, f64), tol: f64) -> String {
     }
 }
 
-fn print_summary(out: &CctOutcome, bracket: (f64, f64), tol: f64) {
+fn print_summary(out: &CctOutcome, bracket: (f64, f64), tol: f64) -> std::io::Result<()> {
     let (tables, tasks, results) = (&out.tables, &out.tasks, &out.results);
-    println!(
+    outln!(
         "| case | configuration | faults | min CCT (s) | median CCT (s) | > bracket | weakest (CCT s) |"
     );
-    println!("|---|---|---|---|---|---|---|");
+    outln!("|---|---|---|---|---|---|---|");
     for (t, tab) in tables.iter().enumerate() {
         let mut rows: Vec<(&Site, &CctResult)> = tasks
             .iter()
@@ -238,7 +238,7 @@ fn print_summary(out: &CctOutcome, bracket: (f64, f64), tol: f64) {
             .take(3)
             .map(|(site, r)| format!("{} ({})", site.label(), show(r, bracket, tol)))
             .collect();
-        println!(
+        outln!(
             "| {} | {} | {n} | {} | {median:.3} | {above} | {} |",
             tab.case.name,
             tab.config,
@@ -246,6 +246,7 @@ fn print_summary(out: &CctOutcome, bracket: (f64, f64), tol: f64) {
             weakest.join(", ")
         );
     }
+    Ok(())
 }
 
 /// The x-axis label of a site: a line as `low-high` bus (either direction is the same line), a bus

@@ -110,7 +110,7 @@ pub fn run(a: &CosimArgs) -> anyhow::Result<()> {
     let (rec, end) = m.run(&exp)?;
     rec.write_csv(&a.out)?;
     match end {
-        RunEnd::Completed => println!(
+        RunEnd::Completed => outln!(
             "ran {} s to {} s at a {} s step ({} rows) -> {}",
             a.start_time,
             a.stop_time,
@@ -122,7 +122,7 @@ pub fn run(a: &CosimArgs) -> anyhow::Result<()> {
             instance,
             time,
             reason,
-        } => println!(
+        } => outln!(
             "stopped at t = {time} s: `{instance}` terminated the run ({reason}); {} rows -> {}",
             rec.rows.len(),
             a.out.display()

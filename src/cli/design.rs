@@ -54,11 +54,11 @@ pub fn run(a: &DesignArgs) -> anyhow::Result<()> {
     };
     std::fs::write(&a.out, format!("{}\n", file.to_json()))
         .with_context(|| format!("writing {}", a.out.display()))?;
-    print!("{}", summary(&d, &settings));
+    out!("{}", summary(&d, &settings));
     if let Some(e) = &e {
-        print!("{}", enhanced_summary(e, &settings));
+        out!("{}", enhanced_summary(e, &settings));
     }
-    println!("design computed in {wall:.3} s -> {}", a.out.display());
+    outln!("design computed in {wall:.3} s -> {}", a.out.display());
     Ok(())
 }
 

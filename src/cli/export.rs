@@ -161,9 +161,9 @@ pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
             .with_context(|| format!("writing {}", p.display()))?;
         match args.controller {
             ControllerArg::Paper => {
-                println!("wrote {} (computed: order {:?})", p.display(), args.order)
+                outln!("wrote {} (computed: order {:?})", p.display(), args.order)
             }
-            ControllerArg::Enhanced => println!(
+            ControllerArg::Enhanced => outln!(
                 "wrote {} (computed: Design A with the enhanced controller, which RobustExcitation.fmu runs)",
                 p.display()
             ),
@@ -176,11 +176,11 @@ pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
         let v = FmiVersion::Fmi2;
         let plant =
             pairs::export_plant_as(&case, args.plant_config, &scenario, &lib, v, &args.out)?;
-        println!("wrote {} ({platforms})", plant.display());
+        outln!("wrote {} ({platforms})", plant.display());
         let baseline = pairs::export_baseline(&args.case, &lib, v, &args.out)?;
-        println!("wrote {} ({platforms})", baseline.display());
+        outln!("wrote {} ({platforms})", baseline.display());
         let ctrl = pairs::export_controller(&design, &lib, v, &args.out)?;
-        println!("wrote {} ({platforms})", ctrl.display());
+        outln!("wrote {} ({platforms})", ctrl.display());
         // The SSP of the pair the plant was exported for (its plant side decides the controller).
         let config = match args.plant_config {
             Configuration::BaselineFmu => Some(Configuration::Baseline),
@@ -212,7 +212,7 @@ pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
                 pairs::DEFAULT_COMMUNICATION_STEP,
             );
             let path = gridfmu::fmi::ssp::write_ssp(&sys, &args.out.join(format!("{name}.ssp")))?;
-            println!("wrote {} (configuration {config})", path.display());
+            outln!("wrote {} (configuration {config})", path.display());
         }
         if args.cross_check {
             let fmus = [
@@ -221,7 +221,7 @@ pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
                 ("NewEngland39".to_string(), plant),
             ];
             for dir in cross_check::write_all(&fmus, &args.out.join("cross-check"))? {
-                println!("wrote {}", dir.display());
+                outln!("wrote {}", dir.display());
             }
         }
     }
@@ -229,11 +229,11 @@ pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
         let dir = args.out.join("fmi3");
         let v = FmiVersion::Fmi3;
         let p = pairs::export_plant_as(&case, args.plant_config, &scenario, &lib, v, &dir)?;
-        println!("wrote {} (FMI 3.0; {platforms})", p.display());
+        outln!("wrote {} (FMI 3.0; {platforms})", p.display());
         let b = pairs::export_baseline(&args.case, &lib, v, &dir)?;
-        println!("wrote {} (FMI 3.0; {platforms})", b.display());
+        outln!("wrote {} (FMI 3.0; {platforms})", b.display());
         let c = pairs::export_controller(&design, &lib, v, &dir)?;
-        println!("wrote {} (FMI 3.0; {platforms})", c.display());
+        outln!("wrote {} (FMI 3.0; {platforms})", c.display());
     }
     Ok(())
 }
@@ -287,7 +287,7 @@ fn run_grid(args: &ExportArgs) -> anyhow::Result<()> {
         .map_err(anyhow::Error::msg)
         .with_context(|| format!("--case {} --dyr {}", args.case, dyr.display()))?;
     for line in &report {
-        println!("{line}");
+        outln!("{line}");
     }
     super::output_folder("--out", &args.out)?;
     let platforms = lib
@@ -318,7 +318,7 @@ fn run_grid(args: &ExportArgs) -> anyhow::Result<()> {
             let p = fmus::export_as(version, &config, &lib, &dir, &readme).with_context(|| {
                 format!("writing {}.fmu ({what})", grid_plant::MODEL_IDENTIFIER)
             })?;
-            println!("wrote {} ({tag}; {what}; {platforms})", p.display());
+            outln!("wrote {} ({tag}; {what}; {platforms})", p.display());
         }
     }
     Ok(())
@@ -380,7 +380,7 @@ pub fn run_model_descriptions(args: &ModelDescriptionsArgs) -> anyhow::Result<()
             .unwrap_or_default();
         let path = args.out.join(format!("{id}.xml"));
         std::fs::write(&path, md.to_xml())?;
-        println!("wrote {}", path.display());
+        outln!("wrote {}", path.display());
         let dir3 = args.out.join("fmi3");
         std::fs::create_dir_all(&dir3)?;
         let path = dir3.join(format!("{id}.xml"));
@@ -388,7 +388,7 @@ pub fn run_model_descriptions(args: &ModelDescriptionsArgs) -> anyhow::Result<()
             &path,
             fmus::model_description_fmi3(&c).map_err(anyhow::Error::msg)?,
         )?;
-        println!("wrote {}", path.display());
+        outln!("wrote {}", path.display());
     }
     Ok(())
 }

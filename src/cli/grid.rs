@@ -111,7 +111,7 @@ pub fn simulate(a: &SimulateArgs, step: f64) -> anyhow::Result<super::Outcome> {
     }
     w.flush()?;
     let end = run.time.last().copied().unwrap_or(0.0);
-    println!(
+    outln!(
         "{} on {} ({} generators, {} states, step {:.6} s): {} samples to {:.3} s in {:.3} s wall ({:.0}× real time) -> {}",
         scenario.name,
         a.case,
@@ -125,7 +125,7 @@ pub fn simulate(a: &SimulateArgs, step: f64) -> anyhow::Result<super::Outcome> {
         a.out.display()
     );
     if let Some(reason) = &run.ended_early {
-        println!("the run ended early: {reason}");
+        outln!("the run ended early: {reason}");
         return Ok(super::Outcome::EndedEarly);
     }
     Ok(super::Outcome::Completed)

@@ -1,5 +1,22 @@
 //! The subcommands. Errors carry context here (anyhow); the library uses typed errors.
 
+/// `println!` that returns the write's error instead of panicking (a closed pipe, as in
+/// `gridfmu powerflow | head`, ends the command quietly: [`is_broken_pipe`]).
+macro_rules! outln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        writeln!(std::io::stdout().lock(), $($arg)*)?
+    }};
+}
+
+/// `print!` as [`outln!`].
+macro_rules! out {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        write!(std::io::stdout().lock(), $($arg)*)?
+    }};
+}
+
 pub mod cct;
 pub mod cosim;
 pub mod design;
@@ -170,6 +187,15 @@ pub fn binaries(
 /// longer solves): its outputs are written up to the end. 0 is a run to the stop time, 1 an error
 /// (nothing written), 2 a usage error (clap's).
 pub const EXIT_ENDED_EARLY: i32 = 3;
+
+/// Whether an error is stdout's reader having gone away (a closed pipe): the command then ends
+/// quietly, with the status a shell gives a process killed by SIGPIPE (141).
+pub fn is_broken_pipe(e: &anyhow::Error) -> bool {
+    e.chain().any(|c| {
+        c.downcast_ref::<std::io::Error>()
+            .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
+    })
+}
 
 /// How a command ended, when it did not fail.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -73,9 +73,9 @@ pub fn run(a: &ModesArgs) -> anyhow::Result<()> {
             .with_context(|| format!("writing {}", p.display()))?;
     }
     if a.json {
-        println!("{json}");
+        outln!("{json}");
     } else {
-        print!("{}", text(&report));
+        out!("{}", text(&report));
     }
     Ok(())
 }
@@ -111,9 +111,9 @@ fn run_imported(a: &ModesArgs) -> anyhow::Result<()> {
             .with_context(|| format!("writing {}", p.display()))?;
     }
     if a.json {
-        println!("{json}");
+        outln!("{json}");
     } else {
-        print!("{}", grid_text(&report));
+        out!("{}", grid_text(&report));
     }
     Ok(())
 }

@@ -29,11 +29,11 @@ pub fn run(args: &PowerflowArgs) -> anyhow::Result<()> {
         (builtin_or_toml(&args.case)?, Vec::new())
     };
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&report)?);
+        outln!("{}", serde_json::to_string_pretty(&report)?);
     } else {
-        print!("{}", render_table(&report));
+        out!("{}", render_table(&report));
         for n in &notes {
-            println!("note: {n}");
+            outln!("note: {n}");
         }
     }
     Ok(())

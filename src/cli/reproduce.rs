@@ -37,8 +37,9 @@ pub struct ReproduceArgs {
 
 const STEPS: usize = 10;
 
-fn progress(k: usize, what: &str) {
-    println!("[{k}/{STEPS}] {what}");
+fn progress(k: usize, what: &str) -> std::io::Result<()> {
+    outln!("[{k}/{STEPS}] {what}");
+    Ok(())
 }
 
 /// Run `gridfmu reproduce`.
@@ -56,14 +57,14 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
     progress(
         1,
         "exporting RobustExcitation.fmu from the built-in test design",
-    );
+    )?;
     let ctrl = steps::controller_fmu(&lib, &fmu_dir)?;
     controller_section(&mut report, &ctrl)?;
 
     progress(
         2,
         "running it in gridfmu's master: steps of dVtr and dOmega, 10 s at 1 ms",
-    );
+    )?;
     let sr = steps::controller_step_response(&ctrl)?;
     let csv = a.out.join("controller_step_response.csv");
     sr.rec.write_csv(&csv)?;
@@ -75,7 +76,7 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
         sr.max_deviation[1]
     );
 
-    progress(3, "power flow of the shipped cases");
+    progress(3, "power flow of the shipped cases")?;
     let flows = steps::power_flows()?;
     for (name, r) in &flows {
         std::fs::write(
@@ -100,7 +101,7 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
     progress(
         4,
         "plant FMU: fault-bus16 on ne39-pai (configuration none) through gridfmu's master",
-    );
+    )?;
     let pr = steps::plant_fmu_run(&lib, &fmu_dir.join("ne39-pai-fault-bus16"))?;
     let csv = a.out.join("plant_ne39-pai_fault-bus16.csv");
     pr.rec.write_csv(&csv)?;
@@ -109,7 +110,7 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
     progress(
         5,
         "the design pipeline: Design A, Design B and the enhanced controller on ne39-paper",
-    );
+    )?;
     let ds = steps::designs()?;
     writeln!(report, "## 5. The design pipeline (docs/design.md)\n")?;
     writeln!(
@@ -148,7 +149,7 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
     progress(
         6,
         "the paper's experiments through the exported FMUs (gridfmu's master, 5 ms, Gauss–Seidel)",
-    );
+    )?;
     let exp_dir = a.out.join("experiments");
     std::fs::create_dir_all(&exp_dir)?;
     let ctrls = Controllers::export(
@@ -172,7 +173,7 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
     progress(
         7,
         "the title's claims: critical clearing times of every line and of buses 16 and 20, every configuration",
-    );
+    )?;
     title_section(
         &mut report,
         &mut claims,
@@ -185,13 +186,13 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
     progress(
         8,
         "robustness: the paper's faults over load, motor share and each line out",
-    );
+    )?;
     robustness_section(&mut report, &mut claims, &case, &enhanced_path, &a.out)?;
 
     progress(
         9,
         "communication-step study (20, 10, 5, 2, 1 ms; Gauss–Seidel and Jacobi)",
-    );
+    )?;
     writeln!(
         report,
         "## 9. The communication step is part of the loop\n\nThe designed run of each experiment at \
@@ -211,11 +212,11 @@ pub fn run(a: &ReproduceArgs) -> anyhow::Result<()> {
         "All four in one figure: `experiments/{figure}` (max |ΔV| over the step, log scale).\n"
     )?;
 
-    progress(10, "writing report.md");
+    progress(10, "writing report.md")?;
     writeln!(report, "Total time: {:.2} s.", t0.elapsed().as_secs_f64())?;
     let path = a.out.join("report.md");
     std::fs::write(&path, format!("{}{report}", report_head(&claims)?))?;
-    println!(
+    outln!(
         "wrote {} ({:.2} s)",
         path.display(),
         t0.elapsed().as_secs_f64()

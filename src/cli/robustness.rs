@@ -51,8 +51,8 @@ pub fn run(a: &RobustnessArgs) -> anyhow::Result<()> {
     let text = summary_text(&rows, points.len(), &bridges)?;
     let md = a.out.join("robustness.md");
     std::fs::write(&md, &text).with_context(|| format!("writing {}", md.display()))?;
-    print!("{text}");
-    println!(
+    out!("{text}");
+    outln!(
         "{} operating points × {} configurations × {} experiments in {:.1} s -> {}, {}",
         points.len(),
         configs.len(),

@@ -159,7 +159,7 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<super::Outcome> {
         )?;
     }
     w.flush()?;
-    println!(
+    outln!(
         "{} on {} ({}): {} samples to {:.3} s in {:.3} s wall ({:.0}× real time) -> {}",
         scenario.name,
         case.name,
@@ -171,12 +171,13 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<super::Outcome> {
         a.out.display()
     );
     for (t, bus) in &ts.stalls {
-        println!("warning: the motor at bus {bus} stalled at t = {t:.3} s (the run went on)");
+        outln!("warning: the motor at bus {bus} stalled at t = {t:.3} s (the run went on)");
     }
     if let Some(term) = &ts.termination {
-        println!(
+        outln!(
             "the run ended early at t = {:.3} s: {}",
-            term.time, term.reason
+            term.time,
+            term.reason
         );
         return Ok(super::Outcome::EndedEarly);
     }
