@@ -90,6 +90,14 @@ GENROU = ("1 'GENROU' 1  6.5 0.06 0.2 0.05  4.0 0.0  1.8 1.75 0.6 0.8  0.23 0.15
 GENCLS = ("1 'GENCLS' 1  6.5 0.0 /", 0.23)
 EXST1 = "1 'EXST1' 1  0.02 99.0 -99.0 0.0 0.02 50.0 0.02 9999.0 -9999.0 0.0 0.01 1.0 /"  # ieee14.dyr, gen 2
 
+# PSS/E's order of a record's values, and the order ANDES 2.0.0 reads them in where the two
+# differ (andes/io/psse-dyr.yaml): ANDES's ESAC1A mapping lists VAMAX, VAMIN before KA, TA and
+# the saturation points before KC … TF, so a PSS/E record read by ANDES gets its values in the
+# wrong parameters (ACTIVSg2000's ESAC1A records would get TA = −15.2 s). ANDES is handed a copy
+# reordered to its mapping, so that both tools run the same parameters (docs/cases.md).
+PSSE_ORDER = {"ESAC1A": "TR TB TC KA TA VAMAX VAMIN TE KF TF KC KD KE E1 SE1 E2 SE2 VRMAX VRMIN"}
+ANDES_ORDER = {"ESAC1A": "TR TB TC VAMAX VAMIN KA TA VRMAX VRMIN TE E1 SE1 E2 SE2 KC KD KE KF TF"}
+
 # model -> (machine, records of the slot devices, compared signals)
 BENCHES = {
     "GENCLS": (GENCLS, [], []),
@@ -121,6 +129,14 @@ BENCHES = {
     # ieee14.dyr, generator 2.
     "IEEEG1": (GENROU, ["1 'IEEEG1' 1  0 0 20.0 0.1 0.0 0.2 1.0 -1.0 0.95 0.0 0.1 0.0 0.0 0.0 "
                         "0.0 0.0 0.0 0.3 0.0 8.72 0.7 0.0 /"], ["Tm"]),
+    # IEEE Std 421.5's AC1A sample data (G4's exciter in the 39-bus baseline; no shipped ANDES
+    # case has ESAC1A), TR = 0.02 s, with KF = 0, VRMAX/VRMIN = VAMAX/VAMIN and KA = 50: ANDES
+    # 2.0.0's ESAC1A has no rate feedback at its summing junction and no VR limits
+    # (docs/cases.md), so only data without them run the same equations in both, and without
+    # the rate feedback the sample's KA = 400 leaves an exciter mode that grows after the trip
+    # in both tools. ANDES reads its copy in ANDES's order (ANDES_ORDER).
+    "ESAC1A": (GENROU, ["1 'ESAC1A' 1  0.02 0.0 0.0 50.0 0.02 14.5 -14.5 0.8 0.0 1.0 0.2 0.38 "
+                        "1.0 4.18 0.1 3.14 0.03 14.5 -14.5 /"], ["Efd"]),
     # N44_BC.dyr, generator 3115.
     "HYGOV": (GENROU, ["1 'HYGOV' 1  0.06 0.4 5.0 0.05 0.2 0.1 1.0 0.0 1.0 1.0577 0.5 0.1 /"],
               ["Tm"]),
@@ -141,6 +157,7 @@ MEASURED = {
     ("IEEEX1", "fault"): ({"Efd": 1.12e-1}, STEP_ERROR),
     ("IEEET1", "fault"): ({"delta": 3.00e-2, "Efd": 3.92e-1}, STEP_ERROR),
     ("EXST1", "fault"): ({"Efd": 6.45e-2}, STEP_ERROR),
+    ("ESAC1A", "fault"): ({"Efd": 1.31e-1}, STEP_ERROR + " (VA at VAMAX through the fault)"),
     ("IEEEST", "fault"): ({"Efd": 6.01e-2}, STEP_ERROR + " (of its exciter, EXST1)"),
     ("ST2CUT", "trip"): ({"Efd": 7.12e-2}, STEP_ERROR + " (ST2CUT's output at LSMAX, EXST1)"),
     # Here gridfmu's RK4 is step-limited too: Vs swings from LSMAX to LSMIN within one step
@@ -166,13 +183,27 @@ def gridfmu_bin():
     return b
 
 
-def write_case(model, folder: Path):
+def write_case(model, folder: Path, for_andes=False):
     (machine, zx), slot, _ = BENCHES[model]
     raw = folder / "bench.raw"
     raw.write_text(RAW.format(zx1=f"{zx:.5E}"))
-    dyr = folder / "bench.dyr"
+    dyr = folder / ("bench-andes.dyr" if for_andes else "bench.dyr")
+    if for_andes:
+        slot = [andes_order(r) for r in slot]
     dyr.write_text("\n".join([machine, *slot, INFINITE]) + "\n")
     return raw, dyr
+
+
+def andes_order(record: str) -> str:
+    """A PSS/E record with its values in the order ANDES reads its model in."""
+    head = record.split("'")
+    model = head[1].strip()
+    if model not in ANDES_ORDER:
+        return record
+    values = head[2].replace("/", " ").split()[1:]  # after the ID
+    named = dict(zip(PSSE_ORDER[model].split(), values, strict=True))
+    ordered = [named[n] for n in ANDES_ORDER[model].split()]
+    return f"{head[0]}'{model}' 1  {' '.join(ordered)} /"
 
 
 def andes_run(raw: Path, dyr: Path, run: str, step=STEP, stop=STOP):
@@ -265,7 +296,7 @@ def test_bench_agrees_with_andes(model, run):
     with tempfile.TemporaryDirectory() as d:
         folder = Path(d)
         raw, dyr = write_case(model, folder)
-        ta, a = andes_run(raw, dyr, run)
+        ta, a = andes_run(raw, write_case(model, folder, for_andes=True)[1], run)
         assert ta[-1] >= STOP - 1e-9, "ANDES ran to the end"
         tg, g = gridfmu_run(raw, dyr, run, folder)
     assert tg[-1] == pytest.approx(STOP)
@@ -300,8 +331,9 @@ def test_the_xfails_are_andes_step_error(model, run):
     with tempfile.TemporaryDirectory() as d:
         folder = Path(d)
         raw, dyr = write_case(model, folder)
-        ta, a = andes_run(raw, dyr, run, STEP, FINE_STOP)
-        tf, af = andes_run(raw, dyr, run, STEP / FINE, FINE_STOP)
+        dyr_andes = write_case(model, folder, for_andes=True)[1]
+        ta, a = andes_run(raw, dyr_andes, run, STEP, FINE_STOP)
+        tf, af = andes_run(raw, dyr_andes, run, STEP / FINE, FINE_STOP)
         tg, g = gridfmu_run(raw, dyr, run, folder, None, FINE_STOP)
         _, gf = gridfmu_run(raw, dyr, run, folder, STEP / FINE, FINE_STOP)
     n = min(len(tg), len(gf["G1.delta"]))

@@ -23,6 +23,8 @@
 
 use serde::{Deserialize, Serialize};
 
+// `SlotDevice` is not imported by name: `Esac1a` is also a [`Device`], whose methods share names.
+use super::slot::{self, MachineSignals, ParamError, SlotInitError};
 use super::{Device, Initialised};
 
 /// sqrt(3). IEEE Std 421.5 writes FEX with the rounded constants 0.577 (= 1/√3), 0.433 (= √3/4)
@@ -722,9 +724,204 @@ impl Device for Esac1a {
     }
 }
 
+/// The CONs of PSS/E's ESAC1A record, in the order of its model library (ACTIVSg2000's records
+/// read this way: KA 326, TA 0.1 s, VAMAX/VAMIN ±15.2, TE 0.94 s, …).
+const DYR_NAMES: [&str; 19] = [
+    "TR", "TB", "TC", "KA", "TA", "VAMAX", "VAMIN", "TE", "KF", "TF", "KC", "KD", "KE", "E1",
+    "SE(E1)", "E2", "SE(E2)", "VRMAX", "VRMIN",
+];
+
+impl Esac1aParams {
+    /// The parameters of a PSS/E `.dyr` ESAC1A record (the 19 values after the model name and
+    /// ID): TR TB TC KA TA VAMAX VAMIN TE KF TF KC KD KE E1 SE(E1) E2 SE(E2) VRMAX VRMIN, checked
+    /// by [`Esac1aParams::validate`].
+    pub fn from_dyr(p: &[f64]) -> Result<Self, ParamError> {
+        slot::expect_params("ESAC1A", p, 19, 19)?;
+        super::exciter_slot::check_finite("ESAC1A", &DYR_NAMES, p)?;
+        let q = Self {
+            tr: p[0],
+            tb: p[1],
+            tc: p[2],
+            ka: p[3],
+            ta: p[4],
+            vamax: p[5],
+            vamin: p[6],
+            te: p[7],
+            kf: p[8],
+            tf: p[9],
+            kc: p[10],
+            kd: p[11],
+            ke: p[12],
+            e1: p[13],
+            se1: p[14],
+            e2: p[15],
+            se2: p[16],
+            vrmax: p[17],
+            vrmin: p[18],
+        };
+        q.validate().map_err(|e| ParamError {
+            message: e.to_string(),
+        })?;
+        Ok(q)
+    }
+}
+
+impl Esac1a {
+    /// The exciter of a PSS/E `.dyr` record ([`Esac1aParams::from_dyr`]); its Vref is set by
+    /// [`slot::SlotDevice::initialise`].
+    pub fn from_dyr(p: &[f64]) -> Result<Self, ParamError> {
+        Ok(Self {
+            p: Esac1aParams::from_dyr(p)?,
+            vref: 0.0,
+        })
+    }
+
+    /// Voltage reference (set by `initialise`).
+    pub fn vref(&self) -> f64 {
+        self.vref
+    }
+
+    /// Sets the voltage reference.
+    pub fn set_vref(&mut self, vref: f64) {
+        self.vref = vref;
+    }
+
+    fn slot_inputs(&self, s: &MachineSignals) -> Esac1aInputs {
+        Esac1aInputs {
+            vt: s.vt,
+            ifd: s.xadifd,
+            vs: s.vs,
+            vref: self.vref,
+        }
+    }
+}
+
+/// ESAC1A in an imported grid's exciter slot: IFD is the machine's XadIfd; the derivatives are
+/// the standard's non-windup form ([`derivatives`]; the grid's RK4 holds VA and VE inside their
+/// limits after each step, [`SlotDevice::enforce_limits`]), not the continuous form the 39-bus
+/// plant's implicit integrator needs.
+impl slot::SlotDevice for Esac1a {
+    fn model(&self) -> &'static str {
+        "ESAC1A"
+    }
+
+    fn state_names(&self) -> Vec<&'static str> {
+        vec!["VM", "xLL", "VA", "VE", "xF"]
+    }
+
+    fn initialise(
+        &mut self,
+        efd0: f64,
+        s: &MachineSignals,
+        x: &mut [f64],
+    ) -> Result<(), SlotInitError> {
+        let (st, vref) = initialise(&self.p, efd0, s.xadifd, s.vt).map_err(|e| SlotInitError {
+            model: "ESAC1A",
+            message: e.to_string(),
+        })?;
+        x[..STATES].copy_from_slice(&st.to_array());
+        // Vref holds the state with the stabiliser's output at rest (0).
+        self.vref = vref;
+        Ok(())
+    }
+
+    fn output(&self, x: &[f64], s: &MachineSignals) -> f64 {
+        field_voltage(&self.p, &Esac1aState::from_slice(x), s.xadifd)
+    }
+
+    fn derivatives(&self, x: &[f64], s: &MachineSignals, dx: &mut [f64]) {
+        let d = derivatives(&self.p, &Esac1aState::from_slice(x), &self.slot_inputs(s));
+        dx[..STATES].copy_from_slice(&d.to_array());
+    }
+
+    fn enforce_limits(&self, x: &mut [f64]) {
+        if self.p.ta > 0.0 {
+            x[2] = x[2].clamp(self.p.vamin, self.p.vamax);
+        }
+        x[3] = x[3].max(0.0);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// ACTIVSg2000_dynamics.dyr, the ESAC1A of bus 4026 (TR = TB = TC = 0).
+    const ACTIVSG2000_4026: [f64; 19] = [
+        0.0, 0.0, 0.0, 325.988, 0.1, 15.2173, -15.2173, 0.9361, 0.0243, 1.0, 0.2, 1.0, 1.0, 4.181,
+        0.0615, 5.5747, 0.5533, 9.0, -9.0,
+    ];
+
+    fn at(vt: f64, xadifd: f64) -> MachineSignals {
+        MachineSignals {
+            omega: 1.0,
+            vt,
+            xadifd,
+            ..MachineSignals::default()
+        }
+    }
+
+    #[test]
+    fn a_dyr_record_reads_in_psse_order_and_rests_at_its_operating_point() {
+        use super::super::exciter_slot::test_support::max_abs_derivative;
+        use super::super::slot::SlotDevice;
+        let mut d = Esac1a::from_dyr(&ACTIVSG2000_4026).unwrap();
+        assert_eq!(
+            (d.p.ka, d.p.ta, d.p.vamax, d.p.te),
+            (325.988, 0.1, 15.2173, 0.9361)
+        );
+        assert_eq!(
+            (d.p.kf, d.p.tf, d.p.kc, d.p.kd, d.p.ke),
+            (0.0243, 1.0, 0.2, 1.0, 1.0)
+        );
+        assert_eq!(
+            (d.p.e1, d.p.se1, d.p.e2, d.p.se2),
+            (4.181, 0.0615, 5.5747, 0.5533)
+        );
+        assert_eq!((d.p.vrmax, d.p.vrmin), (9.0, -9.0));
+        let s = at(1.02, 1.8);
+        let mut x = [0.0; STATES];
+        SlotDevice::initialise(&mut d, 2.1, &s, &mut x).unwrap();
+        assert!(max_abs_derivative(&d, &x, &s) < 1e-12);
+        assert!((SlotDevice::output(&d, &x, &s) - 2.1).abs() < 1e-12);
+        // TR = 0: Vref = Vt0 + VA0/KA.
+        assert!((d.vref() - (1.02 + x[2] / 325.988)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn in_the_slot_a_deep_voltage_dip_drives_va_to_its_limit_without_windup() {
+        use super::super::exciter_slot::test_support::simulate;
+        use super::super::slot::SlotDevice;
+        let mut d = Esac1a::from_dyr(&ACTIVSG2000_4026).unwrap();
+        let s = at(1.0, 1.8);
+        let mut x = [0.0; STATES];
+        SlotDevice::initialise(&mut d, 2.1, &s, &mut x).unwrap();
+        simulate(&d, &mut x, &at(0.5, 1.8), 1e-4, 0.3);
+        assert_eq!(x[2], 15.2173, "VA sits at VAMAX");
+        // The regulator output VR is VA clamped to VRMAX: VE rises at (VRMAX − VFE)/TE.
+        let mut dx = [0.0; STATES];
+        SlotDevice::derivatives(&d, &x, &at(0.5, 1.8), &mut dx);
+        let sat = d.p.saturation().unwrap();
+        let vfe = exciter_field_current(&d.p, &sat, x[3], 1.8);
+        assert!((dx[3] - (9.0 - vfe) / 0.9361).abs() < 1e-9, "{}", dx[3]);
+        // Voltage back: VA leaves its limit at once (non-windup), at the free rate.
+        SlotDevice::derivatives(&d, &x, &at(1.1, 1.8), &mut dx);
+        assert!(dx[2] < -100.0, "{}", dx[2]);
+    }
+
+    #[test]
+    fn a_bad_dyr_record_is_refused_naming_the_parameter() {
+        let e = Esac1a::from_dyr(&ACTIVSG2000_4026[..18]).unwrap_err();
+        assert!(e.message.contains("ESAC1A takes 19"), "{}", e.message);
+        let mut p = ACTIVSG2000_4026;
+        p[7] = 0.0; // TE
+        let e = Esac1a::from_dyr(&p).unwrap_err();
+        assert!(e.message.contains("`te`"), "{}", e.message);
+        p = ACTIVSG2000_4026;
+        p[4] = f64::NAN;
+        let e = Esac1a::from_dyr(&p).unwrap_err();
+        assert!(e.message.contains("TA"), "{}", e.message);
+    }
 
     #[test]
     fn defaults_are_valid_and_saturation_fits_both_points() {

@@ -3,11 +3,13 @@
 //! [`SlotDevice`] to its variant. The models, each in its own file, are
 //! [`exdc2`](super::exdc2), [`ieeex1`](super::ieeex1), [`ieeet1`](super::ieeet1),
 //! [`exst1`](super::exst1), [`esst3a`](super::esst3a), [`sexs`](super::sexs),
-//! [`esdc1a`](super::esdc1a), [`esdc2a`](super::esdc2a) and [`esst4b`](super::esst4b).
+//! [`esdc1a`](super::esdc1a), [`esdc2a`](super::esdc2a), [`esst4b`](super::esst4b) and
+//! [`esac1a`](super::esac1a) (the 39-bus baseline's exciter, read from a `.dyr` record too).
 //!
 //! Also here: the parameter checks the models' `from_dyr` share (their messages name the model,
 //! the parameter and its value).
 
+use super::esac1a::Esac1a;
 use super::esdc1a::Esdc1a;
 use super::esdc2a::Esdc2a;
 use super::esst3a::Esst3a;
@@ -40,12 +42,15 @@ pub enum ExciterSlot {
     Esdc2a(Esdc2a),
     /// IEEE Std 421.5-2005 type ST4B (PSS/E ESST4B).
     Esst4b(Esst4b),
+    /// IEEE Std 421.5-2005 type AC1A (PSS/E ESAC1A).
+    Esac1a(Esac1a),
 }
 
 impl ExciterSlot {
     /// The PSS/E model names gridfmu has, as a `.dyr` file spells them.
     pub const SUPPORTED: &'static [&'static str] = &[
         "EXDC2", "EXST1", "ESST3A", "SEXS", "IEEEX1", "IEEET1", "ESDC1A", "ESDC2A", "ESST4B",
+        "ESAC1A",
     ];
 
     /// The exciter of a `.dyr` record: `None` if `model` (case and surrounding blanks ignored) is
@@ -62,6 +67,7 @@ impl ExciterSlot {
             "ESDC1A" => Esdc1a::from_dyr(params).map(Self::Esdc1a),
             "ESDC2A" => Esdc2a::from_dyr(params).map(Self::Esdc2a),
             "ESST4B" => Esst4b::from_dyr(params).map(Self::Esst4b),
+            "ESAC1A" => Esac1a::from_dyr(params).map(Self::Esac1a),
             _ => return None,
         })
     }
@@ -77,6 +83,7 @@ impl ExciterSlot {
             Self::Esdc1a(d) => d,
             Self::Esdc2a(d) => d,
             Self::Esst4b(d) => d,
+            Self::Esac1a(d) => d,
         }
     }
 
@@ -91,6 +98,7 @@ impl ExciterSlot {
             Self::Esdc1a(d) => d,
             Self::Esdc2a(d) => d,
             Self::Esst4b(d) => d,
+            Self::Esac1a(d) => d,
         }
     }
 
@@ -106,6 +114,7 @@ impl ExciterSlot {
             Self::Esdc1a(d) => d.vref(),
             Self::Esdc2a(d) => d.vref(),
             Self::Esst4b(d) => d.vref(),
+            Self::Esac1a(d) => d.vref(),
         }
     }
 
@@ -121,6 +130,7 @@ impl ExciterSlot {
             Self::Esdc1a(d) => d.set_vref(vref),
             Self::Esdc2a(d) => d.set_vref(vref),
             Self::Esst4b(d) => d.set_vref(vref),
+            Self::Esac1a(d) => d.set_vref(vref),
         }
     }
 }

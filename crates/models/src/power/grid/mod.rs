@@ -927,6 +927,10 @@ mod tests {
         "'ESDC2A' 1 0.02 300.0 0.01 0.0 0.0 4.95 -4.9 1.0 1.33 0.1 0.675 0.0 3.05 0.279 2.29 0.117";
     const ESST4B: &str =
         "'ESST4B' 1 0.02 3.15 3.15 1.0 -0.87 0.02 1.0 0.0 1.0 -0.87 0.0 6.5 0.0 8.41 0.08 0.0 0.0";
+    /// IEEE Std 421.5's AC1A sample data (docs/model.md §D2, G4's exciter in the 39-bus
+    /// baseline), TR = 0.02 s.
+    const ESAC1A: &str = "'ESAC1A' 1 0.02 0 0 400 0.02 14.5 -14.5 0.8 0.03 1 0.2 0.38 1 4.18 \
+                          0.1 3.14 0.03 6.03 -5.43";
 
     /// The 39-bus network with `model` in the slots of every other generator (a machine: in
     /// place of GENROU; an exciter: on GENROU machines and, every other one, GENSAL), the other
@@ -946,6 +950,7 @@ mod tests {
                 "ESDC1A" => Some(ESDC1A),
                 "ESDC2A" => Some(ESDC2A),
                 "ESST4B" => Some(ESST4B),
+                "ESAC1A" => Some(ESAC1A),
                 _ => None,
             };
             if let (Some(e), true) = (exciter, featured) {
@@ -957,7 +962,7 @@ mod tests {
 
     #[test]
     fn each_new_model_starts_at_rest_and_recovers_from_a_bus_fault() {
-        for model in ["GENSAL", "ESDC1A", "ESDC2A", "ESST4B"] {
+        for model in ["GENSAL", "ESDC1A", "ESDC2A", "ESST4B", "ESAC1A"] {
             let (ic, dyr) = ne39_featuring(model);
             let (grid, report) = build(&ic, &dyr, &GridOptions::default()).unwrap();
             assert!(report.dropped.is_empty(), "{model}: {:?}", report.dropped);
