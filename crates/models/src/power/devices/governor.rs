@@ -10,9 +10,29 @@
 //! with `Pref = Pm0` so that `x1 = x2 = Pm0` at the operating point.
 
 use nalgebra::DMatrix;
+use serde::{Deserialize, Serialize};
 
 use super::{Device, Initialised};
-use crate::power::case::Tgov1;
+
+/// TGOV1: droop R, valve T1 with limits, reheat T2/T3, turbine damping Dt.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Tgov1 {
+    /// Permanent droop R (pu).
+    pub r: f64,
+    /// Valve time constant T1 (s).
+    pub t1: f64,
+    /// Lead T2 (s).
+    pub t2: f64,
+    /// Lag T3 (s).
+    pub t3: f64,
+    /// Turbine damping Dt (pu).
+    pub dt: f64,
+    /// Valve upper limit (pu on system base).
+    pub v_max: f64,
+    /// Valve lower limit (pu on system base).
+    pub v_min: f64,
+}
 
 /// Number of states.
 pub const STATES: usize = 2;

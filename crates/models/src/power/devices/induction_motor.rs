@@ -29,13 +29,56 @@
 
 use crate::numeric::math;
 use nalgebra::Complex;
+use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use super::{Device, Initialised};
 use crate::numeric::search::{Stop, bisect, golden_section_max};
-use crate::power::case::{LoadTorque, MotorParameters};
 
 type Complex64 = Complex<f64>;
+
+/// Third-order induction-motor parameters, per unit on the motor base (docs/model.md §D3).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MotorParameters {
+    /// Stator resistance Rs.
+    pub rs: f64,
+    /// Stator leakage reactance Xls.
+    pub xls: f64,
+    /// Magnetising reactance Xm.
+    pub xm: f64,
+    /// Rotor resistance Rr.
+    pub rr: f64,
+    /// Rotor leakage reactance Xlr.
+    pub xlr: f64,
+    /// Inertia constant Hm (s).
+    pub hm: f64,
+}
+impl MotorParameters {
+    /// Open-circuit reactance Xs = Xls + Xm.
+    pub fn xs(&self) -> f64 {
+        self.xls + self.xm
+    }
+
+    /// Transient reactance X' = Xls + Xm·Xlr/(Xm + Xlr).
+    pub fn x_prime(&self) -> f64 {
+        self.xls + self.xm * self.xlr / (self.xm + self.xlr)
+    }
+
+    /// Rotor open-circuit time constant T'dom = (Xlr + Xm)/(ωs·Rr) (s).
+    pub fn t_dom(&self, frequency_hz: f64) -> f64 {
+        (self.xlr + self.xm) / (2.0 * std::f64::consts::PI * frequency_hz * self.rr)
+    }
+}
+/// Tm = T0·(a + b·(1 − s)²), T0 from the operating point (docs/model.md §D3).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LoadTorque {
+    /// Constant part a.
+    pub a: f64,
+    /// Quadratic (speed squared) part b.
+    pub b: f64,
+}
 
 /// The constants of the motor equations, on the motor base.
 #[derive(Debug, Clone, Copy, PartialEq)]

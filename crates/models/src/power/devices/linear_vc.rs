@@ -1,5 +1,5 @@
 //! A linear supplementary voltage controller inside the plant (mode `external_vc` with the
-//! case's `voltage_controller`, [`crate::power::case::LinearVoltageController`]): the paper's
+//! case's `voltage_controller`, [`LinearVoltageController`]): the paper's
 //! controller form (Fig. 1) on the transducer's deviation,
 //!
 //! ```text
@@ -9,9 +9,26 @@
 //! with `xc = 0` at the operating point. Units: Vtr and Vc in pu, Ac in 1/s.
 
 use nalgebra::DMatrix;
+use serde::{Deserialize, Serialize};
 
 use super::{Device, Initialised};
-use crate::power::case::LinearVoltageController;
+
+/// A linear output-feedback voltage controller `dx/dt = Ac·x + Bc·(Vtr − Vtr0)`,
+/// `Vc = clamp(Cc·x, vc_min, vc_max)` (paper Fig. 1; Bc acts on dVtr, docs/model.md §Product design file).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LinearVoltageController {
+    /// Ac (n × n, rows) (1/s).
+    pub ac: Vec<Vec<f64>>,
+    /// Bc (n) (1/s per pu of dVtr).
+    pub bc: Vec<f64>,
+    /// Cc (n) (pu of Vc per unit state).
+    pub cc: Vec<f64>,
+    /// Lower output limit (pu).
+    pub vc_min: f64,
+    /// Upper output limit (pu).
+    pub vc_max: f64,
+}
 
 /// The controller as a plant device ([`Device`]).
 #[derive(Debug, Clone, PartialEq)]

@@ -22,11 +22,23 @@
 
 use crate::numeric::math;
 use nalgebra::{Complex, DMatrix};
+use serde::{Deserialize, Serialize};
 
 use super::{Device, Initialised};
-use crate::power::case::{Machine, MachineModel};
 
 type Complex64 = Complex<f64>;
+
+/// Generator model (docs/model.md §D2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MachineModel {
+    /// One-axis, "E'q behind X'd" (docs/model.md §P2, eqs 1–3): δ, ω, E'q.
+    OneAxis,
+    /// Classical: constant E' behind X'd: δ, ω.
+    Classical,
+    /// Salient one-axis: Vd = Xq·Iq, Pe = E'q·Iq + (Xq − X'd)·Id·Iq.
+    SalientOneAxis,
+}
 
 /// The constants the generator equations use.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -50,20 +62,6 @@ pub struct GeneratorParams {
 }
 
 impl GeneratorParams {
-    /// From a case's machine entry and the system frequency (Hz).
-    pub fn from_machine(m: &Machine, frequency_hz: f64) -> Self {
-        Self {
-            model: m.model,
-            h: m.h,
-            d: m.d,
-            xd: m.xd,
-            xd_prime: m.xd_prime,
-            xq: m.xq,
-            td0_prime: m.td0_prime,
-            omega_s: 2.0 * std::f64::consts::PI * frequency_hz,
-        }
-    }
-
     /// Reactance of the q-axis stator equation: Xq for the salient model, X'd otherwise.
     pub fn xq_stator(&self) -> f64 {
         match self.model {

@@ -19,9 +19,40 @@
 //! that its inputs are 0 at the operating point (docs/model.md §D2, coupling signals).
 
 use nalgebra::DMatrix;
+use serde::{Deserialize, Serialize};
 
 use super::{Device, Initialised};
-use crate::power::case::{ExcitationMode, Exciter};
+
+/// Static exciter and terminal-voltage transducer (docs/model.md §P2, eq 4).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Exciter {
+    /// Gain Ka (pu/pu).
+    pub ka: f64,
+    /// Transducer time constant Tr (s).
+    pub tr: f64,
+    /// Lower field-voltage limit (pu).
+    pub efd_min: f64,
+    /// Upper field-voltage limit (pu).
+    pub efd_max: f64,
+}
+/// How a generator's field voltage is made (docs/model.md §D2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ExcitationMode {
+    /// Efd = Efd0 (manual excitation).
+    Fixed,
+    /// Efd = Efd0 + Ka·(Vtr0 − Vtr + Vs).
+    Avr,
+    /// Efd = Efd0 + Ka·(Vc + Vs), Vc an input (paper eq 4).
+    ExternalVc,
+    /// Efd = Efd0 + dEfd, dEfd an input.
+    ExternalEfd,
+    /// IEEE Std 421.5 ESAC1A exciter run inside the plant ([`crate::power::devices::esac1a`], the
+    /// machine's `esac1a` data): Efd = VE·FEX(KC·IFD/VE) + dEfd, Vs (internal PSS + input) at its
+    /// summing junction; Vc is not used.
+    Esac1a,
+}
 
 /// Operating-point values the exciter holds.
 #[derive(Debug, Clone, Copy, PartialEq)]

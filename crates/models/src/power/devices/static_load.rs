@@ -16,10 +16,67 @@
 
 use crate::numeric::math;
 use nalgebra::Complex;
-
-use crate::power::case::LoadComposition;
+use serde::{Deserialize, Serialize};
 
 type Complex64 = Complex<f64>;
+
+/// Shares of each listed load P0 + jQ0 (docs/model.md §D4). They add up to 1.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LoadComposition {
+    /// Constant-impedance share of P0 and Q0.
+    pub constant_impedance: f64,
+    /// Constant-power share of P0 and Q0.
+    pub constant_power: f64,
+    /// Below this voltage (pu) constant power becomes constant impedance.
+    pub constant_power_to_z_below_pu: f64,
+    /// Transformer exciting-current share of P0 and Q0.
+    pub exciting_current: f64,
+    /// Exciting-current load model.
+    pub exciting_current_model: ExponentialLoad,
+    /// Induction-motor share of P0 (the motor draws its own Q; a shunt makes up the difference).
+    pub motor: f64,
+    /// Other motor shares at some buses (the robustness study's motor-share points): the
+    /// difference to `motor` is taken from (or given to) the constant-impedance share there. Not
+    /// written when empty.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub motor_at: Vec<BusMotorShare>,
+}
+impl LoadComposition {
+    /// The composition at `bus` (its own motor share, the constant-impedance share adjusted).
+    pub fn at(&self, bus: u32) -> LoadComposition {
+        let mut c = self.clone();
+        if let Some(m) = self.motor_at.iter().find(|m| m.bus == bus) {
+            c.constant_impedance += self.motor - m.motor;
+            c.motor = m.motor;
+        }
+        c.motor_at.clear();
+        c
+    }
+
+    /// Sum of the shares (1 for a valid case).
+    pub fn total_share(&self) -> f64 {
+        self.constant_impedance + self.constant_power + self.exciting_current + self.motor
+    }
+}
+/// P = P0·(V/V0)^p_exponent, Q = Q0·(V/V0)^q_exponent.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ExponentialLoad {
+    /// Voltage exponent of P.
+    pub p_exponent: f64,
+    /// Voltage exponent of Q.
+    pub q_exponent: f64,
+}
+/// A bus's own motor share ([`LoadComposition::motor_at`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BusMotorShare {
+    /// The bus.
+    pub bus: u32,
+    /// Its induction-motor share of P0.
+    pub motor: f64,
+}
 
 /// The static components of one bus's load (pu, system base).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -105,7 +162,6 @@ pub fn compensating_shunt_susceptance(q_share: f64, q_motor: f64, v0: f64) -> f6
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::power::case::ExponentialLoad;
 
     fn paper_composition() -> LoadComposition {
         // ne39-paper.toml: 35 % Z, 10 % P (to Z below 0.7 pu), 5 % exciting (V², V⁸), 50 % motor.
@@ -126,7 +182,7 @@ mod tests {
     #[test]
     fn a_bus_motor_share_moves_the_difference_to_constant_impedance() {
         let mut c = paper_composition();
-        c.motor_at.push(crate::power::case::BusMotorShare {
+        c.motor_at.push(BusMotorShare {
             bus: 20,
             motor: 0.25,
         });

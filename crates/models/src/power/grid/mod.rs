@@ -8,9 +8,13 @@
 //! Every machine model here is a voltage behind a source impedance (GENROU with X''q = X''d), so
 //! the network is linear at an instant: its admittance matrix (the branches, the bus shunts, each
 //! load as a constant admittance at its power-flow voltage, each machine's source admittance)
-//! times the bus voltages equals the machines' Norton currents. It is factored once per topology
-//! (at t = 0 and at each disturbance) and solved at every evaluation.
-//!
+//! times the bus voltages equals the machines' Norton currents. At t = 0 and at each disturbance
+//! it is factored (dense LU) and reduced to the buses with a machine: Z, the columns of Y⁻¹ at
+//! those buses, gives every node's voltage from the machines' currents, so that an evaluation
+//! costs an m×m product (m such buses) rather than a solve with Y (npcc, 140 buses and 48
+//! machines: a 20-s fault run 2.5–3× faster, the trajectories equal to 1e-12 relative; the
+//! factorisation itself stays dense, issue 26).
+
 //! # Loads and netting ([`GridOptions`], docs/cases.md)
 //! - loads: constant admittance at the power-flow voltage, P and Q (ANDES's default conversion,
 //!   `PQ.config.p2z = q2z = 1`; PSS/E's `CONL` with 100 % admittance);

@@ -248,10 +248,18 @@ fn schedule(grid: &Grid, disturbances: &[Disturbance]) -> Result<Vec<(f64, Chang
     Ok(out)
 }
 
+/// The network at one topology, reduced to the buses with a machine: the network is linear and
+/// only the machines inject current, so the node voltages are V = Z·I with Z the columns of Y⁻¹
+/// at those buses. Computed once per topology (a dense LU of Y, then one solve per source bus);
+/// an evaluation is then an m×m product (m source buses) instead of a solve with Y, and the
+/// whole n×m product only where every bus voltage is asked for (the outputs).
 struct Evaluator {
-    lu: LU<Complex64, Dyn, Dyn>,
-    /// Buses, then the fault nodes along lines.
-    n_nodes: usize,
+    /// For each unit, the index of its bus among the source buses.
+    unit_source: Vec<usize>,
+    /// Every node's voltage per unit current injected at each source bus (n_nodes × m).
+    z: DMatrix<Complex64>,
+    /// The rows of `z` at the source buses (m × m).
+    z_sources: DMatrix<Complex64>,
 }
 
 /// What one evaluation gives besides dx/dt.
@@ -271,11 +279,37 @@ impl Evaluator {
         let y: DMatrix<Complex64> =
             grid.admittance(&shunts, &topo.tripped, &topo.load_scale, &splits);
         let n_nodes = y.nrows();
-        let lu = y.lu();
+        let lu: LU<Complex64, Dyn, Dyn> = y.lu();
         if !lu.is_invertible() {
             return Err(GridError::Network { t });
         }
-        Ok(Self { lu, n_nodes })
+        let mut sources: Vec<usize> = Vec::new();
+        let unit_source: Vec<usize> = grid
+            .units
+            .iter()
+            .map(|u| match sources.iter().position(|&b| b == u.bus_index) {
+                Some(k) => k,
+                None => {
+                    sources.push(u.bus_index);
+                    sources.len() - 1
+                }
+            })
+            .collect();
+        let m = sources.len();
+        let mut unit_columns = DMatrix::from_element(n_nodes, m, Complex64::new(0.0, 0.0));
+        for (k, &b) in sources.iter().enumerate() {
+            unit_columns[(b, k)] = Complex64::new(1.0, 0.0);
+        }
+        let z = lu.solve(&unit_columns).ok_or(GridError::Network { t })?;
+        if z.iter().any(|c| !(c.re.is_finite() && c.im.is_finite())) {
+            return Err(GridError::Network { t });
+        }
+        let z_sources = DMatrix::from_fn(m, m, |r, c| z[(sources[r], c)]);
+        Ok(Self {
+            unit_source,
+            z,
+            z_sources,
+        })
     }
 
     fn eval(
@@ -286,23 +320,23 @@ impl Evaluator {
         inputs: &[UnitInputs],
         snap: Option<&mut Snapshot>,
     ) -> Result<(), ()> {
-        let mut inj = DVector::from_element(self.n_nodes, Complex64::new(0.0, 0.0));
+        let mut inj = DVector::from_element(self.z_sources.ncols(), Complex64::new(0.0, 0.0));
         let mut sources = Vec::with_capacity(g.units.len());
-        for u in &g.units {
+        for (u, &k) in g.units.iter().zip(&self.unit_source) {
             let xm = &x[u.offsets[0]..u.offsets[0] + u.counts[0]];
             let e = u.machine.source_voltage(xm);
             let ys = Complex64::new(u.sn_over_sb, 0.0) / u.machine.source_impedance();
-            inj[u.bus_index] += e * ys;
+            inj[k] += e * ys;
             sources.push(e);
         }
-        let v = self.lu.solve(&inj).ok_or(())?;
+        let v = &self.z_sources * &inj;
         if v.iter().any(|c| !(c.re.is_finite() && c.im.is_finite())) {
             return Err(());
         }
         let mut rows = Vec::new();
         for (n, (u, e)) in g.units.iter().zip(&sources).enumerate() {
             let input = inputs.get(n).copied().unwrap_or_default();
-            let vk = v[u.bus_index];
+            let vk = v[self.unit_source[n]];
             let z = u.machine.source_impedance();
             let i = (e - vk) / z; // machine base
             let xm = &x[u.offsets[0]..u.offsets[0] + u.counts[0]];
@@ -356,7 +390,8 @@ impl Evaluator {
             }
         }
         if let Some(sn) = snap {
-            sn.v = v.iter().take(g.bus_numbers.len()).copied().collect();
+            let all = &self.z * &inj;
+            sn.v = all.iter().take(g.bus_numbers.len()).copied().collect();
             sn.per_unit = rows;
         }
         Ok(())
