@@ -16,8 +16,6 @@ Run: GRIDFMU_BIN=target/release/gridfmu python -m pytest validation/test_import_
 
 import json
 import math
-import os
-import re
 import subprocess
 import tempfile
 from pathlib import Path
@@ -26,6 +24,9 @@ import numpy as np
 import pytest
 
 andes = pytest.importorskip("andes")
+
+# The trajectory comparison's helpers: the binary, and ANDES's copy without its Toggle records.
+from test_import_dynamics import gridfmu_bin, without_toggles  # noqa: E402
 
 CASES = Path(andes.__file__).parent / "cases"
 FREQ_TOL_HZ = 0.01
@@ -37,20 +38,6 @@ RUNS = [
     ("npcc/npcc.raw", "npcc/npcc_full.dyr"),
 ]
 RESULTS = []
-
-
-def gridfmu_bin():
-    b = os.environ.get("GRIDFMU_BIN")
-    if not b:
-        pytest.skip("GRIDFMU_BIN is not set")
-    return b
-
-
-def without_toggles(dyr: Path, folder: Path) -> Path:
-    records = re.split(r"(?<=/)", dyr.read_text())
-    out = folder / dyr.name
-    out.write_text("".join(r for r in records if "toggle" not in r.lower()))
-    return out
 
 
 def andes_eigenvalues(raw: Path, dyr: Path):

@@ -57,27 +57,12 @@ pub fn run(a: &ModesArgs) -> anyhow::Result<()> {
         );
     }
     let case = load_case(&a.case).with_context(|| format!("loading case `{}`", a.case))?;
-    let options = ModalOptions {
-        top: a.top.max(1),
-        conjugates: a.all,
-        ..ModalOptions::default()
-    };
     let cfg = super::design::plant_config(&case, a.config, a.design.as_deref())?;
     let mut plant = gridfmu::power::plant::Plant::new(&case, &cfg)
         .with_context(|| format!("building the plant `{}` ({})", case.name, a.config))?;
-    let report = modal::analyse_plant(&mut plant, &options)
+    let report = modal::analyse_plant(&mut plant, &modal_options(a))
         .with_context(|| format!("modal analysis of `{}` ({})", case.name, a.config))?;
-    let json = serde_json::to_string_pretty(&report)?;
-    if let Some(p) = &a.out {
-        std::fs::write(p, format!("{json}\n"))
-            .with_context(|| format!("writing {}", p.display()))?;
-    }
-    if a.json {
-        outln!("{json}");
-    } else {
-        out!("{}", text(&report));
-    }
-    Ok(())
+    emit(a, &report, &text(&report))
 }
 
 /// `gridfmu modes` on an imported case: every mode at its power-flow operating point, the case as
@@ -98,14 +83,22 @@ fn run_imported(a: &ModesArgs) -> anyhow::Result<()> {
         ..Default::default()
     };
     let grid = super::grid::load(&a.case, a.dyr.as_deref(), &options)?;
-    let modal_options = ModalOptions {
+    let report = modal::analyse_grid(&grid, &modal_options(a))
+        .with_context(|| format!("modal analysis of `{}`", a.case))?;
+    emit(a, &report, &grid_text(&report))
+}
+
+fn modal_options(a: &ModesArgs) -> ModalOptions {
+    ModalOptions {
         top: a.top.max(1),
         conjugates: a.all,
         ..ModalOptions::default()
-    };
-    let report = modal::analyse_grid(&grid, &modal_options)
-        .with_context(|| format!("modal analysis of `{}`", a.case))?;
-    let json = serde_json::to_string_pretty(&report)?;
+    }
+}
+
+/// The report as JSON (to `--out`, and on stdout with `--json`) or as its text.
+fn emit(a: &ModesArgs, report: &impl serde::Serialize, text: &str) -> anyhow::Result<()> {
+    let json = serde_json::to_string_pretty(report)?;
     if let Some(p) = &a.out {
         std::fs::write(p, format!("{json}\n"))
             .with_context(|| format!("writing {}", p.display()))?;
@@ -113,7 +106,7 @@ fn run_imported(a: &ModesArgs) -> anyhow::Result<()> {
     if a.json {
         outln!("{json}");
     } else {
-        out!("{}", grid_text(&report));
+        out!("{text}");
     }
     Ok(())
 }
