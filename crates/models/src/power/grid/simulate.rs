@@ -66,6 +66,35 @@ struct Topology {
     load_scale: Vec<f64>,
 }
 
+impl Topology {
+    /// The network as the case gives it, before any disturbance.
+    fn initial(grid: &Grid) -> Self {
+        Self {
+            shunts: Vec::new(),
+            splits: Vec::new(),
+            tripped: Vec::new(),
+            load_scale: vec![1.0; grid.bus_numbers.len()],
+        }
+    }
+
+    /// Applies one scheduled change (`yf`: the fault admittance).
+    fn apply(&mut self, change: Change, yf: Complex64) {
+        match change {
+            Change::Shunt { id, bus, on: true } => self.shunts.push((id, bus, yf)),
+            Change::Shunt { id, on: false, .. } => self.shunts.retain(|s| s.0 != id),
+            Change::Trip { branch } => self.tripped.push(branch),
+            Change::Split {
+                id,
+                branch,
+                fraction,
+                on: true,
+            } => self.splits.push((id, branch, fraction)),
+            Change::Split { id, on: false, .. } => self.splits.retain(|s| s.0 != id),
+            Change::Load { bus, factor } => self.load_scale[bus] *= factor,
+        }
+    }
+}
+
 fn schedule(grid: &Grid, disturbances: &[Disturbance]) -> Result<Vec<(f64, Change)>, GridError> {
     let bus = |index: usize, b: u32| {
         grid.bus_numbers
@@ -474,12 +503,7 @@ impl<'a> GridStepper<'a> {
     ) -> Result<Self, GridError> {
         let grid: GridRef<'a> = grid.into();
         let events = schedule(&grid, disturbances)?;
-        let topo = Topology {
-            shunts: Vec::new(),
-            splits: Vec::new(),
-            tripped: Vec::new(),
-            load_scale: vec![1.0; grid.bus_numbers.len()],
-        };
+        let topo = Topology::initial(&grid);
         let ev = Evaluator::new(&grid, &topo, 0.0)?;
         let n = grid.x0.len();
         let x = grid.x0.clone();
@@ -566,19 +590,7 @@ impl<'a> GridStepper<'a> {
         let yf = Complex64::new(1.0, 0.0) / self.grid.options.fault_impedance;
         let mut changed = false;
         while self.next_event < self.events.len() && self.events[self.next_event].0 <= t + eps {
-            match self.events[self.next_event].1 {
-                Change::Shunt { id, bus, on: true } => self.topo.shunts.push((id, bus, yf)),
-                Change::Shunt { id, on: false, .. } => self.topo.shunts.retain(|s| s.0 != id),
-                Change::Trip { branch } => self.topo.tripped.push(branch),
-                Change::Split {
-                    id,
-                    branch,
-                    fraction,
-                    on: true,
-                } => self.topo.splits.push((id, branch, fraction)),
-                Change::Split { id, on: false, .. } => self.topo.splits.retain(|s| s.0 != id),
-                Change::Load { bus, factor } => self.topo.load_scale[bus] *= factor,
-            }
+            self.topo.apply(self.events[self.next_event].1, yf);
             self.next_event += 1;
             changed = true;
         }
@@ -589,29 +601,12 @@ impl<'a> GridStepper<'a> {
     }
 
     fn rebuild_topology(&mut self) -> Result<(), GridError> {
-        self.topo = Topology {
-            shunts: Vec::new(),
-            splits: Vec::new(),
-            tripped: Vec::new(),
-            load_scale: vec![1.0; self.grid.bus_numbers.len()],
-        };
+        self.topo = Topology::initial(&self.grid);
         let upto = self.next_event;
         self.next_event = 0;
         let yf = Complex64::new(1.0, 0.0) / self.grid.options.fault_impedance;
         while self.next_event < upto {
-            match self.events[self.next_event].1 {
-                Change::Shunt { id, bus, on: true } => self.topo.shunts.push((id, bus, yf)),
-                Change::Shunt { id, on: false, .. } => self.topo.shunts.retain(|s| s.0 != id),
-                Change::Trip { branch } => self.topo.tripped.push(branch),
-                Change::Split {
-                    id,
-                    branch,
-                    fraction,
-                    on: true,
-                } => self.topo.splits.push((id, branch, fraction)),
-                Change::Split { id, on: false, .. } => self.topo.splits.retain(|s| s.0 != id),
-                Change::Load { bus, factor } => self.topo.load_scale[bus] *= factor,
-            }
+            self.topo.apply(self.events[self.next_event].1, yf);
             self.next_event += 1;
         }
         self.ev = Evaluator::new(&self.grid, &self.topo, self.t)?;
@@ -812,12 +807,7 @@ pub fn state_matrix(grid: &Grid, eps: f64) -> Result<DMatrix<f64>, GridError> {
             "the relative perturbation must be positive, not {eps}"
         )));
     }
-    let topo = Topology {
-        shunts: Vec::new(),
-        splits: Vec::new(),
-        tripped: Vec::new(),
-        load_scale: vec![1.0; grid.bus_numbers.len()],
-    };
+    let topo = Topology::initial(grid);
     let ev = Evaluator::new(grid, &topo, 0.0)?;
     let inputs = vec![UnitInputs::default(); grid.units.len()];
     let n = grid.x0.len();
